@@ -1,0 +1,57 @@
+# selm: Stochastic Eulerian Lagrangian Method with Lees-Edwards shear.
+# One build; the folders are the architecture (DESIGN.md §10):
+#   core <- models <- integrators <- analysis <- cli
+cmake_minimum_required(VERSION 3.18)
+project(selm VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SELM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SELM_WERROR "Treat warnings as errors" OFF)
+
+# Messages and paths are deliberately bounded; snprintf truncation is intended.
+add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter -Wno-format-truncation)
+add_compile_definitions(_DEFAULT_SOURCE)
+if(SELM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SELM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(SUNDIALS 6.4 REQUIRED
+             COMPONENTS arkode cvode nvecserial nvecmanyvector)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_package(GSL 2.6 REQUIRED)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+find_library(MATH_LIBRARY m REQUIRED)
+
+# The version string is compiled in (selm --version, HDF5 attributes).
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SELM_GIT_DESCRIBE
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SELM_GIT_DESCRIBE)
+  set(SELM_GIT_DESCRIBE "unknown")
+endif()
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/selm_version.h)
+
+add_subdirectory(core)
+add_subdirectory(models)
+add_subdirectory(integrators)
+add_subdirectory(analysis)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,172 @@
+/* selm: the command line (docs/cli.md).
+ *
+ *   selm run SCENE [-o OUT.h5] [--force] [-q]   integrate a scene
+ *   selm check SCENE                            validate a scene, run nothing
+ *   selm demo [-o OUT.h5] [--force] [-q]        run the built-in demo scene
+ *   selm --version | selm help | selm run --help
+ *
+ * Exit codes: 0 success, 1 runtime error, 2 invalid scene or usage, 3 numerical
+ * failure (the output then ends with the last good state). */
+#include <stdbool.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "demo_scene.h"
+#include "error.h"
+#include "run.h"
+#include "scene.h"
+#include "selm_version.h"
+
+enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2, EXIT_NUMERIC = 3 };
+
+static const char usage_text[] =
+    "usage: selm <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENE.yaml [-o OUT.h5] [--force] [-q]\n"
+    "                 integrate the scene; writes OUT.h5 (default: the scene's\n"
+    "                 output.file, else SCENE.h5 in the current directory)\n"
+    "  check SCENE.yaml\n"
+    "                 parse and validate the scene, run nothing\n"
+    "  demo [-o OUT.h5] [--force] [-q]\n"
+    "                 run the built-in demo scene (scenes/demo.yaml) to demo.h5\n"
+    "  help           this text\n"
+    "\n"
+    "options:\n"
+    "  -o, --output FILE  output file\n"
+    "  --force            overwrite an existing output file\n"
+    "  -q, --quiet        no progress line and no statistics\n"
+    "  --version          print the version\n"
+    "\n"
+    "exit codes: 0 ok, 1 runtime error, 2 invalid scene or usage, 3 numerical failure\n";
+
+static int usage(FILE *to, int code) {
+  fputs(usage_text, to);
+  return code;
+}
+
+static int exit_code(int rc) {
+  switch (rc) {
+  case SELM_OK:
+    return 0;
+  case SELM_EINVAL:
+    return EXIT_USAGE;
+  case SELM_ENUMERIC:
+    return EXIT_NUMERIC;
+  default:
+    return EXIT_RUNTIME;
+  }
+}
+
+static void print_stats(const selm_run_stats *s) {
+  const double per = s->steps > 0 ? 1.0 / (double)s->steps : 0.0;
+  fprintf(stderr,
+          "selm: run statistics\n"
+          "  method               %s\n"
+          "  steps                %ld (attempts %ld, error test failures %ld)\n"
+          "  RHS evaluations      explicit %ld, implicit %ld (%.2f + %.2f per step)\n"
+          "  nonlinear iterations %ld, linear solves %ld\n"
+          "  remaps               %ld (largest energy fraction removed %.3g)\n"
+          "  FFTs                 %ld in steps (%.2f per step), %ld for output\n"
+          "  last step size       %.6g\n"
+          "  wall time            %.3f s (%.1f steps/s)\n",
+          s->method, s->steps, s->integrator.attempts, s->integrator.error_fails,
+          s->rhs_explicit, s->rhs_implicit, s->rhs_explicit * per, s->rhs_implicit * per,
+          s->integrator.nonlin_iters, s->linear_solves, s->remaps, s->removed_energy_max,
+          s->ffts_step, s->ffts_step * per, s->ffts_output, s->integrator.last_step,
+          s->wall_seconds, s->wall_seconds > 0 ? s->steps / s->wall_seconds : 0.0);
+}
+
+typedef struct {
+  const char *scene;
+  const char *output;
+  bool force, quiet, help;
+} cli_args;
+
+static int parse_args(int argc, char **argv, bool want_scene, cli_args *a) {
+  memset(a, 0, sizeof *a);
+  for (int i = 0; i < argc; i++) {
+    const char *s = argv[i];
+    if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
+      if (++i >= argc) {
+        fprintf(stderr, "selm: %s needs a file name\n", s);
+        return EXIT_USAGE;
+      }
+      a->output = argv[i];
+    } else if (!strcmp(s, "--force")) {
+      a->force = true;
+    } else if (!strcmp(s, "-q") || !strcmp(s, "--quiet")) {
+      a->quiet = true;
+    } else if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
+      a->help = true;
+    } else if (s[0] == '-' && s[1]) {
+      fprintf(stderr, "selm: unknown option %s\n", s);
+      return EXIT_USAGE;
+    } else if (want_scene && !a->scene) {
+      a->scene = s;
+    } else {
+      fprintf(stderr, "selm: unexpected argument %s\n", s);
+      return EXIT_USAGE;
+    }
+  }
+  if (want_scene && !a->scene && !a->help) {
+    fprintf(stderr, "selm: missing the scene file\n");
+    return EXIT_USAGE;
+  }
+  return 0;
+}
+
+static int run_scene(const selm_scene *sc, const cli_args *a) {
+  selm_run_options opt = {.output = a->output,
+                          .force = a->force,
+                          .progress = !a->quiet && isatty(fileno(stderr)),
+                          .print_stats = !a->quiet};
+  selm_run_stats stats;
+  memset(&stats, 0, sizeof stats);
+  const int rc = selm_run(sc, &opt, &stats);
+  if (rc) fprintf(stderr, "selm: %s\n", selm_last_error());
+  if ((rc == SELM_OK || rc == SELM_ENUMERIC) && opt.print_stats) {
+    print_stats(&stats);
+    fprintf(stderr, "selm: wrote %s\n", a->output ? a->output : sc->output.file);
+  }
+  return exit_code(rc);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) return usage(stderr, EXIT_USAGE);
+  const char *cmd = argv[1];
+  if (!strcmp(cmd, "--version") || !strcmp(cmd, "version")) {
+    printf("selm %s (%s)\n", SELM_VERSION, SELM_GIT_DESCRIBE);
+    return 0;
+  }
+  if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h"))
+    return usage(stdout, 0);
+  const bool is_run = !strcmp(cmd, "run"), is_check = !strcmp(cmd, "check"),
+             is_demo = !strcmp(cmd, "demo");
+  if (!is_run && !is_check && !is_demo) {
+    fprintf(stderr, "selm: unknown command '%s'\n", cmd);
+    return usage(stderr, EXIT_USAGE);
+  }
+  cli_args a;
+  int code = parse_args(argc - 2, argv + 2, !is_demo, &a);
+  if (code) return code;
+  if (a.help) return usage(stdout, 0);
+  selm_scene sc;
+  const int rc = is_demo ? selm_scene_parse("demo.yaml (built in)", selm_demo_scene,
+                                            strlen(selm_demo_scene), &sc)
+                         : selm_scene_load(a.scene, &sc);
+  if (rc) {
+    fprintf(stderr, "selm: %s\n", selm_last_error());
+    return exit_code(rc);
+  }
+  if (is_check) {
+    printf("%s: ok\n", a.scene);
+    code = 0;
+  } else {
+    if (is_demo && !a.output) a.output = "demo.h5";
+    code = run_scene(&sc, &a);
+  }
+  selm_scene_free(&sc);
+  return code;
+}

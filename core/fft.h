@@ -1,0 +1,39 @@
+/* FFTW plans and work arrays for fields on the lattice (DESIGN.md §3, §10).
+ *
+ * Plans are made once per run (selm_fft_init) and executed many times. Transforms
+ * are unitary: spec = N^{-1/2} sum_q f(q) e^{-i k.q} and its inverse, so Parseval
+ * holds without factors and the noise of DESIGN §5 has unit variance per mode.
+ * The work arrays belong to the plan: fill fft->real (or pass a spectrum) and read
+ * the result from the other array. Every component transform is counted, so run
+ * statistics can show which scenes do FFTs per step. */
+#ifndef SELM_FFT_H
+#define SELM_FFT_H
+
+#include <complex.h>
+#include <fftw3.h>
+
+#include "lattice.h"
+
+typedef enum { SELM_FFT_ESTIMATE, SELM_FFT_MEASURE, SELM_FFT_PATIENT } selm_fft_planner;
+
+typedef struct {
+  const selm_lattice *lat;
+  double *real;          /* 3 components, [c][i1][i3][i2] */
+  double complex *spec;  /* 3 components, [c][m1][m3][m2] */
+  fftw_plan forward[3];  /* forward[c-1]: c components real -> spec */
+  fftw_plan backward[3]; /* backward[c-1]: c components spec -> real */
+  double norm;           /* N^{-1/2} */
+  long count;            /* component transforms executed (either direction) */
+} selm_fft;
+
+int selm_fft_init(selm_fft *fft, const selm_lattice *lat, selm_fft_planner planner);
+void selm_fft_free(selm_fft *fft);
+
+/* fft->real[0 .. ncomp*nreal) -> fft->spec (unitary). */
+void selm_fft_forward(selm_fft *fft, int ncomp);
+
+/* spec (ncomp components, not modified; may be fft->spec) -> fft->real (unitary).
+ * The half spectrum is read as that of a real field. */
+void selm_fft_backward(selm_fft *fft, const double complex *spec, int ncomp);
+
+#endif

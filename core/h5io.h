@@ -1,0 +1,77 @@
+/* HDF5 output files (docs/output-format.md describes the layout users read).
+ *
+ * A run writes PATH.part and renames it to PATH when it ends, so a file named PATH
+ * is always complete; a run never writes over an existing PATH unless forced. Time
+ * series are groups of extendable 1-D datasets, one per column, appended a row at a
+ * time; field snapshots are extendable datasets with one frame per snapshot. The
+ * file is flushed after each appended row or frame. */
+#ifndef SELM_H5IO_H
+#define SELM_H5IO_H
+
+#include <hdf5.h>
+#include <stdbool.h>
+
+typedef struct {
+  hid_t file;
+  char *path; /* final name */
+  char *part; /* name while being written */
+} selm_h5;
+
+typedef struct {
+  hid_t *dsets;
+  int ncol;
+  hsize_t nrows;
+} selm_h5_series;
+
+typedef struct {
+  hid_t dset;
+  int rank;        /* rank of one frame */
+  hsize_t dims[6]; /* frame dims */
+  hsize_t nframes;
+} selm_h5_frames;
+
+/* Check that path may be written (absent, or force); nothing is created. */
+int selm_h5_check_writable(const char *path, bool force);
+
+int selm_h5_create(selm_h5 *h, const char *path, bool force);
+/* Close; keep: rename PATH.part to PATH, else delete PATH.part. */
+int selm_h5_close(selm_h5 *h, bool keep);
+int selm_h5_flush(selm_h5 *h);
+
+/* Create a group (and missing parents). */
+int selm_h5_group(selm_h5 *h, const char *path);
+
+/* Attributes on the object at path ("/" is the root). */
+int selm_h5_attr_string(selm_h5 *h, const char *obj, const char *name, const char *value);
+int selm_h5_attr_double(selm_h5 *h, const char *obj, const char *name, double value);
+int selm_h5_attr_long(selm_h5 *h, const char *obj, const char *name, long value);
+int selm_h5_attr_doubles(selm_h5 *h, const char *obj, const char *name, const double *v,
+                         int n);
+int selm_h5_attr_ints(selm_h5 *h, const char *obj, const char *name, const int *v, int n);
+
+/* A scalar string dataset (for texts too long for an attribute, like the scene). */
+int selm_h5_dataset_string(selm_h5 *h, const char *path, const char *value);
+
+/* A table of ncol columns in group (created); units[i] is stored as each column's
+ * "units" attribute (NULL for none). */
+int selm_h5_series_open(selm_h5 *h, const char *group, int ncol,
+                        const char *const names[], const char *const units[],
+                        selm_h5_series *s);
+int selm_h5_series_append(selm_h5_series *s, const double *row);
+void selm_h5_series_close(selm_h5_series *s);
+
+/* An extendable dataset of frames of the given rank and dims. */
+int selm_h5_frames_open(selm_h5 *h, const char *path, int rank, const hsize_t *dims,
+                        selm_h5_frames *f);
+int selm_h5_frames_append(selm_h5_frames *f, const double *frame);
+void selm_h5_frames_close(selm_h5_frames *f);
+
+/* Read the last frame of dataset dset in file path; its frame dims must equal dims.
+ * frame receives prod(dims) doubles. */
+int selm_h5_read_last_frame(const char *path, const char *dset, int rank,
+                            const hsize_t *dims, double *frame, hsize_t *index);
+/* Read element index of a 1-D double dataset. */
+int selm_h5_read_element(const char *path, const char *dset, hsize_t index,
+                         double *value);
+
+#endif

@@ -1,0 +1,479 @@
+/* The scene schema: which keys exist, their types, ranges and consistency rules
+ * (docs/scene-format.md is the user's reference and must match this file). */
+#include "scene.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "error.h"
+#include "yamldoc.h"
+
+#define TRY(expr)                                                                        \
+  do {                                                                                   \
+    int rc_ = (expr);                                                                    \
+    if (rc_ != SELM_OK && rc_ != SELM_YAML_ABSENT) return rc_;                           \
+  } while (0)
+#define NEED(map, key, expr) TRY(selm_yaml_needed((map), (key), (expr)))
+
+/* A mapping section that may be absent: returns SELM_YAML_ABSENT if so. */
+static int section(const selm_ynode *root, const char *key, const char *const keys[],
+                   selm_ynode *sec) {
+  int rc = selm_yaml_child(root, key, YAML_MAPPING_NODE, sec);
+  if (rc) return rc;
+  return selm_yaml_keys(sec, keys);
+}
+
+static int positive(const selm_ynode *map, const char *key, double x) {
+  return x > 0 ? SELM_OK : selm_yaml_error(map, key, "must be positive (got %g)", x);
+}
+
+static int parse_units(const selm_ynode *root, selm_scene *s) {
+  char *name = NULL;
+  int rc = selm_yaml_string(root, "units", &name);
+  if (rc == SELM_YAML_ABSENT) return selm_units_lookup("paper", &s->units);
+  if (rc) return rc;
+  rc = selm_units_lookup(name, &s->units);
+  free(name);
+  if (rc) return selm_yaml_error(root, "units", "must be one of: paper, si, reduced");
+  return SELM_OK;
+}
+
+static int parse_grid(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"N", "dx", NULL};
+  selm_ynode g, nn;
+  NEED(root, "grid", section(root, "grid", keys, &g));
+  NEED(&g, "N", selm_yaml_child(&g, "N", 0, &nn));
+  if (nn.node->type == YAML_SEQUENCE_NODE) {
+    if (selm_yaml_seq_len(&nn) != 3)
+      return selm_yaml_error(&g, "N", "must be one integer or a list of three");
+    for (int j = 0; j < 3; j++) {
+      selm_ynode it;
+      long v;
+      selm_yaml_seq_item(&nn, (size_t)j, &it);
+      TRY(selm_yaml_item_long(&it, 4, 4096, &v));
+      s->n[j] = (int)v;
+    }
+  } else {
+    long v;
+    TRY(selm_yaml_item_long(&nn, 4, 4096, &v));
+    s->n[0] = s->n[1] = s->n[2] = (int)v;
+  }
+  NEED(&g, "dx", selm_yaml_double(&g, "dx", &s->dx));
+  return positive(&g, "dx", s->dx);
+}
+
+static int parse_fluid(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"viscosity", "density", NULL};
+  selm_ynode f;
+  NEED(root, "fluid", section(root, "fluid", keys, &f));
+  NEED(&f, "viscosity", selm_yaml_double(&f, "viscosity", &s->viscosity));
+  TRY(positive(&f, "viscosity", s->viscosity));
+  NEED(&f, "density", selm_yaml_double(&f, "density", &s->density));
+  return positive(&f, "density", s->density);
+}
+
+static int parse_temperature(const selm_ynode *root, selm_scene *s) {
+  s->temperature = 0.0;
+  TRY(selm_yaml_double(root, "temperature", &s->temperature));
+  if (s->temperature < 0)
+    return selm_yaml_error(root, "temperature", "must be >= 0 (got %g)", s->temperature);
+  if (s->temperature > 0)
+    return selm_yaml_error(root, "temperature",
+                           "thermal fluctuations (temperature > 0) are not implemented "
+                           "yet; use 0");
+  return SELM_OK;
+}
+
+static int parse_shear(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"protocol", "rate",  "amplitude",
+                                     "omega",    "start", NULL};
+  static const char *const protocols[] = {"none", "steady", "oscillatory", NULL};
+  static const char *const starts[] = {"rest", "sheared", NULL};
+  selm_ynode sh;
+  s->shear.kind = SELM_SHEAR_NONE;
+  s->start_at_rest = false;
+  int rc = section(root, "shear", keys, &sh);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  int kind = 0, start = 1;
+  NEED(&sh, "protocol", selm_yaml_enum(&sh, "protocol", protocols, &kind));
+  s->shear.kind = (selm_shear_kind)kind;
+  /* Each protocol takes exactly its own parameters. */
+  static const char *const own[3][3] = {
+      {NULL}, {"rate", NULL}, {"amplitude", "omega", NULL}};
+  static const char *const params[] = {"rate", "amplitude", "omega", "start", NULL};
+  for (int i = 0; params[i]; i++) {
+    bool used = s->shear.kind != SELM_SHEAR_NONE && !strcmp(params[i], "start");
+    for (int j = 0; own[kind][j]; j++) used |= !strcmp(own[kind][j], params[i]);
+    if (!used && selm_yaml_has(&sh, params[i]))
+      return selm_yaml_error(&sh, params[i], "is not a parameter of protocol %s",
+                             protocols[kind]);
+    if (used && strcmp(params[i], "start")) TRY(selm_yaml_require_key(&sh, params[i]));
+  }
+  switch (s->shear.kind) {
+  case SELM_SHEAR_NONE:
+    break;
+  case SELM_SHEAR_STEADY:
+    TRY(selm_yaml_double(&sh, "rate", &s->shear.rate));
+    if (s->shear.rate == 0)
+      return selm_yaml_error(&sh, "rate", "must be nonzero (use protocol: none)");
+    break;
+  case SELM_SHEAR_OSCILLATORY:
+    TRY(selm_yaml_double(&sh, "amplitude", &s->shear.amplitude));
+    TRY(positive(&sh, "amplitude", s->shear.amplitude));
+    TRY(selm_yaml_double(&sh, "omega", &s->shear.omega));
+    TRY(positive(&sh, "omega", s->shear.omega));
+    break;
+  }
+  TRY(selm_yaml_enum(&sh, "start", starts, &start));
+  s->start_at_rest = (start == 0);
+  if (s->shear.kind != SELM_SHEAR_NONE && s->n[0] != s->n[2])
+    return selm_yaml_error(
+        &sh, "protocol",
+        "Lees-Edwards shear needs N1 = N3 so that the remap is an exact "
+        "permutation (grid.N is %d x %d x %d)",
+        s->n[0], s->n[1], s->n[2]);
+  return SELM_OK;
+}
+
+static int parse_integrator(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {
+      "method", "table", "step", "rtol", "atol", "max_order", "stability_check", NULL};
+  static const char *const methods[] = {"imex", "cvode", "erk", NULL};
+  selm_ynode in;
+  NEED(root, "integrator", section(root, "integrator", keys, &in));
+  int method = 0;
+  TRY(selm_yaml_enum(&in, "method", methods, &method));
+  s->integrator.method = (selm_method)method;
+  TRY(selm_yaml_string(&in, "table", &s->integrator.table));
+  if (s->integrator.method == SELM_METHOD_CVODE && s->integrator.table)
+    return selm_yaml_error(&in, "table",
+                           "CVODE (BDF) takes no Butcher table; use max_order");
+  if (!s->integrator.table)
+    s->integrator.table = strdup(
+        s->integrator.method == SELM_METHOD_ERK ? "ARK324L2SA_ERK_4_2_3" : "ARK324L2SA");
+  long order = 5;
+  TRY(selm_yaml_long(&in, "max_order", 1, 5, &order));
+  if (s->integrator.method != SELM_METHOD_CVODE && selm_yaml_has(&in, "max_order"))
+    return selm_yaml_error(&in, "max_order", "applies to method cvode only");
+  s->integrator.max_order = (int)order;
+  s->integrator.stability_check = true;
+  TRY(selm_yaml_bool(&in, "stability_check", &s->integrator.stability_check));
+
+  const bool fixed = selm_yaml_has(&in, "step");
+  const bool rtol = selm_yaml_has(&in, "rtol"), atol = selm_yaml_has(&in, "atol");
+  if (fixed && (rtol || atol))
+    return selm_yaml_error(&in, rtol ? "rtol" : "atol",
+                           "give either step (fixed steps) or rtol and atol (adaptive), "
+                           "not both");
+  if (!fixed && !(rtol && atol))
+    return selm_yaml_error(&in, !rtol && !atol ? NULL : (rtol ? "atol" : "rtol"),
+                           !rtol && !atol
+                               ? "needs either step (fixed steps) or rtol and atol "
+                                 "(adaptive)"
+                               : "is required with the other tolerance");
+  if (fixed && s->integrator.method == SELM_METHOD_CVODE)
+    return selm_yaml_error(&in, "step",
+                           "CVODE (BDF) chooses its own steps; give rtol and atol");
+  if (fixed) {
+    TRY(selm_yaml_double(&in, "step", &s->integrator.step));
+    TRY(positive(&in, "step", s->integrator.step));
+  } else {
+    TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
+    if (!(s->integrator.rtol > 0 && s->integrator.rtol < 1))
+      return selm_yaml_error(&in, "rtol", "must lie in (0, 1) (got %g)",
+                             s->integrator.rtol);
+    TRY(selm_yaml_double(&in, "atol", &s->integrator.atol));
+    TRY(positive(&in, "atol", s->integrator.atol));
+  }
+  return SELM_OK;
+}
+
+/* k * unit for an integer k, to relative roundoff. */
+static bool is_multiple(double x, double unit) {
+  const double k = round(x / unit);
+  return k >= 1 && fabs(x - k * unit) <= 1e-9 * x;
+}
+
+static int parse_run(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"duration", "steps", NULL};
+  selm_ynode r;
+  NEED(root, "run", section(root, "run", keys, &r));
+  const bool has_d = selm_yaml_has(&r, "duration"), has_s = selm_yaml_has(&r, "steps");
+  if (has_d == has_s)
+    return selm_yaml_error(&r, has_s ? "steps" : NULL,
+                           "give exactly one of duration, steps");
+  if (has_d) {
+    TRY(selm_yaml_double(&r, "duration", &s->duration));
+    TRY(positive(&r, "duration", s->duration));
+    if (s->integrator.step > 0) {
+      if (!is_multiple(s->duration, s->integrator.step))
+        return selm_yaml_error(&r, "duration",
+                               "%g is not a whole number of fixed steps of %g",
+                               s->duration, s->integrator.step);
+      s->steps = lround(s->duration / s->integrator.step);
+    }
+  } else {
+    if (!(s->integrator.step > 0))
+      return selm_yaml_error(&r, "steps", "needs a fixed integrator.step");
+    TRY(selm_yaml_long(&r, "steps", 1, 1000000000L, &s->steps));
+    s->duration = s->steps * s->integrator.step;
+  }
+  return SELM_OK;
+}
+
+static char *default_output(const char *scene_path) {
+  const char *base = strrchr(scene_path, '/');
+  base = base ? base + 1 : scene_path;
+  const size_t n = strcspn(base, ".");
+  char *out = malloc(n + 4);
+  if (out) snprintf(out, n + 4, "%.*s.h5", (int)n, base);
+  return out;
+}
+
+static int parse_output(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"file", "every", "snapshot_every", NULL};
+  selm_ynode o;
+  int rc = section(root, "output", keys, &o);
+  if (rc && rc != SELM_YAML_ABSENT) return rc;
+  const bool have = rc == SELM_OK;
+  s->output.every = s->duration / 100;
+  s->output.snapshot_every = 0;
+  if (have) {
+    TRY(selm_yaml_string(&o, "file", &s->output.file));
+    TRY(selm_yaml_double(&o, "every", &s->output.every));
+    TRY(positive(&o, "every", s->output.every));
+    TRY(selm_yaml_double(&o, "snapshot_every", &s->output.snapshot_every));
+    if (s->output.snapshot_every < 0)
+      return selm_yaml_error(&o, "snapshot_every", "must be >= 0");
+  }
+  if (!s->output.file && !(s->output.file = default_output(s->file)))
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  const double h = s->integrator.step;
+  const char *which[2] = {"every", "snapshot_every"};
+  const double val[2] = {s->output.every, s->output.snapshot_every};
+  for (int i = 0; i < 2; i++) {
+    if (val[i] == 0) continue;
+    if (val[i] > s->duration * (1 + 1e-12))
+      return selm_yaml_error(&o, which[i], "%g is longer than the run (%g)", val[i],
+                             s->duration);
+    if (h > 0 && have && selm_yaml_has(&o, which[i]) && !is_multiple(val[i], h))
+      return selm_yaml_error(&o, which[i],
+                             "%g is not a whole number of fixed steps of %g", val[i], h);
+  }
+  if (h > 0 && !is_multiple(s->output.every, h)) /* the default cadence */
+    s->output.every = h * fmax(1.0, round(s->output.every / h));
+  return SELM_OK;
+}
+
+static int parse_mode(const selm_ynode *item, const selm_scene *s, selm_scene_mode *md) {
+  static const char *const keys[] = {"m", "amplitude", "phase", NULL};
+  if (item->node->type != YAML_MAPPING_NODE)
+    return selm_yaml_error(item, NULL,
+                           "a mode is a mapping with keys m, amplitude, phase");
+  TRY(selm_yaml_keys(item, keys));
+  const char *vec[2] = {"m", "amplitude"};
+  for (int v = 0; v < 2; v++) {
+    selm_ynode seq;
+    NEED(item, vec[v], selm_yaml_child(item, vec[v], YAML_SEQUENCE_NODE, &seq));
+    if (selm_yaml_seq_len(&seq) != 3)
+      return selm_yaml_error(item, vec[v], "must be a list of three numbers");
+    for (int j = 0; j < 3; j++) {
+      selm_ynode it;
+      selm_yaml_seq_item(&seq, (size_t)j, &it);
+      if (v == 0) {
+        long m;
+        const long half = s->n[j] / 2;
+        TRY(selm_yaml_item_long(&it, -(s->n[j] - 1) / 2, half, &m));
+        md->m[j] = (int)m;
+      } else {
+        TRY(selm_yaml_item_double(&it, &md->amplitude[j]));
+      }
+    }
+  }
+  if (!md->m[0] && !md->m[1] && !md->m[2])
+    return selm_yaml_error(item, "m", "the k = 0 mode is held at zero (zero momentum)");
+  md->phase = 0;
+  TRY(selm_yaml_double(item, "phase", &md->phase));
+  return SELM_OK;
+}
+
+/* A path given in the scene, relative to the scene file's directory. */
+static char *resolve(const char *scene_path, const char *p) {
+  const char *slash = strrchr(scene_path, '/');
+  if (p[0] == '/' || !slash) return strdup(p);
+  const int dir = (int)(slash - scene_path);
+  const size_t n = (size_t)dir + strlen(p) + 2;
+  char *out = malloc(n);
+  if (out) snprintf(out, n, "%.*s/%s", dir, scene_path, p);
+  return out;
+}
+
+static int parse_initial(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"type", "modes", "file", NULL};
+  static const char *const types[] = {"zero", "modes", "snapshot", NULL};
+  selm_ynode in;
+  s->initial.kind = SELM_INIT_ZERO;
+  int rc = section(root, "initial", keys, &in);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  int kind = 0;
+  NEED(&in, "type", selm_yaml_enum(&in, "type", types, &kind));
+  s->initial.kind = (selm_init_kind)kind;
+  if (kind != SELM_INIT_MODES && selm_yaml_has(&in, "modes"))
+    return selm_yaml_error(&in, "modes", "is used only with type: modes");
+  if (kind != SELM_INIT_SNAPSHOT && selm_yaml_has(&in, "file"))
+    return selm_yaml_error(&in, "file", "is used only with type: snapshot");
+  if (kind == SELM_INIT_MODES) {
+    selm_ynode seq;
+    NEED(&in, "modes", selm_yaml_child(&in, "modes", YAML_SEQUENCE_NODE, &seq));
+    const size_t n = selm_yaml_seq_len(&seq);
+    if (n == 0) return selm_yaml_error(&in, "modes", "must list at least one mode");
+    s->initial.modes = calloc(n, sizeof *s->initial.modes);
+    if (!s->initial.modes) return selm_fail(SELM_ENOMEM, "out of memory");
+    s->initial.nmodes = (int)n;
+    for (size_t i = 0; i < n; i++) {
+      selm_ynode it;
+      selm_yaml_seq_item(&seq, i, &it);
+      TRY(parse_mode(&it, s, &s->initial.modes[i]));
+    }
+  }
+  if (kind == SELM_INIT_SNAPSHOT) {
+    char *file = NULL;
+    NEED(&in, "file", selm_yaml_string(&in, "file", &file));
+    s->initial.file = resolve(s->file, file);
+    free(file);
+    if (!s->initial.file) return selm_fail(SELM_ENOMEM, "out of memory");
+    if (access(s->initial.file, R_OK))
+      return selm_yaml_error(&in, "file", "cannot read %s", s->initial.file);
+  }
+  return SELM_OK;
+}
+
+static int parse_fft(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"planner", NULL};
+  static const char *const planners[] = {"estimate", "measure", "patient", NULL};
+  selm_ynode f;
+  s->fft_planner = SELM_FFT_MEASURE;
+  int rc = section(root, "fft", keys, &f);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  int p = SELM_FFT_MEASURE;
+  TRY(selm_yaml_enum(&f, "planner", planners, &p));
+  s->fft_planner = (selm_fft_planner)p;
+  return SELM_OK;
+}
+
+static int parse_document(selm_yaml *y, selm_scene *s) {
+  static const char *const keys[] = {"name",        "units",   "grid",       "fluid",
+                                     "temperature", "shear",   "integrator", "run",
+                                     "output",      "initial", "fft",        NULL};
+  selm_ynode root;
+  TRY(selm_yaml_root(y, &root));
+  TRY(selm_yaml_keys(&root, keys));
+  TRY(selm_yaml_string(&root, "name", &s->name));
+  TRY(parse_units(&root, s));
+  TRY(parse_grid(&root, s));
+  TRY(parse_fluid(&root, s));
+  TRY(parse_temperature(&root, s));
+  TRY(parse_shear(&root, s));
+  TRY(parse_integrator(&root, s));
+  TRY(parse_run(&root, s));
+  TRY(parse_output(&root, s));
+  TRY(parse_initial(&root, s));
+  TRY(parse_fft(&root, s));
+  return SELM_OK;
+}
+
+int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene *s) {
+  memset(s, 0, sizeof *s);
+  s->file = strdup(label);
+  s->text = malloc(len + 1);
+  if (!s->file || !s->text) {
+    selm_scene_free(s);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  memcpy(s->text, text, len);
+  s->text[len] = '\0';
+  if (strlen(s->text) != len) {
+    selm_scene_free(s);
+    return selm_fail(SELM_EINVAL, "%s:1: the scene contains a NUL byte", label);
+  }
+  selm_yaml y;
+  int rc = selm_yaml_open(&y, s->file, s->text, len);
+  if (!rc) rc = parse_document(&y, s);
+  if (rc == SELM_YAML_ABSENT) rc = SELM_OK;
+  s->lines = y.lines;
+  s->nlines = y.nlines;
+  y.lines = NULL;
+  selm_yaml_close(&y);
+  if (rc) selm_scene_free(s);
+  return rc;
+}
+
+int selm_scene_load(const char *path, selm_scene *s) {
+  memset(s, 0, sizeof *s);
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return selm_fail(SELM_EINVAL, "%s: cannot open the scene file", path);
+  char *buf = NULL;
+  size_t len = 0, cap = 0;
+  for (;;) {
+    if (len + 4096 > cap) {
+      cap = cap ? 2 * cap : 8192;
+      char *b = realloc(buf, cap);
+      if (!b) {
+        free(buf);
+        fclose(fp);
+        return selm_fail(SELM_ENOMEM, "out of memory");
+      }
+      buf = b;
+    }
+    const size_t got = fread(buf + len, 1, cap - len, fp);
+    len += got;
+    if (got == 0) break;
+  }
+  const bool bad = ferror(fp);
+  fclose(fp);
+  int rc = bad ? selm_fail(SELM_EIO, "%s: read error", path)
+               : selm_scene_parse(path, buf ? buf : "", len, s);
+  free(buf);
+  return rc;
+}
+
+void selm_scene_free(selm_scene *s) {
+  free(s->file);
+  free(s->text);
+  free(s->name);
+  free(s->integrator.table);
+  free(s->output.file);
+  free(s->initial.modes);
+  free(s->initial.file);
+  free(s->lines);
+  memset(s, 0, sizeof *s);
+}
+
+int selm_scene_line(const selm_scene *s, const char *key) {
+  char path[64];
+  snprintf(path, sizeof path, "%s", key);
+  for (;;) {
+    for (int i = 0; i < s->nlines; i++)
+      if (!strcmp(s->lines[i].path, path)) return s->lines[i].line;
+    char *dot = strrchr(path, '.');
+    if (!dot) return 0;
+    *dot = '\0';
+  }
+}
+
+int selm_scene_error(const selm_scene *s, const char *key, const char *fmt, ...) {
+  char reason[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(reason, sizeof reason, fmt, ap);
+  va_end(ap);
+  return selm_fail(SELM_EINVAL, "%s:%d: %s: %s", s->file, selm_scene_line(s, key), key,
+                   reason);
+}

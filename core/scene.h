@@ -1,0 +1,92 @@
+/* Scenes: the YAML description of one run (docs/scene-format.md).
+ *
+ * selm_scene_load() parses and validates a scene completely before any work: every
+ * key is known, every value has the right type and range, and combinations are
+ * consistent. A failure is reported as "FILE:LINE: key.path: reason" through
+ * selm_fail(SELM_EINVAL, ...). Checks that need a built model (e.g. the explicit
+ * stability limit) are made by the builders with selm_scene_error(), which formats
+ * the same way using the line recorded for the key. */
+#ifndef SELM_SCENE_H
+#define SELM_SCENE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "fft.h"
+#include "shear.h"
+#include "units.h"
+
+typedef enum { SELM_METHOD_IMEX, SELM_METHOD_CVODE, SELM_METHOD_ERK } selm_method;
+typedef enum { SELM_INIT_ZERO, SELM_INIT_MODES, SELM_INIT_SNAPSHOT } selm_init_kind;
+
+typedef struct {
+  int m[3];            /* signed wave indices */
+  double amplitude[3]; /* velocity amplitude vector */
+  double phase;        /* radians: w' += amplitude cos(k.q + phase), then projected */
+} selm_scene_mode;
+
+typedef struct {
+  char path[64];
+  int line;
+} selm_scene_keyline;
+
+typedef struct {
+  char *file; /* the scene's path, for messages */
+  char *text; /* the scene text, stored in every output */
+  char *name;
+
+  selm_units units;
+  int n[3];
+  double dx;
+  double viscosity, density, temperature;
+
+  selm_shear shear;
+  bool start_at_rest; /* fluid at rest in the lab at t = 0 (w' = -U) */
+
+  struct {
+    selm_method method;
+    char *table; /* ARKODE table name (imex: pair prefix; erk: ERK table) */
+    double step; /* > 0: fixed step; 0: adaptive */
+    double rtol, atol;
+    int max_order; /* cvode */
+    bool stability_check;
+  } integrator;
+
+  double duration; /* simulated time */
+  long steps;      /* fixed-step runs may give steps instead; duration = steps*step */
+
+  struct {
+    char *file;
+    double every;          /* time-series cadence */
+    double snapshot_every; /* field snapshots; 0: only the final state */
+  } output;
+
+  struct {
+    selm_init_kind kind;
+    selm_scene_mode *modes;
+    int nmodes;
+    char *file; /* snapshot source */
+  } initial;
+
+  selm_fft_planner fft_planner;
+
+  selm_scene_keyline *lines;
+  int nlines;
+} selm_scene;
+
+/* Parse and validate the scene file at path. */
+int selm_scene_load(const char *path, selm_scene *scene);
+
+/* The same for scene text held in memory; label names it in messages. */
+int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene *scene);
+
+void selm_scene_free(selm_scene *scene);
+
+/* The line of key (dotted path), or of its nearest recorded parent; 0 if none. */
+int selm_scene_line(const selm_scene *scene, const char *key);
+
+/* Report a problem with key as "FILE:LINE: key: reason"; returns SELM_EINVAL. */
+int selm_scene_error(const selm_scene *scene, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

@@ -1,0 +1,93 @@
+/* Fourier symbols of the sheared second-order operators (DESIGN.md §3).
+ *
+ * With k_j = 2 pi m_j / L_j, c_j = (2 - 2 cos k_j dx)/dx^2 and s_j = sin(k_j dx)/dx:
+ *   sheared Laplacian  l(k, s) = -c1 (1 + s^2) - c2 - c3 + 2 s s1 s3   (4.5, 4.8, 4.9)
+ *   divergence         i d,  d = (s1, s2, s3 - s s1)                      (4.6)
+ * The minus sign in d comes from d/dx3 = d/dq3 - s d/dq1 for x = q1 + s q3 (DESIGN §2;
+ * the paper's (4.4) prints the opposite sign). The projection (4.11) per mode is
+ * P = I - d d^T/|d|^2 where |d| > 0, P = I where d = 0 (checkerboard modes of even N),
+ * and the k = 0 mode is held at zero (zero total momentum).
+ *
+ * selm_mode_iter walks every stored mode of a half spectrum and hands out its symbols
+ * at one strain; every per-mode operation in selm is a loop over it. */
+#ifndef SELM_SYMBOLS_H
+#define SELM_SYMBOLS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "lattice.h"
+
+typedef struct {
+  const selm_lattice *lat;
+  double *c[3]; /* c_j per storage index m_j */
+  double *s[3]; /* s_j per storage index m_j */
+} selm_symbols;
+
+int selm_symbols_init(selm_symbols *sym, const selm_lattice *lat);
+void selm_symbols_free(selm_symbols *sym);
+
+/* One stored mode and its symbols at the iterator's strain. */
+typedef struct {
+  size_t idx;  /* index into a component of the half spectrum */
+  int m[3];    /* storage indices (m2 < N2/2 + 1) */
+  double lap;  /* l(k, s) <= 0 */
+  double d[3]; /* divergence symbol */
+  double dd;   /* |d|^2 */
+  bool zero;   /* k = 0: held at zero */
+} selm_mode;
+
+typedef struct {
+  const selm_symbols *sym;
+  double strain;
+  int m1, m3, m2;
+  size_t idx;
+} selm_mode_iter;
+
+static inline void selm_mode_iter_init(selm_mode_iter *it, const selm_symbols *sym,
+                                       double strain) {
+  it->sym = sym;
+  it->strain = strain;
+  it->m1 = it->m3 = it->m2 = 0;
+  it->idx = 0;
+}
+
+static inline void selm_mode_at(const selm_symbols *sym, double s, int m1, int m2, int m3,
+                                selm_mode *md) {
+  const double c1 = sym->c[0][m1], c2 = sym->c[1][m2], c3 = sym->c[2][m3];
+  const double s1 = sym->s[0][m1], s2 = sym->s[1][m2], s3 = sym->s[2][m3];
+  md->m[0] = m1;
+  md->m[1] = m2;
+  md->m[2] = m3;
+  md->idx = selm_lattice_spec_index(sym->lat, m1, m2, m3);
+  md->lap = -c1 * (1.0 + s * s) - c2 - c3 + 2.0 * s * s1 * s3;
+  md->d[0] = s1;
+  md->d[1] = s2;
+  md->d[2] = s3 - s * s1;
+  md->dd = md->d[0] * md->d[0] + md->d[1] * md->d[1] + md->d[2] * md->d[2];
+  md->zero = (m1 == 0 && m2 == 0 && m3 == 0);
+}
+
+/* Advance to the next mode; returns false after the last one. */
+static inline bool selm_mode_iter_next(selm_mode_iter *it, selm_mode *md) {
+  const selm_lattice *lat = it->sym->lat;
+  if (it->m1 >= lat->n[0]) return false;
+  selm_mode_at(it->sym, it->strain, it->m1, it->m2, it->m3, md);
+  if (++it->m2 == lat->n2h) {
+    it->m2 = 0;
+    if (++it->m3 == lat->n[2]) {
+      it->m3 = 0;
+      ++it->m1;
+    }
+  }
+  return true;
+}
+
+/* The stored multiplicity of a mode in a real field's half spectrum: 1 on the
+ * self-conjugate planes m2 = 0 and m2 = N2/2 (even N2), else 2 (the mode and its
+ * conjugate partner). Parseval sums over the half spectrum weight by it. */
+static inline double selm_mode_weight(const selm_lattice *lat, int m2) {
+  return (m2 == 0 || 2 * m2 == lat->n[1]) ? 1.0 : 2.0;
+}
+
+#endif

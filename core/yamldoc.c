@@ -1,0 +1,341 @@
+#include "yamldoc.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+static int line_of(const yaml_node_t *n) {
+  return n ? (int)n->start_mark.line + 1 : 1;
+}
+
+static void join_path(char *dst, size_t cap, const char *parent, const char *key) {
+  if (parent[0])
+    snprintf(dst, cap, "%s.%s", parent, key);
+  else
+    snprintf(dst, cap, "%s", key);
+}
+
+static int vfail_at(const selm_yaml *y, int line, const char *path, const char *fmt,
+                    va_list ap) {
+  char reason[1024];
+  vsnprintf(reason, sizeof reason, fmt, ap);
+  if (path && path[0])
+    return selm_fail(SELM_EINVAL, "%s:%d: %s: %s", y->file, line, path, reason);
+  return selm_fail(SELM_EINVAL, "%s:%d: %s", y->file, line, reason);
+}
+
+static int fail_at(const selm_yaml *y, int line, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static int fail_at(const selm_yaml *y, int line, const char *path, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int rc = vfail_at(y, line, path, fmt, ap);
+  va_end(ap);
+  return rc;
+}
+
+int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len) {
+  memset(y, 0, sizeof *y);
+  y->file = label;
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser))
+    return selm_fail(SELM_ENOMEM, "%s: yaml parser", label);
+  yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+  int rc = SELM_OK;
+  if (!yaml_parser_load(&parser, &y->doc)) {
+    rc = selm_fail(SELM_EINVAL, "%s:%d: YAML syntax error: %s%s%s", label,
+                   (int)parser.problem_mark.line + 1,
+                   parser.problem ? parser.problem : "?", parser.context ? " " : "",
+                   parser.context ? parser.context : "");
+  } else {
+    y->loaded = true;
+    yaml_document_t second;
+    if (yaml_document_get_root_node(&y->doc) && yaml_parser_load(&parser, &second)) {
+      const yaml_node_t *r2 = yaml_document_get_root_node(&second);
+      if (r2)
+        rc =
+            fail_at(y, line_of(r2), NULL, "a scene is one YAML document; found a second");
+      yaml_document_delete(&second);
+    }
+  }
+  yaml_parser_delete(&parser);
+  return rc;
+}
+
+void selm_yaml_close(selm_yaml *y) {
+  if (y->loaded) yaml_document_delete(&y->doc);
+  y->loaded = false;
+  free(y->lines);
+  y->lines = NULL;
+  y->nlines = y->cap = 0;
+}
+
+static const char *kind_name(yaml_node_type_t t) {
+  switch (t) {
+  case YAML_SCALAR_NODE:
+    return "a scalar";
+  case YAML_SEQUENCE_NODE:
+    return "a list";
+  case YAML_MAPPING_NODE:
+    return "a mapping";
+  default:
+    return "empty";
+  }
+}
+
+int selm_yaml_root(selm_yaml *y, selm_ynode *root) {
+  root->y = y;
+  root->node = yaml_document_get_root_node(&y->doc);
+  root->path[0] = '\0';
+  if (!root->node) return fail_at(y, 1, NULL, "the scene is empty");
+  if (root->node->type != YAML_MAPPING_NODE)
+    return fail_at(y, line_of(root->node), NULL,
+                   "a scene must be a mapping of keys, not %s",
+                   kind_name(root->node->type));
+  return SELM_OK;
+}
+
+static const char *scalar(const yaml_node_t *n) {
+  return n && n->type == YAML_SCALAR_NODE ? (const char *)n->data.scalar.value : NULL;
+}
+
+/* The key node and value node of map[key], or NULL. */
+static yaml_node_pair_t *find_pair(const selm_ynode *map, const char *key) {
+  yaml_node_t *m = map->node;
+  for (yaml_node_pair_t *p = m->data.mapping.pairs.start; p < m->data.mapping.pairs.top;
+       p++) {
+    const char *k = scalar(yaml_document_get_node(&map->y->doc, p->key));
+    if (k && !strcmp(k, key)) return p;
+  }
+  return NULL;
+}
+
+static void record_line(selm_yaml *y, const char *path, int line) {
+  if (y->nlines == y->cap) {
+    int cap = y->cap ? 2 * y->cap : 64;
+    selm_scene_keyline *l = realloc(y->lines, sizeof *l * (size_t)cap);
+    if (!l) return; /* lines only improve messages */
+    y->lines = l;
+    y->cap = cap;
+  }
+  snprintf(y->lines[y->nlines].path, sizeof y->lines[0].path, "%s", path);
+  y->lines[y->nlines++].line = line;
+}
+
+int selm_yaml_keys(const selm_ynode *map, const char *const allowed[]) {
+  yaml_node_t *m = map->node;
+  for (yaml_node_pair_t *p = m->data.mapping.pairs.start; p < m->data.mapping.pairs.top;
+       p++) {
+    yaml_node_t *kn = yaml_document_get_node(&map->y->doc, p->key);
+    const char *k = scalar(kn);
+    if (!k)
+      return fail_at(map->y, line_of(kn), map->path, "keys must be plain names, not %s",
+                     kind_name(kn->type));
+    char path[64];
+    join_path(path, sizeof path, map->path, k);
+    bool known = false;
+    for (int i = 0; allowed[i]; i++) known |= !strcmp(allowed[i], k);
+    if (!known) {
+      char list[512] = "";
+      for (int i = 0; allowed[i]; i++) {
+        strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, allowed[i], sizeof list - strlen(list) - 1);
+      }
+      return fail_at(map->y, line_of(kn), path, "unknown key (expected one of: %s)",
+                     list);
+    }
+    for (yaml_node_pair_t *q = m->data.mapping.pairs.start; q < p; q++) {
+      const char *k2 = scalar(yaml_document_get_node(&map->y->doc, q->key));
+      if (k2 && !strcmp(k, k2))
+        return fail_at(map->y, line_of(kn), path,
+                       "duplicate key (first given on line %d)",
+                       line_of(yaml_document_get_node(&map->y->doc, q->key)));
+    }
+    record_line(map->y, path, line_of(kn));
+  }
+  return SELM_OK;
+}
+
+bool selm_yaml_has(const selm_ynode *map, const char *key) {
+  return find_pair(map, key) != NULL;
+}
+
+int selm_yaml_error(const selm_ynode *n, const char *key, const char *fmt, ...) {
+  char path[64];
+  int line = line_of(n->node);
+  if (key) {
+    join_path(path, sizeof path, n->path, key);
+    yaml_node_pair_t *p = find_pair(n, key);
+    if (p) line = line_of(yaml_document_get_node(&n->y->doc, p->key));
+  } else {
+    snprintf(path, sizeof path, "%s", n->path);
+  }
+  va_list ap;
+  va_start(ap, fmt);
+  int rc = vfail_at(n->y, line, path, fmt, ap);
+  va_end(ap);
+  return rc;
+}
+
+int selm_yaml_require_key(const selm_ynode *map, const char *key) {
+  if (selm_yaml_has(map, key)) return SELM_OK;
+  return selm_yaml_error(map, key, "is required");
+}
+
+int selm_yaml_needed(const selm_ynode *map, const char *key, int rc) {
+  if (rc == SELM_YAML_ABSENT) return selm_yaml_error(map, key, "is required");
+  return rc;
+}
+
+/* Locate map[key] as a value node with its path; SELM_YAML_ABSENT if missing. */
+static int value_of(const selm_ynode *map, const char *key, selm_ynode *v) {
+  yaml_node_pair_t *p = find_pair(map, key);
+  if (!p) return SELM_YAML_ABSENT;
+  v->y = map->y;
+  v->node = yaml_document_get_node(&map->y->doc, p->value);
+  join_path(v->path, sizeof v->path, map->path, key);
+  return SELM_OK;
+}
+
+int selm_yaml_child(const selm_ynode *map, const char *key, yaml_node_type_t kind,
+                    selm_ynode *child) {
+  int rc = value_of(map, key, child);
+  if (rc) return rc;
+  if (kind && child->node->type != kind)
+    return fail_at(map->y, line_of(child->node), child->path, "must be %s, not %s",
+                   kind_name(kind), kind_name(child->node->type));
+  return SELM_OK;
+}
+
+/* A plain (unquoted), non-null scalar's text, or an error. */
+static int plain_text(const selm_ynode *v, const char *what, const char **text) {
+  const yaml_node_t *n = v->node;
+  if (n->type != YAML_SCALAR_NODE)
+    return fail_at(v->y, line_of(n), v->path, "must be %s, not %s", what,
+                   kind_name(n->type));
+  const char *s = scalar(n);
+  if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+    return fail_at(v->y, line_of(n), v->path, "must be %s, not the quoted string \"%s\"",
+                   what, s);
+  if (!s[0] || !strcmp(s, "~") || !strcmp(s, "null"))
+    return fail_at(v->y, line_of(n), v->path, "has no value (expected %s)", what);
+  *text = s;
+  return SELM_OK;
+}
+
+int selm_yaml_item_double(const selm_ynode *v, double *out) {
+  const char *s;
+  int rc = plain_text(v, "a number", &s);
+  if (rc) return rc;
+  char *end;
+  errno = 0;
+  double x = strtod(s, &end);
+  if (end == s || *end)
+    return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a number", s);
+  if (!isfinite(x) || errno == ERANGE)
+    return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a finite number", s);
+  *out = x;
+  return SELM_OK;
+}
+
+int selm_yaml_item_long(const selm_ynode *v, long lo, long hi, long *out) {
+  const char *s;
+  int rc = plain_text(v, "an integer", &s);
+  if (rc) return rc;
+  char *end;
+  errno = 0;
+  long x = strtol(s, &end, 10);
+  if (end == s || *end || errno == ERANGE)
+    return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not an integer", s);
+  if (x < lo || x > hi)
+    return fail_at(v->y, line_of(v->node), v->path, "%ld is out of range [%ld, %ld]", x,
+                   lo, hi);
+  *out = x;
+  return SELM_OK;
+}
+
+int selm_yaml_double(const selm_ynode *map, const char *key, double *out) {
+  selm_ynode v;
+  int rc = value_of(map, key, &v);
+  return rc ? rc : selm_yaml_item_double(&v, out);
+}
+
+int selm_yaml_long(const selm_ynode *map, const char *key, long lo, long hi, long *out) {
+  selm_ynode v;
+  int rc = value_of(map, key, &v);
+  return rc ? rc : selm_yaml_item_long(&v, lo, hi, out);
+}
+
+int selm_yaml_bool(const selm_ynode *map, const char *key, bool *out) {
+  selm_ynode v;
+  const char *s;
+  int rc = value_of(map, key, &v);
+  if (!rc) rc = plain_text(&v, "true or false", &s);
+  if (rc) return rc;
+  if (!strcmp(s, "true") || !strcmp(s, "True") || !strcmp(s, "TRUE")) {
+    *out = true;
+  } else if (!strcmp(s, "false") || !strcmp(s, "False") || !strcmp(s, "FALSE")) {
+    *out = false;
+  } else {
+    return fail_at(v.y, line_of(v.node), v.path, "\"%s\" is not true or false", s);
+  }
+  return SELM_OK;
+}
+
+int selm_yaml_string(const selm_ynode *map, const char *key, char **out) {
+  selm_ynode v;
+  int rc = value_of(map, key, &v);
+  if (rc) return rc;
+  const char *s = scalar(v.node);
+  if (!s)
+    return fail_at(v.y, line_of(v.node), v.path, "must be a string, not %s",
+                   kind_name(v.node->type));
+  if (!s[0] || (v.node->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
+                (!strcmp(s, "~") || !strcmp(s, "null"))))
+    return fail_at(v.y, line_of(v.node), v.path, "must not be empty");
+  char *copy = strdup(s);
+  if (!copy) return selm_fail(SELM_ENOMEM, "out of memory");
+  free(*out);
+  *out = copy;
+  return SELM_OK;
+}
+
+int selm_yaml_enum(const selm_ynode *map, const char *key, const char *const names[],
+                   int *out) {
+  selm_ynode v;
+  int rc = value_of(map, key, &v);
+  if (rc) return rc;
+  const char *s = scalar(v.node);
+  if (s)
+    for (int i = 0; names[i]; i++)
+      if (!strcmp(names[i], s)) {
+        *out = i;
+        return SELM_OK;
+      }
+  char list[256] = "";
+  for (int i = 0; names[i]; i++) {
+    strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+    strncat(list, names[i], sizeof list - strlen(list) - 1);
+  }
+  if (!s)
+    return fail_at(v.y, line_of(v.node), v.path, "must be one of: %s (not %s)", list,
+                   kind_name(v.node->type));
+  return fail_at(v.y, line_of(v.node), v.path, "\"%s\" is not one of: %s", s, list);
+}
+
+size_t selm_yaml_seq_len(const selm_ynode *seq) {
+  return (size_t)(seq->node->data.sequence.items.top -
+                  seq->node->data.sequence.items.start);
+}
+
+void selm_yaml_seq_item(const selm_ynode *seq, size_t i, selm_ynode *item) {
+  item->y = seq->y;
+  item->node =
+      yaml_document_get_node(&seq->y->doc, seq->node->data.sequence.items.start[i]);
+  snprintf(item->path, sizeof item->path, "%s[%zu]", seq->path, i);
+}

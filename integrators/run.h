@@ -1,0 +1,40 @@
+/* Running a scene: build what it names, integrate, record (DESIGN.md §10).
+ *
+ * selm_run() builds everything the scene needs (and nothing else) and checks it
+ * before the output file is created, so a scene that cannot run leaves no file. The
+ * loop takes one integrator step at a time, checks the state, remaps when the strain
+ * leaves [-1/2, 1/2], and records at the output cadence. A numerical failure stops
+ * the run with a diagnostic naming the time, step and quantity; the output then ends
+ * with the last good state and says the run failed. */
+#ifndef SELM_RUN_H
+#define SELM_RUN_H
+
+#include <stdbool.h>
+
+#include "scene.h"
+#include "stepper.h"
+
+typedef struct {
+  const char *output; /* overrides the scene's output.file if not NULL */
+  bool force;         /* overwrite an existing output file */
+  bool progress;      /* progress line on stderr */
+  bool print_stats;   /* integrator statistics on stderr at the end */
+} selm_run_options;
+
+typedef struct {
+  long steps, remaps;
+  selm_stepper_stats integrator;
+  long rhs_explicit, rhs_implicit, linear_solves; /* counted by the system */
+  long ffts_step, ffts_output;                    /* component FFTs */
+  double removed_energy_max;                      /* by a remap's re-projection */
+  double wall_seconds;
+  double t_final;
+  char method[96];
+} selm_run_stats;
+
+/* Run the scene. stats may be NULL. Returns SELM_OK, SELM_EINVAL for a scene that
+ * cannot be built (nothing written), SELM_ENUMERIC for a numerical failure (output
+ * kept, marked failed), or another code. */
+int selm_run(const selm_scene *scene, const selm_run_options *opt, selm_run_stats *stats);
+
+#endif

@@ -1,0 +1,69 @@
+/* A time stepper: one SUNDIALS integrator behind a small ops table, so the driver
+ * loop serves ARKStep IMEX, CVODE BDF and ERKStep alike (DESIGN.md §10).
+ *
+ * Every stepper projects the state onto the constraint space after each step
+ * (ARKODE's post-process step function, CVODE's projection function), uses the
+ * Lagrange interpolant where that avoids extra RHS evaluations, and advances one
+ * internal step per call. */
+#ifndef SELM_STEPPER_H
+#define SELM_STEPPER_H
+
+#include <stdbool.h>
+#include <sundials/sundials_nvector.h>
+
+#include "scene.h"
+#include "system.h"
+
+typedef struct {
+  long steps, attempts, error_fails, nonlin_iters, nonlin_fails, lin_solves;
+  long rhs_explicit, rhs_implicit; /* as counted by the integrator */
+  double last_step;
+} selm_stepper_stats;
+
+typedef struct selm_stepper_s *selm_stepper;
+
+typedef struct {
+  const char *name;
+  /* One step from the current time, never past tstop (used by adaptive steppers;
+   * fixed-step steppers take exactly their step). y receives the new state. */
+  int (*step)(selm_stepper st, double tstop, N_Vector y, double *t);
+  /* Restart from (t, y) after the state changed discontinuously (a remap). */
+  int (*reset)(selm_stepper st, double t, N_Vector y);
+  int (*stats)(selm_stepper st, selm_stepper_stats *out);
+  void (*destroy)(selm_stepper st);
+} selm_stepper_ops;
+
+struct selm_stepper_s {
+  const selm_stepper_ops *ops;
+  void *content;
+  char method[96]; /* e.g. "ARKStep IMEX ARKODE_ARK324L2SA" */
+};
+
+/* Build the stepper the scene asks for, at (t0, y0). Scene problems (unknown table,
+ * an explicit step beyond the stability limit) are reported against the scene. */
+int selm_stepper_create(const selm_scene *scene, selm_system *sys, SUNContext ctx,
+                        double t0, N_Vector y0, selm_stepper *out);
+
+static inline int selm_stepper_step(selm_stepper st, double tstop, N_Vector y,
+                                    double *t) {
+  return st->ops->step(st, tstop, y, t);
+}
+static inline int selm_stepper_reset(selm_stepper st, double t, N_Vector y) {
+  return st->ops->reset(st, t, y);
+}
+static inline int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out) {
+  return st->ops->stats(st, out);
+}
+static inline void selm_stepper_destroy(selm_stepper st) {
+  if (st) st->ops->destroy(st);
+}
+
+/* Per-integrator constructors, dispatched by selm_stepper_create. */
+int selm_stepper_create_ark(const selm_scene *scene, selm_system *sys, SUNContext ctx,
+                            double t0, N_Vector y0, selm_stepper *out);
+int selm_stepper_create_cvode(const selm_scene *scene, selm_system *sys, SUNContext ctx,
+                              double t0, N_Vector y0, selm_stepper *out);
+int selm_stepper_create_erk(const selm_scene *scene, selm_system *sys, SUNContext ctx,
+                            double t0, N_Vector y0, selm_stepper *out);
+
+#endif

@@ -1,0 +1,132 @@
+/* ARKStep IMEX additive Runge-Kutta: the viscous term implicit through the modal
+ * linear solver, the constraint motion and forcing explicit (DESIGN.md §3, §10). */
+#include <arkode/arkode_arkstep.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "linsol_modal.h"
+#include "stepper.h"
+#include "suncheck.h"
+
+typedef struct {
+  void *mem;
+  SUNLinearSolver ls;
+  bool fixed;
+} ark_content;
+
+#define ARK(call) SELM_SUN(call, ARKStepGetReturnFlagName)
+
+/* The IMEX pairs of ARKODE: the scene names the pair by its prefix. */
+static const char *const pairs[][3] = {
+    {"ARK324L2SA", "ARKODE_ARK324L2SA_DIRK_4_2_3", "ARKODE_ARK324L2SA_ERK_4_2_3"},
+    {"ARK436L2SA", "ARKODE_ARK436L2SA_DIRK_6_3_4", "ARKODE_ARK436L2SA_ERK_6_3_4"},
+    {"ARK437L2SA", "ARKODE_ARK437L2SA_DIRK_7_3_4", "ARKODE_ARK437L2SA_ERK_7_3_4"},
+    {"ARK548L2SA", "ARKODE_ARK548L2SA_DIRK_8_4_5", "ARKODE_ARK548L2SA_ERK_8_4_5"},
+    {"ARK548L2SAb", "ARKODE_ARK548L2SAb_DIRK_8_4_5", "ARKODE_ARK548L2SAb_ERK_8_4_5"},
+};
+
+static int query(void *mem, double *t, double *gamma) {
+  return ARKStepGetCurrentTime(mem, t) || ARKStepGetCurrentGamma(mem, gamma);
+}
+
+static int project_after_step(double t, N_Vector y, void *sys) {
+  selm_system_project(sys, t, y);
+  return 0;
+}
+
+static int ark_step(selm_stepper st, double tstop, N_Vector y, double *t) {
+  ark_content *c = st->content;
+  if (!c->fixed) ARK(ARKStepSetStopTime(c->mem, tstop));
+  ARK(ARKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
+  return SELM_OK;
+}
+
+static int ark_reset(selm_stepper st, double t, N_Vector y) {
+  ark_content *c = st->content;
+  ARK(ARKStepReset(c->mem, t, y));
+  return SELM_OK;
+}
+
+static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
+  ark_content *c = st->content;
+  memset(s, 0, sizeof *s);
+  ARK(ARKStepGetNumSteps(c->mem, &s->steps));
+  ARK(ARKStepGetNumStepAttempts(c->mem, &s->attempts));
+  ARK(ARKStepGetNumErrTestFails(c->mem, &s->error_fails));
+  ARK(ARKStepGetNumNonlinSolvIters(c->mem, &s->nonlin_iters));
+  ARK(ARKStepGetNumNonlinSolvConvFails(c->mem, &s->nonlin_fails));
+  ARK(ARKStepGetNumRhsEvals(c->mem, &s->rhs_explicit, &s->rhs_implicit));
+  ARK(ARKStepGetLastStep(c->mem, &s->last_step));
+  return SELM_OK;
+}
+
+static void ark_destroy(selm_stepper st) {
+  ark_content *c = st->content;
+  if (c) {
+    ARKStepFree(&c->mem);
+    SUNLinSolFree(c->ls);
+    free(c);
+  }
+  free(st);
+}
+
+static const selm_stepper_ops ark_ops = {"arkstep", ark_step, ark_reset, ark_stats,
+                                         ark_destroy};
+
+static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
+                     ark_content *c, selm_stepper st) {
+  int pair = -1;
+  for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++)
+    if (!strcmp(pairs[i][0], sc->integrator.table)) pair = (int)i;
+  if (pair < 0)
+    return selm_scene_error(sc, "integrator.table",
+                            "\"%s\" is not an ARKODE IMEX pair; use one of ARK324L2SA, "
+                            "ARK436L2SA, ARK437L2SA, ARK548L2SA, ARK548L2SAb",
+                            sc->integrator.table);
+  snprintf(st->method, sizeof st->method, "ARKStep IMEX %s", pairs[pair][0]);
+  void *mem = c->mem;
+  ARK(ARKStepSetUserData(mem, sys));
+  ARK(ARKStepSetTableName(mem, pairs[pair][1], pairs[pair][2]));
+  /* The Lagrange interpolant needs no RHS at the post-processed state (Hermite would
+   * cost one f_E and one f_I per step). It must be chosen before the first step. */
+  ARK(ARKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE));
+  ARK(ARKStepSetPostprocessStepFn(mem, project_after_step));
+  if (c->fixed) {
+    ARK(ARKStepSetFixedStep(mem, sc->integrator.step));
+  } else {
+    ARK(ARKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
+  }
+  ARK(ARKStepSetMaxNumSteps(mem, -1));
+  c->ls = selm_linsol_modal(ctx, sys);
+  if (!c->ls) return selm_fail(SELM_ENOMEM, "cannot create the modal linear solver");
+  selm_linsol_modal_attach(c->ls, query, mem);
+  ARK(ARKStepSetLinearSolver(mem, c->ls, NULL));
+  /* f_I is linear in y with a time-dependent Jacobian: one Newton iteration with an
+   * exact solve is exact, and f_I at the stage follows from the solve. */
+  ARK(ARKStepSetLinear(mem, 1));
+  ARK(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE));
+  return SELM_OK;
+}
+
+int selm_stepper_create_ark(const selm_scene *sc, selm_system *sys, SUNContext ctx,
+                            double t0, N_Vector y0, selm_stepper *out) {
+  selm_stepper st = calloc(1, sizeof *st);
+  ark_content *c = calloc(1, sizeof *c);
+  if (!st || !c) {
+    free(st);
+    free(c);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  st->ops = &ark_ops;
+  st->content = c;
+  c->fixed = sc->integrator.step > 0;
+  c->mem = ARKStepCreate(selm_system_rhs_explicit, selm_system_rhs_implicit, t0, y0, ctx);
+  int rc = c->mem ? configure(sc, sys, ctx, c, st)
+                  : selm_fail(SELM_ESOLVER, "ARKStepCreate failed");
+  if (rc) {
+    ark_destroy(st);
+    return rc;
+  }
+  *out = st;
+  return SELM_OK;
+}

@@ -1,0 +1,132 @@
+/* ARKODE ERKStep: explicit Runge-Kutta on the full right-hand side, for comparison.
+ * A fixed step beyond the table's real-axis stability limit is refused before any
+ * work unless the scene sets stability_check: false (to study the instability). */
+#include <arkode/arkode_erkstep.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "butcher.h"
+#include "stepper.h"
+#include "suncheck.h"
+
+typedef struct {
+  void *mem;
+  bool fixed;
+} erk_content;
+
+#define ERK(call) SELM_SUN(call, ERKStepGetReturnFlagName)
+
+static int project_after_step(double t, N_Vector y, void *sys) {
+  selm_system_project(sys, t, y);
+  return 0;
+}
+
+static int erk_step(selm_stepper st, double tstop, N_Vector y, double *t) {
+  erk_content *c = st->content;
+  if (!c->fixed) ERK(ERKStepSetStopTime(c->mem, tstop));
+  ERK(ERKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
+  return SELM_OK;
+}
+
+static int erk_reset(selm_stepper st, double t, N_Vector y) {
+  erk_content *c = st->content;
+  ERK(ERKStepReset(c->mem, t, y));
+  return SELM_OK;
+}
+
+static int erk_stats(selm_stepper st, selm_stepper_stats *s) {
+  erk_content *c = st->content;
+  memset(s, 0, sizeof *s);
+  ERK(ERKStepGetNumSteps(c->mem, &s->steps));
+  ERK(ERKStepGetNumStepAttempts(c->mem, &s->attempts));
+  ERK(ERKStepGetNumErrTestFails(c->mem, &s->error_fails));
+  ERK(ERKStepGetNumRhsEvals(c->mem, &s->rhs_explicit));
+  ERK(ERKStepGetLastStep(c->mem, &s->last_step));
+  s->rhs_implicit = s->rhs_explicit;
+  return SELM_OK;
+}
+
+static void erk_destroy(selm_stepper st) {
+  erk_content *c = st->content;
+  if (c) {
+    ERKStepFree(&c->mem);
+    free(c);
+  }
+  free(st);
+}
+
+static const selm_stepper_ops erk_ops = {"erkstep", erk_step, erk_reset, erk_stats,
+                                         erk_destroy};
+
+/* Refuse a fixed step whose largest viscous rate lies outside the stability region. */
+static int check_stability(const selm_scene *sc, const selm_system *sys,
+                           const ARKodeButcherTable B, const char *name) {
+  const double h = sc->integrator.step;
+  const double smax =
+      sc->shear.kind == SELM_SHEAR_NONE ? 0.0 : 0.5 + selm_shear_max_rate(&sc->shear) * h;
+  const double ah = selm_fluid_max_rate(sys->fluid, smax) * h;
+  const double limit = selm_butcher_real_limit(B);
+  if (ah <= limit) return SELM_OK;
+  return selm_scene_error(
+      sc, "integrator.step",
+      "explicit %s is unstable at this step: a_max*h = %.4g exceeds "
+      "the table's stability limit %.4g on the negative real axis; "
+      "use step <= %.4g, adaptive tolerances, or method: imex (or set "
+      "stability_check: false to run it anyway)",
+      name, ah, limit, h * limit / ah);
+}
+
+static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
+                     selm_stepper st) {
+  char name[96];
+  const char *t = sc->integrator.table;
+  snprintf(name, sizeof name, "%s%s", strncmp(t, "ARKODE_", 7) ? "ARKODE_" : "", t);
+  ARKodeButcherTable B = ARKodeButcherTable_LoadERKByName(name);
+  if (!B)
+    return selm_scene_error(
+        sc, "integrator.table",
+        "\"%s\" is not an ARKODE ERK table (e.g. ARK324L2SA_ERK_4_2_3, "
+        "DORMAND_PRINCE_7_4_5)",
+        t);
+  int rc = c->fixed && sc->integrator.stability_check ? check_stability(sc, sys, B, name)
+                                                      : SELM_OK;
+  ARKodeButcherTable_Free(B);
+  if (rc) return rc;
+  snprintf(st->method, sizeof st->method, "ERKStep %s", name);
+  void *mem = c->mem;
+  ERK(ERKStepSetUserData(mem, sys));
+  ERK(ERKStepSetTableName(mem, name));
+  ERK(ERKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE));
+  ERK(ERKStepSetPostprocessStepFn(mem, project_after_step));
+  if (c->fixed) {
+    ERK(ERKStepSetFixedStep(mem, sc->integrator.step));
+  } else {
+    ERK(ERKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
+  }
+  ERK(ERKStepSetMaxNumSteps(mem, -1));
+  return SELM_OK;
+}
+
+int selm_stepper_create_erk(const selm_scene *sc, selm_system *sys, SUNContext ctx,
+                            double t0, N_Vector y0, selm_stepper *out) {
+  selm_stepper st = calloc(1, sizeof *st);
+  erk_content *c = calloc(1, sizeof *c);
+  if (!st || !c) {
+    free(st);
+    free(c);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  st->ops = &erk_ops;
+  st->content = c;
+  c->fixed = sc->integrator.step > 0;
+  c->mem = ERKStepCreate(selm_system_rhs_full, t0, y0, ctx);
+  int rc = c->mem ? configure(sc, sys, c, st)
+                  : selm_fail(SELM_ESOLVER, "ERKStepCreate failed");
+  if (rc) {
+    erk_destroy(st);
+    return rc;
+  }
+  *out = st;
+  return SELM_OK;
+}

@@ -1,0 +1,57 @@
+#include "system.h"
+
+#include "nvector_selm.h"
+
+#include "error.h"
+
+int selm_state_create(SUNContext ctx, const selm_system *sys, N_Vector *y) {
+  N_Vector parts[1];
+  parts[0] = selm_nvector_new((sunindextype)selm_fluid_state_length(sys->fluid), ctx);
+  if (!parts[0]) return selm_fail(SELM_ENOMEM, "state: cannot allocate the fluid vector");
+  *y = N_VNew_ManyVector(1, parts, ctx);
+  /* The ManyVector references its subvectors; give ownership to it. */
+  if (!*y) {
+    N_VDestroy(parts[0]);
+    return selm_fail(SELM_ENOMEM, "state: cannot create the ManyVector");
+  }
+  N_VConst(0.0, *y);
+  return SELM_OK;
+}
+
+double complex *selm_state_fluid(N_Vector y) {
+  return (double complex *)N_VGetSubvectorArrayPointer_ManyVector(y, 0);
+}
+
+int selm_system_rhs_explicit(double t, N_Vector y, N_Vector ydot, void *user) {
+  selm_system *sys = user;
+  selm_fluid_rhs_explicit(sys->fluid, t, selm_state_fluid(y), selm_state_fluid(ydot));
+  sys->n_explicit++;
+  return 0;
+}
+
+int selm_system_rhs_implicit(double t, N_Vector y, N_Vector ydot, void *user) {
+  selm_system *sys = user;
+  selm_fluid_rhs_implicit(sys->fluid, t, selm_state_fluid(y), 0.0,
+                          selm_state_fluid(ydot));
+  sys->n_implicit++;
+  return 0;
+}
+
+int selm_system_rhs_full(double t, N_Vector y, N_Vector ydot, void *user) {
+  selm_system *sys = user;
+  double complex *w = selm_state_fluid(y), *out = selm_state_fluid(ydot);
+  selm_fluid_rhs_explicit(sys->fluid, t, w, out);
+  selm_fluid_rhs_implicit(sys->fluid, t, w, 1.0, out);
+  sys->n_explicit++;
+  sys->n_implicit++;
+  return 0;
+}
+
+void selm_system_solve(selm_system *sys, double t, double gamma, N_Vector b, N_Vector x) {
+  selm_fluid_solve(sys->fluid, t, gamma, selm_state_fluid(b), selm_state_fluid(x));
+  sys->n_solves++;
+}
+
+void selm_system_project(selm_system *sys, double t, N_Vector y) {
+  selm_fluid_project(sys->fluid, selm_fluid_strain(sys->fluid, t), selm_state_fluid(y));
+}

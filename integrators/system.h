@@ -1,0 +1,41 @@
+/* The semi-discrete system dy/dt = f_E(t, y) + f_I(t, y) that every integrator in
+ * selm advances, over the state N_Vector (DESIGN.md §2, §10).
+ *
+ * The state is a ManyVector whose subvector 0 is the fluid's half spectrum (serial,
+ * complex values stored as pairs of doubles). Structures will add subvector 1 with
+ * particle positions only when a scene has particles: SUNDIALS 6.4.1 cannot take a
+ * zero-length subvector (N_VMin crashes, N_VWrmsNorm returns NaN). */
+#ifndef SELM_SYSTEM_H
+#define SELM_SYSTEM_H
+
+#include <complex.h>
+#include <nvector/nvector_manyvector.h>
+#include <sundials/sundials_context.h>
+
+#include "fluid.h"
+
+typedef struct {
+  selm_fluid *fluid;
+  long n_explicit; /* f_E evaluations */
+  long n_implicit; /* f_I evaluations */
+  long n_solves;   /* per-mode solves of (I - gamma J_I) x = b */
+} selm_system;
+
+/* A new state vector for sys, set to zero. */
+int selm_state_create(SUNContext ctx, const selm_system *sys, N_Vector *y);
+
+/* The fluid half spectrum inside y. */
+double complex *selm_state_fluid(N_Vector y);
+
+/* SUNDIALS right-hand sides (user_data is the selm_system). */
+int selm_system_rhs_explicit(double t, N_Vector y, N_Vector ydot, void *sys);
+int selm_system_rhs_implicit(double t, N_Vector y, N_Vector ydot, void *sys);
+int selm_system_rhs_full(double t, N_Vector y, N_Vector ydot, void *sys);
+
+/* x = (I - gamma J_I)^{-1} b at time t. */
+void selm_system_solve(selm_system *sys, double t, double gamma, N_Vector b, N_Vector x);
+
+/* Project y onto the constraint space at time t (after every step). */
+void selm_system_project(selm_system *sys, double t, N_Vector y);
+
+#endif

@@ -1,0 +1,210 @@
+#include "fluid.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "remap.h"
+
+int selm_fluid_init(selm_fluid *f, const int n[3], double dx, double mu, double rho,
+                    const selm_shear *shear) {
+  memset(f, 0, sizeof *f);
+  int rc = selm_lattice_init(&f->lat, n, dx);
+  if (rc) return rc;
+  if (!(mu > 0) || !(rho > 0))
+    return selm_fail(SELM_EINVAL, "fluid: viscosity and density must be positive");
+  if ((rc = selm_symbols_init(&f->sym, &f->lat))) return rc;
+  f->mu = mu;
+  f->rho = rho;
+  f->shear = *shear;
+  f->branch = 0;
+  f->zbar = 0.5 * (n[2] - 1) * dx;
+  const int n3 = n[2];
+  f->sawtooth = calloc((size_t)n3, sizeof *f->sawtooth);
+  f->work = malloc(sizeof *f->work * (size_t)n3 * (size_t)f->lat.n2h);
+  if (!f->sawtooth || !f->work) {
+    selm_fluid_free(f);
+    return selm_fail(SELM_ENOMEM, "fluid: out of memory");
+  }
+  /* Unitary DFT of q3 - zbar over all nodes: only m1 = m2 = 0 survive, with
+   * N^{-1/2} N1 N2 sum_i3 (i3 dx - zbar) e^{-2 pi i m3 i3 / N3}. */
+  const double scale = (double)n[0] * n[1] / sqrt((double)f->lat.nreal);
+  for (int m3 = 0; m3 < n3; m3++) {
+    double complex acc = 0;
+    for (int i3 = 0; i3 < n3; i3++)
+      acc += (i3 * dx - f->zbar) * cexp(-2.0 * M_PI * I * (double)m3 * i3 / n3);
+    f->sawtooth[m3] = m3 == 0 ? 0 : scale * acc;
+  }
+  return SELM_OK;
+}
+
+void selm_fluid_free(selm_fluid *f) {
+  selm_symbols_free(&f->sym);
+  free(f->sawtooth);
+  free(f->work);
+  f->sawtooth = f->work = NULL;
+}
+
+size_t selm_fluid_state_length(const selm_fluid *f) {
+  return 2 * 3 * f->lat.nspec;
+}
+
+double selm_fluid_strain(const selm_fluid *f, double t) {
+  return selm_shear_strain(&f->shear, t) - f->branch;
+}
+
+void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex *w,
+                             double beta, double complex *out) {
+  const size_t ns = f->lat.nspec;
+  const double nu = f->mu / f->rho;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, &f->sym, selm_fluid_strain(f, t));
+       selm_mode_iter_next(&it, &md);) {
+    const double a = nu * md.lap;
+    for (int c = 0; c < 3; c++) {
+      const size_t i = c * ns + md.idx;
+      out[i] = (beta == 0.0 ? 0.0 : beta * out[i]) + a * w[i];
+    }
+  }
+}
+
+void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex *w,
+                             double complex *out) {
+  const size_t ns = f->lat.nspec;
+  const double rate = selm_shear_rate(&f->shear, t);
+  if (rate == 0.0) {
+    memset(out, 0, 3 * ns * sizeof *out);
+  } else {
+    selm_mode_iter it;
+    selm_mode md;
+    for (selm_mode_iter_init(&it, &f->sym, selm_fluid_strain(f, t));
+         selm_mode_iter_next(&it, &md);) {
+      const double complex g =
+          md.dd > 0 ? rate * md.d[0] * w[2 * ns + md.idx] / md.dd : 0.0;
+      for (int c = 0; c < 3; c++) out[c * ns + md.idx] = g * md.d[c];
+    }
+  }
+  const double dr = selm_shear_rate_derivative(&f->shear, t);
+  if (dr != 0.0)
+    for (int m3 = 0; m3 < f->lat.n[2]; m3++)
+      out[selm_lattice_spec_index(&f->lat, 0, 0, m3)] -= dr * f->sawtooth[m3];
+}
+
+void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
+                      const double complex *b, double complex *x) {
+  const size_t ns = f->lat.nspec;
+  const double gnu = gamma * f->mu / f->rho;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, &f->sym, selm_fluid_strain(f, t));
+       selm_mode_iter_next(&it, &md);) {
+    const double inv = 1.0 / (1.0 - gnu * md.lap);
+    for (int c = 0; c < 3; c++) x[c * ns + md.idx] = inv * b[c * ns + md.idx];
+  }
+}
+
+void selm_fluid_project(const selm_fluid *f, double s, double complex *w) {
+  const size_t ns = f->lat.nspec;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);) {
+    double complex *w0 = w + md.idx, *w1 = w0 + ns, *w2 = w1 + ns;
+    if (md.zero) {
+      *w0 = *w1 = *w2 = 0;
+    } else if (md.dd > 0) {
+      const double complex p = (md.d[0] * *w0 + md.d[1] * *w1 + md.d[2] * *w2) / md.dd;
+      *w0 -= p * md.d[0];
+      *w1 -= p * md.d[1];
+      *w2 -= p * md.d[2];
+    }
+  }
+}
+
+void selm_fluid_remap(selm_fluid *f, double t, int new_branch, double complex *w,
+                      double *removed) {
+  const double e0 = removed ? selm_fluid_kinetic_energy(f, w) : 0.0;
+  selm_remap_spectrum(&f->lat, w, 3, new_branch - f->branch, f->work);
+  f->branch = new_branch;
+  selm_fluid_project(f, selm_fluid_strain(f, t), w);
+  if (removed) *removed = e0 > 0 ? 1.0 - selm_fluid_kinetic_energy(f, w) / e0 : 0.0;
+}
+
+double selm_fluid_kinetic_energy(const selm_fluid *f, const double complex *w) {
+  const selm_lattice *lat = &f->lat;
+  const size_t ns = lat->nspec;
+  double sum = 0.0;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, &f->sym, 0.0); selm_mode_iter_next(&it, &md);) {
+    double e = 0.0;
+    for (int c = 0; c < 3; c++) {
+      const double complex v = w[c * ns + md.idx];
+      e += creal(v) * creal(v) + cimag(v) * cimag(v);
+    }
+    sum += selm_mode_weight(lat, md.m[1]) * e;
+  }
+  return 0.5 * f->rho * lat->dx * lat->dx * lat->dx * sum;
+}
+
+void selm_fluid_divergence(const selm_fluid *f, double s, const double complex *w,
+                           double complex *out) {
+  const size_t ns = f->lat.nspec;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);)
+    out[md.idx] = I * (md.d[0] * w[md.idx] + md.d[1] * w[ns + md.idx] +
+                       md.d[2] * w[2 * ns + md.idx]);
+}
+
+double selm_fluid_max_divergence(const selm_fluid *f, double s, const double complex *w,
+                                 selm_fft *fft) {
+  selm_fluid_divergence(f, s, w, fft->spec);
+  selm_fft_backward(fft, fft->spec, 1);
+  double mx = 0.0;
+  for (size_t i = 0; i < f->lat.nreal; i++) mx = fmax(mx, fabs(fft->real[i]));
+  return mx;
+}
+
+/* Add value to the stored coefficient of signed mode m, if m is in the stored half
+ * (the other half is implied by conjugate symmetry). */
+static void add_coefficient(const selm_lattice *lat, double complex *w, int c,
+                            const int m[3], double complex value) {
+  const int m1 = selm_lattice_wrap(m[0], lat->n[0]);
+  const int m2 = selm_lattice_wrap(m[1], lat->n[1]);
+  const int m3 = selm_lattice_wrap(m[2], lat->n[2]);
+  if (m2 >= lat->n2h) return;
+  w[(size_t)c * lat->nspec + selm_lattice_spec_index(lat, m1, m2, m3)] += value;
+}
+
+void selm_fluid_add_mode(const selm_fluid *f, double complex *w, const int m[3],
+                         const double complex a[3]) {
+  /* Re(a e^{ikq}) = (a e^{ikq} + conj(a) e^{-ikq}) / 2; unitary coefficients carry
+   * a factor sqrt(N). */
+  const double h = 0.5 * sqrt((double)f->lat.nreal);
+  const int mneg[3] = {-m[0], -m[1], -m[2]};
+  for (int c = 0; c < 3; c++) {
+    add_coefficient(&f->lat, w, c, m, h * a[c]);
+    add_coefficient(&f->lat, w, c, mneg, h * conj(a[c]));
+  }
+}
+
+void selm_fluid_add_rest(const selm_fluid *f, double t, double complex *w) {
+  const double rate = selm_shear_rate(&f->shear, t);
+  for (int m3 = 0; m3 < f->lat.n[2]; m3++)
+    w[selm_lattice_spec_index(&f->lat, 0, 0, m3)] -= rate * f->sawtooth[m3];
+}
+
+double selm_fluid_max_rate(const selm_fluid *f, double smax) {
+  /* -l is convex in s, so its maximum over |s| <= smax is at s = +-smax. */
+  double amax = 0.0;
+  const double strains[2] = {smax, -smax};
+  for (int k = 0; k < 2; k++) {
+    selm_mode_iter it;
+    selm_mode md;
+    for (selm_mode_iter_init(&it, &f->sym, strains[k]); selm_mode_iter_next(&it, &md);)
+      amax = fmax(amax, -md.lap);
+  }
+  return amax * f->mu / f->rho;
+}

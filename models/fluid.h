@@ -1,0 +1,89 @@
+/* The sheared Stokes fluid in Fourier space (DESIGN.md §2, §3).
+ *
+ * The state is w' = u - U, the periodic part of the velocity on the q-lattice, as the
+ * unitary half spectrum of its three components (component-major, see lattice.h).
+ * The background shear is U = rate(t) (z - zbar) e_x, with zbar = (N3 - 1) dx / 2
+ * the mean height of the lattice's z-planes, so that U has zero lattice mean and the
+ * k = 0 mode (held at zero) is exactly zero total momentum. Per mode, with
+ * a = -mu l / rho:
+ *
+ *   dw/dt = (mu/rho) l(k, s) w                       implicit (stiff) part
+ *         + rate s1 w3 d / |d|^2                     constraint motion, dP/dt w
+ *         - rate'(t) sawtooth(m3) e_x [m1 = m2 = 0]  time-dependent U (DESIGN §2)
+ *
+ * followed by the projection P(s) after every step. */
+#ifndef SELM_FLUID_H
+#define SELM_FLUID_H
+
+#include <complex.h>
+#include <stdbool.h>
+
+#include "fft.h"
+#include "lattice.h"
+#include "shear.h"
+#include "symbols.h"
+
+typedef struct {
+  selm_lattice lat;
+  selm_symbols sym;
+  double mu, rho;
+  selm_shear shear;
+  int branch;               /* remap branch: s = S(t) - branch */
+  double zbar;              /* U = rate (z - zbar) e_x */
+  double complex *sawtooth; /* unitary spectrum of (q3 - zbar) on modes (0, 0, m3) */
+  double complex *work;     /* one (m1) block of a spectrum, for the remap */
+} selm_fluid;
+
+int selm_fluid_init(selm_fluid *f, const int n[3], double dx, double mu, double rho,
+                    const selm_shear *shear);
+void selm_fluid_free(selm_fluid *f);
+
+/* Number of doubles in the fluid state (3 complex components of the half spectrum). */
+size_t selm_fluid_state_length(const selm_fluid *f);
+
+/* Branch strain s(t) = S(t) - branch. */
+double selm_fluid_strain(const selm_fluid *f, double t);
+
+/* out = beta out + (mu/rho) l(s(t)) w (out is not read when beta = 0). */
+void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex *w,
+                             double beta, double complex *out);
+
+/* out = rate s1 w3 d/|d|^2 - rate'(t) sawtooth e_x. */
+void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex *w,
+                             double complex *out);
+
+/* x = b / (1 - gamma (mu/rho) l(s(t))): the exact solve of (I - gamma J_implicit). */
+void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
+                      const double complex *b, double complex *x);
+
+/* w <- P(s) w. */
+void selm_fluid_project(const selm_fluid *f, double s, double complex *w);
+
+/* Remap from the current branch to new_branch at time t: permute, then re-project on
+ * the new branch's divergence-free space (DESIGN §3). If removed is not NULL it gets
+ * the fraction of the kinetic energy the re-projection removed. */
+void selm_fluid_remap(selm_fluid *f, double t, int new_branch, double complex *w,
+                      double *removed);
+
+/* Kinetic energy (rho/2) sum_q |w'|^2 dx^3 (4.10), by Parseval. */
+double selm_fluid_kinetic_energy(const selm_fluid *f, const double complex *w);
+
+/* out (one component) = spectrum of the divergence i d(s).w. */
+void selm_fluid_divergence(const selm_fluid *f, double s, const double complex *w,
+                           double complex *out);
+
+/* Largest |divergence| over the nodes; uses one inverse FFT of fft. */
+double selm_fluid_max_divergence(const selm_fluid *f, double s, const double complex *w,
+                                 selm_fft *fft);
+
+/* Add the real field Re(a e^{i k.q}), k = 2 pi m / L (signed m), to w. */
+void selm_fluid_add_mode(const selm_fluid *f, double complex *w, const int m[3],
+                         const double complex a[3]);
+
+/* Add -U(t) (the start-up problem: fluid at rest in the lab). */
+void selm_fluid_add_rest(const selm_fluid *f, double t, double complex *w);
+
+/* The largest decay rate a = -mu l / rho over the modes, for strains |s| <= smax. */
+double selm_fluid_max_rate(const selm_fluid *f, double smax);
+
+#endif
