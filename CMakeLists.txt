@@ -55,3 +55,4 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(notebooks)

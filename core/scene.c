@@ -229,7 +229,8 @@ static int parse_run(const selm_ynode *root, selm_scene *s) {
 static char *default_output(const char *scene_path) {
   const char *base = strrchr(scene_path, '/');
   base = base ? base + 1 : scene_path;
-  const size_t n = strcspn(base, ".");
+  const char *dot = strrchr(base, '.'); /* drop the extension only: a.b.yaml -> a.b.h5 */
+  const size_t n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
   char *out = malloc(n + 4);
   if (out) snprintf(out, n + 4, "%.*s.h5", (int)n, base);
   return out;

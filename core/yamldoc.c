@@ -165,9 +165,17 @@ bool selm_yaml_has(const selm_ynode *map, const char *key) {
   return find_pair(map, key) != NULL;
 }
 
+/* The line of node n: that of the key it is the value of, if recorded (a block
+ * mapping's own mark is its first key, which would misplace "is required"). */
+static int node_line(const selm_ynode *n) {
+  for (int i = 0; n->path[0] && i < n->y->nlines; i++)
+    if (!strcmp(n->y->lines[i].path, n->path)) return n->y->lines[i].line;
+  return line_of(n->node);
+}
+
 int selm_yaml_error(const selm_ynode *n, const char *key, const char *fmt, ...) {
   char path[64];
-  int line = line_of(n->node);
+  int line = node_line(n);
   if (key) {
     join_path(path, sizeof path, n->path, key);
     yaml_node_pair_t *p = find_pair(n, key);
@@ -232,13 +240,23 @@ int selm_yaml_item_double(const selm_ynode *v, double *out) {
   const char *s;
   int rc = plain_text(v, "a number", &s);
   if (rc) return rc;
+  /* YAML's spellings of infinity and NaN (.inf, -.Inf, .NAN, ...). */
+  const char *u = s + (s[0] == '+' || s[0] == '-');
+  static const char *const nonfinite[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"};
+  for (size_t i = 0; i < sizeof nonfinite / sizeof nonfinite[0]; i++)
+    if (!strcmp(u, nonfinite[i]))
+      return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a finite number",
+                     s);
   char *end;
   errno = 0;
   double x = strtod(s, &end);
   if (end == s || *end)
     return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a number", s);
-  if (!isfinite(x) || errno == ERANGE)
+  if (!isfinite(x)) /* nan, inf, or overflow to HUGE_VAL */
     return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a finite number", s);
+  if (errno == ERANGE)
+    return fail_at(v->y, line_of(v->node), v->path,
+                   "\"%s\" is too small in magnitude to represent (underflow)", s);
   *out = x;
   return SELM_OK;
 }

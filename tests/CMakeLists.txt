@@ -1,0 +1,19 @@
+# Tests: ctest labels say what each establishes (foundation, noise, ...).
+# Long studies carry the label "long" and are excluded from the default run.
+add_library(selm_testref STATIC reference.c)
+target_include_directories(selm_testref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(selm_testref PUBLIC selm_integrators)
+
+# selm_test(NAME LABELS...): tests/unit/NAME.c built and registered with the labels.
+function(selm_test name)
+  add_executable(${name} unit/${name}.c)
+  target_link_libraries(${name} PRIVATE selm_testref)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARGN}")
+endfunction()
+
+selm_test(test_symbols foundation)
+
+selm_test(test_remap foundation)
+selm_test(test_order foundation)
+add_subdirectory(bad_scenes)

@@ -1,0 +1,51 @@
+/* A simulation: everything one scene needs to be integrated, and one step of it.
+ *
+ * selm_sim_create() builds only what the scene names (DESIGN.md §10) and checks it;
+ * selm_sim_step() takes one integrator step, checks that the state is finite, and
+ * remaps when the strain leaves [-1/2, 1/2] (DESIGN §3). The run driver (run.c) and
+ * the tests both drive the same object, so tests exercise the production path. */
+#ifndef SELM_SIM_H
+#define SELM_SIM_H
+
+#include <complex.h>
+
+#include "fft.h"
+#include "fluid.h"
+#include "scene.h"
+#include "stepper.h"
+#include "system.h"
+
+typedef struct {
+  const selm_scene *scene;
+  SUNContext ctx;
+  selm_fluid fluid;
+  selm_fft fft;
+  selm_system sys;
+  N_Vector y;    /* the state */
+  N_Vector good; /* the state before the last step */
+  selm_stepper stepper;
+  double t, t_good;
+  long step;
+  long remaps;
+  double removed_energy_max; /* largest fraction a remap's re-projection removed */
+  bool have_fluid, have_fft;
+} selm_sim;
+
+/* Build the scene's simulation at t0 with its initial state. */
+int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim);
+void selm_sim_free(selm_sim *sim);
+
+static inline double complex *selm_sim_fluid_state(selm_sim *sim) {
+  return selm_state_fluid(sim->y);
+}
+
+/* Restart the integrator from the current state (after the caller changed it). */
+int selm_sim_reset(selm_sim *sim);
+
+/* One step, never past tstop for adaptive integrators. On failure (SELM_ENUMERIC
+ * for a non-finite state, SELM_ESOLVER for an integrator failure) the message names
+ * the step, the time and the quantity, and sim->good holds the last good state at
+ * sim->t_good. */
+int selm_sim_step(selm_sim *sim, double tstop);
+
+#endif

@@ -1,0 +1,377 @@
+"""selmio: read the HDF5 output of selm (numpy + h5py only).
+
+The file layout is documented in docs/output-format.md. In short:
+
+* the root attributes hold the version and the run's ``status``
+  ("completed", or "failed: <reason>");
+* ``/scene`` is the text of the scene the run was made from;
+* ``/units``, ``/grid``, ``/fluid``, ``/shear``, ``/integrator`` hold parameters;
+* ``/timeseries/<column>`` are 1-D series at the output cadence;
+* ``/fields/{step,t,strain,strain_lattice}`` describe the snapshots and
+  ``/fields/velocity`` holds them, shape (snapshot, component, i, j, k);
+* ``/run_statistics`` is written when the run ends.
+
+The stored velocity is **w**, the periodic part of the velocity on the sheared
+lattice. The lab velocity is u = w + U with the background shear
+U = shear_rate(t) (z - zbar) e_x. Node (i, j, k) sits at q = (i, j, k) dx in the
+sheared frame, i.e. at the lab point x = q1 + s q3, y = q2, z = q3, where s is the
+*lattice* strain of the snapshot (the unwrapped strain minus the number of remaps,
+in [-1/2, 1/2]).
+
+All numbers are in the unit system of the file (``SelmOutput.units``); the unit
+strings of the series and fields are read from the file.
+
+Example::
+
+    import selmio
+    with selmio.open("demo.h5") as out:
+        print(out.status, out.grid["N"])
+        ts = out.timeseries()                 # dict of numpy arrays
+        z, ux = out.profile_ux()              # u_x(z) at every snapshot
+"""
+
+import h5py
+import numpy as np
+
+__all__ = [
+    "SelmOutput",
+    "node_coordinates",
+    "background_velocity",
+    "shear_rate",
+    "strain",
+]
+
+
+# --- small helpers ------------------------------------------------------------------
+
+
+def _value(v):
+    """An attribute value as a plain Python object (str, int, float or ndarray)."""
+    if isinstance(v, bytes):
+        return v.decode("utf-8")
+    if isinstance(v, np.ndarray):
+        if v.dtype.kind == "S":
+            return np.char.decode(v, "utf-8")
+        return v.copy()
+    if isinstance(v, np.integer):
+        return int(v)
+    if isinstance(v, np.floating):
+        return float(v)
+    return v
+
+
+def _attrs(obj):
+    """All attributes of an HDF5 object as a dict of plain values."""
+    return {k: _value(v) for k, v in obj.attrs.items()}
+
+
+def shear_rate(shear, t):
+    """Shear rate at time(s) t for a shear-protocol dict (``SelmOutput.shear``).
+
+    none: 0; steady: ``rate``; oscillatory: ``amplitude * omega * cos(omega t)``
+    (strain S = amplitude sin(omega t)). Units: 1/time of the file.
+    """
+    t = np.asarray(t, dtype=float)
+    kind = shear["protocol"]
+    if kind == "none":
+        return np.zeros_like(t)
+    if kind == "steady":
+        return np.full_like(t, shear["rate"])
+    if kind == "oscillatory":
+        return shear["amplitude"] * shear["omega"] * np.cos(shear["omega"] * t)
+    raise ValueError(f"unknown shear protocol {kind!r}")
+
+
+def strain(shear, t):
+    """Unwrapped strain S(t) = int_0^t shear_rate for a shear-protocol dict."""
+    t = np.asarray(t, dtype=float)
+    kind = shear["protocol"]
+    if kind == "none":
+        return np.zeros_like(t)
+    if kind == "steady":
+        return shear["rate"] * t
+    if kind == "oscillatory":
+        return shear["amplitude"] * np.sin(shear["omega"] * t)
+    raise ValueError(f"unknown shear protocol {kind!r}")
+
+
+def node_coordinates(grid, s, wrap=False):
+    """Lab-frame coordinates (x, y, z) of the lattice nodes at lattice strain s.
+
+    grid is a dict with ``N`` and ``dx`` (``SelmOutput.grid``). Node (i, j, k) has
+    sheared-frame coordinates q = (i, j, k) dx and lab coordinates
+    x = q1 + s q3, y = q2, z = q3. Returns three arrays of shape (N1, N2, N3), in
+    the file's length unit. With wrap=True, x is reduced modulo L1 (the periodic
+    image in [0, L1)); by default the nodes fill the sheared parallelogram.
+    """
+    n1, n2, n3 = (int(n) for n in grid["N"])
+    dx = float(grid["dx"])
+    q1, q2, q3 = np.meshgrid(
+        np.arange(n1) * dx, np.arange(n2) * dx, np.arange(n3) * dx, indexing="ij"
+    )
+    x = q1 + s * q3
+    if wrap:
+        x = np.mod(x, n1 * dx)
+    return x, q2, q3
+
+
+def background_velocity(grid, rate):
+    """Background shear U = rate (z - zbar) e_x on the nodes, shape (3, N1, N2, N3).
+
+    rate is the shear rate at the time of interest; zbar = (N3 - 1) dx / 2 is read
+    from the grid dict (the mean height of the lattice's z-planes).
+    """
+    n1, n2, n3 = (int(n) for n in grid["N"])
+    z = np.arange(n3) * float(grid["dx"]) - float(grid["zbar"])
+    u = np.zeros((3, n1, n2, n3))
+    u[0] = rate * z[None, None, :]
+    return u
+
+
+# --- the output file ----------------------------------------------------------------
+
+
+class SelmOutput:
+    """One selm output file, opened read-only.
+
+    Use as a context manager or call close(). Metadata are read once on opening;
+    fields are read on demand, one snapshot at a time if asked so.
+    """
+
+    def __init__(self, path):
+        self.path = str(path)
+        self._f = h5py.File(self.path, "r")
+        f = self._f
+        root = _attrs(f)
+        #: selm version that wrote the file, e.g. "0.1.0".
+        self.version = root.get("selm_version", "")
+        #: ``git describe`` of the build that wrote the file.
+        self.git = root.get("selm_git", "")
+        #: UTC creation time, ISO 8601.
+        self.created = root.get("created", "")
+        #: Scene name and the scene file it came from.
+        self.name = root.get("name", "")
+        self.scene_file = root.get("scene_file", "")
+        #: "completed", or "failed: <reason>" (then the last snapshot is the last
+        #: good state); "running" only in a file whose run did not end.
+        self.status = root.get("status", "")
+        #: Full text of the scene (YAML).
+        self.scene_text = _value(f["scene"][()]) if "scene" in f else ""
+        #: Unit system: system, length, time, mass, temperature (strings), k_B.
+        self.units = _attrs(f["units"])
+        #: Lattice: N (3 ints), dx, L (3 floats), zbar, nodes (a description).
+        self.grid = _attrs(f["grid"])
+        self.grid["N"] = tuple(int(n) for n in np.atleast_1d(self.grid["N"]))
+        self.grid["L"] = np.atleast_1d(np.asarray(self.grid["L"], dtype=float))
+        #: Fluid: viscosity, density, temperature.
+        self.fluid = _attrs(f["fluid"])
+        #: Shear protocol: protocol, rate, amplitude, omega, start, background.
+        self.shear = _attrs(f["shear"])
+        #: Integrator: method, step (0 = adaptive), rtol, atol.
+        self.integrator = _attrs(f["integrator"]) if "integrator" in f else {}
+        #: Run statistics (empty if the run did not end).
+        self.run_statistics = (
+            _attrs(f["run_statistics"]) if "run_statistics" in f else {}
+        )
+
+    # context manager
+    def close(self):
+        """Close the file."""
+        self._f.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __repr__(self):
+        n = "x".join(str(k) for k in self.grid["N"])
+        return (
+            f"<SelmOutput {self.path!r}: {self.name} {n}, status {self.status!r}, "
+            f"{self.n_snapshots} snapshots>"
+        )
+
+    @property
+    def completed(self):
+        """True if the run finished normally."""
+        return self.status == "completed"
+
+    @property
+    def h5(self):
+        """The underlying h5py.File (read-only), for anything not wrapped here."""
+        return self._f
+
+    # --- units ---
+
+    def parameter_units(self):
+        """Units of the scalar parameters, composed from ``/units`` (the file stores
+        unit strings only on datasets)."""
+        u = self.units
+        m, l, t, temp = u["mass"], u["length"], u["time"], u["temperature"]
+        return {
+            "dx": l,
+            "L": l,
+            "zbar": l,
+            "viscosity": f"{m} {l}^-1 {t}^-1",
+            "density": f"{m} {l}^-3",
+            "temperature": temp,
+            "k_B": f"{m} {l}^2 {t}^-2 {temp}^-1",
+            "rate": f"{t}^-1",
+            "omega": f"{t}^-1",
+            "amplitude": "1",
+            "step": t,
+            "atol": f"{l} {t}^-1",
+            "rtol": "1",
+            "wall_seconds": "s",
+            "last_step_size": t,
+        }
+
+    def metadata(self):
+        """Everything but the data, as one nested dict."""
+        return {
+            "path": self.path,
+            "version": self.version,
+            "git": self.git,
+            "created": self.created,
+            "name": self.name,
+            "scene_file": self.scene_file,
+            "status": self.status,
+            "units": dict(self.units),
+            "grid": dict(self.grid),
+            "fluid": dict(self.fluid),
+            "shear": dict(self.shear),
+            "integrator": dict(self.integrator),
+            "run_statistics": dict(self.run_statistics),
+        }
+
+    # --- time series ---
+
+    def _columns(self, group):
+        g = self._f[group]
+        out, units = {}, {}
+        for name, d in g.items():
+            if not isinstance(d, h5py.Dataset) or d.ndim != 1:
+                continue
+            a = d[()]
+            if name == "step":
+                a = np.rint(a).astype(np.int64)  # stored as float64
+            out[name] = a
+            units[name] = _value(d.attrs.get("units", ""))
+        return out, units
+
+    def timeseries(self):
+        """The time series as a dict column -> 1-D array (one entry per row).
+
+        Columns: step (int), t, strain (unwrapped S), strain_lattice (s), shear_rate,
+        kinetic_energy (of w, (rho/2) sum |w|^2 dx^3), max_divergence. Units in
+        ``timeseries_units()``.
+        """
+        return self._columns("timeseries")[0]
+
+    def timeseries_units(self):
+        """Unit string of each time-series column, as stored in the file."""
+        return self._columns("timeseries")[1]
+
+    # --- snapshots ---
+
+    @property
+    def n_snapshots(self):
+        """Number of stored field snapshots."""
+        return int(self._f["fields/velocity"].shape[0]) if "fields/velocity" in self._f else 0
+
+    def snapshot_info(self):
+        """Per-snapshot metadata: dict with step (int), t, strain, strain_lattice."""
+        return self._columns("fields")[0]
+
+    @property
+    def snapshot_times(self):
+        """Times of the snapshots."""
+        return self._f["fields/t"][()]
+
+    @property
+    def snapshot_strains(self):
+        """Unwrapped strains S(t) of the snapshots."""
+        return self._f["fields/strain"][()]
+
+    @property
+    def snapshot_lattice_strains(self):
+        """Lattice strains s of the snapshots (S minus the remaps, in [-1/2, 1/2]);
+        these define where the nodes are in the lab."""
+        return self._f["fields/strain_lattice"][()]
+
+    @property
+    def velocity_units(self):
+        """Unit string of the stored velocity."""
+        return _value(self._f["fields/velocity"].attrs["units"])
+
+    def w(self, index=None):
+        """Stored velocity w = u - U on the sheared lattice.
+
+        index None: all snapshots, shape (n, 3, N1, N2, N3); an int (negative
+        counts from the end): one snapshot, shape (3, N1, N2, N3). Axis 1 / 0 is
+        the component (x, y, z); the last three axes are the node indices i, j, k.
+        """
+        d = self._f["fields/velocity"]
+        return d[()] if index is None else d[self._index(index)]
+
+    def _index(self, index):
+        n = self.n_snapshots
+        i = int(index)
+        if not -n <= i < n:
+            raise IndexError(f"snapshot {index} out of range ({n} snapshots)")
+        return i % n
+
+    def shear_rate(self, t):
+        """Shear rate at time(s) t from the file's shear protocol."""
+        return shear_rate(self.shear, t)
+
+    def node_coordinates(self, index, wrap=False):
+        """Lab coordinates (x, y, z) of the nodes for snapshot index, each
+        (N1, N2, N3); see the module function node_coordinates."""
+        s = self.snapshot_lattice_strains[self._index(index)]
+        return node_coordinates(self.grid, s, wrap=wrap)
+
+    def background(self, index):
+        """Background shear U = shear_rate(t) (z - zbar) e_x at snapshot index,
+        shape (3, N1, N2, N3)."""
+        t = self.snapshot_times[self._index(index)]
+        return background_velocity(self.grid, float(self.shear_rate(t)))
+
+    def velocity(self, index=None):
+        """Lab velocity u = w + U at the nodes.
+
+        Same shapes as w(index). The nodes are where node_coordinates(index) says.
+        """
+        if index is None:
+            w = self.w()
+            for i in range(w.shape[0]):
+                w[i] += self.background(i)
+            return w
+        return self.w(self._index(index)) + self.background(index)
+
+    def profile_ux(self, index=None):
+        """Plane-averaged u_x(z): the mean of u_x over each lattice plane k.
+
+        A lattice plane of fixed k is the lab plane z = k dx (the shear moves
+        nodes only along x), so this is the lab-frame profile. Returns (z, ux):
+        z of shape (N3,), and ux of shape (N3,) for one snapshot or (n, N3) for
+        all (index None).
+        """
+        n3, dx = self.grid["N"][2], float(self.grid["dx"])
+        z = np.arange(n3) * dx
+        zc = z - float(self.grid["zbar"])
+        d = self._f["fields/velocity"]
+        if index is None:
+            wx = np.stack([d[i, 0].mean(axis=(0, 1)) for i in range(d.shape[0])])
+            rate = self.shear_rate(self.snapshot_times)
+            return z, wx + rate[:, None] * zc[None, :]
+        i = self._index(index)
+        wx = d[i, 0].mean(axis=(0, 1))
+        return z, wx + float(self.shear_rate(self.snapshot_times[i])) * zc
+
+
+def open(path):  # noqa: A001 - selmio.open(path), like h5py.File; not in __all__
+    """Open a selm output file; returns a SelmOutput (use it with ``with``)."""
+    return SelmOutput(path)
+

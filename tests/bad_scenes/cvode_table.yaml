@@ -1,0 +1,32 @@
+# expect: 19 integrator.table
+# expect-text: takes no Butcher table
+# inconsistent: cvode with a Butcher table
+name: bad
+units: paper
+grid:
+  N: 8
+  dx: 11.25
+fluid:
+  viscosity: 6.0221e5
+  density: 6.0221e2
+temperature: 0
+shear:
+  protocol: steady
+  rate: 0.1
+  start: rest
+integrator:
+  method: cvode
+  table: ARK436L2SA  # <--
+  rtol: 1.0e-6
+  atol: 1.0e-8
+run:
+  duration: 0.1
+output:
+  every: 0.02
+initial:
+  type: modes
+  modes:
+    - m: [1, 0, 2]
+      amplitude: [0.0, 1.0, 0.0]
+fft:
+  planner: estimate

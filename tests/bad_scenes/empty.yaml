@@ -1,0 +1,3 @@
+# expect: 1 -
+# expect-text: the scene is empty
+# empty file (comments only)

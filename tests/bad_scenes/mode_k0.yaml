@@ -1,0 +1,30 @@
+# expect: 27 initial.modes[0].m
+# expect-text: the k = 0 mode is held at zero
+# inconsistent: the k = 0 mode
+name: bad
+units: paper
+grid:
+  N: 8
+  dx: 11.25
+fluid:
+  viscosity: 6.0221e5
+  density: 6.0221e2
+temperature: 0
+shear:
+  protocol: steady
+  rate: 0.1
+  start: rest
+integrator:
+  method: imex
+  step: 0.01
+run:
+  duration: 0.1
+output:
+  every: 0.02
+initial:
+  type: modes
+  modes:
+    - m: [0, 0, 0]  # <--
+      amplitude: [0.0, 1.0, 0.0]
+fft:
+  planner: estimate

@@ -1,0 +1,119 @@
+/* Observed temporal order of the ARKStep IMEX tables on Kelvin shearing modes
+ * (DESIGN.md §11): within 0.2 of 3, 4, 5 for ARK324L2SA, ARK436L2SA, ARK548L2SA on a
+ * non-stiff problem; stable in a stiff one (a_max h >= 100), whose observed order is
+ * printed (order reduction towards the tables' stage order is expected). The
+ * reference is the semi-discrete exact solution (tests/reference.c). */
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "reference.h"
+#include "sim.h"
+#include "testing.h"
+
+typedef struct {
+  int n[3];
+  double viscosity, duration;
+  const char *shear; /* the scene's shear mapping */
+  const char *initial;
+  bool oscillatory;  /* which reference solution applies */
+} problem;
+
+/* Kelvin modes under steady shear over strain 0..0.45: no remap, smooth in time. */
+static const problem nonstiff = {
+    {8, 8, 8}, 0.5, 1.0, "{protocol: steady, rate: 0.45}",
+    "  type: modes\n  modes:\n"
+    "    - {m: [1, 0, 1], amplitude: [1.0, 0.0, -1.0]}\n"
+    "    - {m: [2, 1, 1], amplitude: [0.3, 0.5, 0.2], phase: 0.4}\n"
+    "    - {m: [-1, 2, 3], amplitude: [0.0, 0.4, 0.4]}\n",
+    false};
+/* Oscillatory Lees-Edwards flow over one period from a linear shear profile: the
+ * sawtooth term forces every mode (0, 0, m3), up to a = 4 nu / dx^2 = 600, so the
+ * finest forced modes have a h >= 100 while their forced response is smooth in time
+ * (the Prothero-Robinson situation where order reduction shows). */
+static const problem stiff = {{64, 4, 64}, 150.0, 6.283185307179586,
+                              "{protocol: oscillatory, amplitude: 0.4, omega: 1.0}",
+                              "  type: zero\n", true};
+
+/* Relative error at the end of a fixed-step run with `steps` steps; amax_h gets the
+ * lattice's largest decay rate times the step. */
+static double run_error(const problem *p, const char *table, int steps, double *amax_h) {
+  char text[2048];
+  const double h = p->duration / steps;
+  snprintf(text, sizeof text,
+           "grid: {N: [%d, %d, %d], dx: 1.0}\n"
+           "fluid: {viscosity: %.17g, density: 1.0}\n"
+           "shear: %s\n"
+           "integrator: {method: imex, table: %s, step: %.17g}\n"
+           "run: {steps: %d}\n"
+           "initial:\n%s"
+           "fft: {planner: estimate}\n",
+           p->n[0], p->n[1], p->n[2], p->viscosity, p->shear, table, h, steps, p->initial);
+  selm_scene sc;
+  selm_sim sim;
+  if (selm_scene_parse("order", text, strlen(text), &sc)) return NAN;
+  if (selm_sim_create(&sc, 0.0, &sim)) {
+    selm_scene_free(&sc);
+    return NAN;
+  }
+  const size_t len = 3 * sim.fluid.lat.nspec;
+  double complex *ref = malloc(sizeof *ref * len);
+  memcpy(ref, selm_sim_fluid_state(&sim), sizeof *ref * len);
+  int rc = 0;
+  while (!rc && sim.step < steps) rc = selm_sim_step(&sim, p->duration);
+  if (p->oscillatory) {
+    ref_propagate_sawtooth(&sim.fluid, ref, 0.0, sim.t);
+    /* the largest rate among the forced modes (0, 0, m3) */
+    *amax_h = 4.0 * p->viscosity * h;
+  } else {
+    ref_propagate_steady(&sim.fluid, ref, 0.0, sim.t);
+    *amax_h = selm_fluid_max_rate(&sim.fluid, 0.5) * h;
+  }
+  const double err = rc ? NAN : ref_rel_diff(&sim.fluid, selm_sim_fluid_state(&sim), ref);
+  free(ref);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return err;
+}
+
+int main(void) {
+  const char *tables[3] = {"ARK324L2SA", "ARK436L2SA", "ARK548L2SA"};
+  const int expected[3] = {3, 4, 5};
+  /* Step counts chosen so the errors of all three tables stay well above roundoff. */
+  const int steps[4] = {4, 8, 16, 32};
+  for (int k = 0; k < 3; k++) {
+    double err[4], amax_h;
+    printf("%s (non-stiff):", tables[k]);
+    for (int i = 0; i < 4; i++) {
+      err[i] = run_error(&nonstiff, tables[k], steps[i], &amax_h);
+      printf("  h=T/%d: %.3e", steps[i], err[i]);
+    }
+    const double order = log2(err[2] / err[3]);
+    printf("\n    observed order (last pair) %.3f, expected %d; pairs:", order, expected[k]);
+    for (int i = 0; i < 3; i++) printf(" %.3f", log2(err[i] / err[i + 1]));
+    printf("\n");
+    CHECK(err[3] > 1e-13, "%s: error %.3e too close to roundoff to measure an order", tables[k],
+          err[3]);
+    CHECK(fabs(order - expected[k]) <= 0.2, "%s: observed order %.3f, expected %d", tables[k],
+          order, expected[k]);
+  }
+  /* Stiff: the largest forced rate a_max times h is at least 100. */
+  const int ssteps[3] = {8, 16, 32};
+  for (int k = 0; k < 3; k++) {
+    double err[3], amax_h[3];
+    printf("%s (stiff):", tables[k]);
+    for (int i = 0; i < 3; i++) {
+      err[i] = run_error(&stiff, tables[k], ssteps[i], &amax_h[i]);
+      printf("  a_max h = %.0f: error %.3e", amax_h[i], err[i]);
+      CHECK(amax_h[i] >= 100, "the stiff case has a_max h = %.1f < 100", amax_h[i]);
+      CHECK(isfinite(err[i]) && err[i] < 1.0, "%s unstable at a_max h = %.0f (error %.3e)",
+            tables[k], amax_h[i], err[i]);
+    }
+    printf("\n    observed order in the stiff regime: %.2f, %.2f (reported, not required)\n",
+           log2(err[0] / err[1]), log2(err[1] / err[2]));
+  }
+  TEST_END();
+}
