@@ -58,3 +58,47 @@ double selm_shear_max_rate(const selm_shear *sh) {
 int selm_shear_branch(const selm_shear *sh, double t) {
   return (int)lround(selm_shear_strain(sh, t));
 }
+
+int selm_shear_branch_update(const selm_shear *sh, double t, int n) {
+  const double S = selm_shear_strain(sh, t);
+  return fabs(S - n) > 0.5 ? (int)lround(S) : n;
+}
+
+double selm_shear_next_remap(const selm_shear *sh, double t, int n, int *next) {
+  *next = n;
+  switch (sh->kind) {
+  case SELM_SHEAR_NONE:
+    return INFINITY;
+  case SELM_SHEAR_STEADY: {
+    /* S = rate t reaches n + 1/2 (rate > 0) or n - 1/2 (rate < 0) */
+    const int dir = sh->rate > 0 ? 1 : -1;
+    const double tc = (n + 0.5 * dir) / sh->rate;
+    *next = n + dir;
+    return tc > t ? tc : INFINITY;
+  }
+  case SELM_SHEAR_OSCILLATORY: {
+    /* S = g0 sin(w t) crosses level l = n +- 1/2 where sin(w t) = l / g0; a level
+     * equal to the amplitude is touched, not crossed. */
+    double best = INFINITY;
+    for (int dir = -1; dir <= 1; dir += 2) {
+      const double level = n + 0.5 * dir;
+      const double r = level / sh->amplitude;
+      if (!(fabs(r) < 1.0)) continue;
+      const double th = asin(r), period = 2.0 * M_PI;
+      const double roots[2] = {th, M_PI - th};
+      for (int k = 0; k < 2; k++) {
+        /* the first root time after t */
+        double phase = roots[k] - period * floor((sh->omega * t - roots[k]) / period);
+        if (phase <= sh->omega * t) phase += period;
+        const double tc = phase / sh->omega;
+        if (tc < best) {
+          best = tc;
+          *next = n + dir;
+        }
+      }
+    }
+    return best;
+  }
+  }
+  return INFINITY;
+}

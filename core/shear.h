@@ -33,4 +33,14 @@ double selm_shear_max_rate(const selm_shear *sh);
 /* The branch n = nearest integer to S(t): s = S - n lies in [-1/2, 1/2]. */
 int selm_shear_branch(const selm_shear *sh, double t);
 
+/* The branch after time t for a run on branch n: n while |S(t) - n| <= 1/2 (so a
+ * strain that only touches 1/2, as with amplitude 1/2, never remaps), else the
+ * nearest integer to S(t). */
+int selm_shear_branch_update(const selm_shear *sh, double t, int n);
+
+/* The first time after t at which S(t) crosses n + 1/2 or n - 1/2 (INFINITY if
+ * never); *next gets the branch beyond the crossing. Adaptive runs stop there, so
+ * they remap exactly at s = +-1/2 whatever their step sizes. */
+double selm_shear_next_remap(const selm_shear *sh, double t, int n, int *next);
+
 #endif

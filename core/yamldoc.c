@@ -245,8 +245,7 @@ int selm_yaml_item_double(const selm_ynode *v, double *out) {
   static const char *const nonfinite[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"};
   for (size_t i = 0; i < sizeof nonfinite / sizeof nonfinite[0]; i++)
     if (!strcmp(u, nonfinite[i]))
-      return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a finite number",
-                     s);
+      return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not a finite number", s);
   char *end;
   errno = 0;
   double x = strtod(s, &end);

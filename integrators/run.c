@@ -23,13 +23,25 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   snprintf(st->method, sizeof st->method, "%s", sim->stepper->method);
 }
 
-/* Does time t (step n) fall on an output cadence? Fixed-step runs count steps. */
-static bool due(const selm_scene *sc, long n, double t, double every, double *next) {
-  if (every <= 0) return false;
-  if (sc->integrator.step > 0) return n % lround(every / sc->integrator.step) == 0;
-  if (t < *next * (1 - 1e-12)) return false;
-  *next += every;
-  return true;
+/* An output cadence: times t0 + k every, k = 1, 2, ... (computed, not accumulated,
+ * so they do not drift); fixed-step runs count steps instead. */
+typedef struct {
+  double t0, every;
+  long k;
+} cadence;
+
+static double cadence_next(const cadence *c) {
+  return c->every > 0 ? c->t0 + (double)c->k * c->every : INFINITY;
+}
+
+/* Is step n at time t an output of c? Advances c if so. */
+static bool due(const selm_scene *sc, long n, double t, cadence *c) {
+  if (c->every <= 0) return false;
+  const double h = sc->integrator.step;
+  const bool hit = h > 0 ? n % lround(c->every / h) == 0
+                         : t >= cadence_next(c) - 1e-12 * fabs(cadence_next(c));
+  if (hit) c->k++;
+  return hit;
 }
 
 int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *out) {
@@ -41,7 +53,8 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   selm_sim sim;
   if ((rc = selm_sim_create(sc, t0, &sim))) return rc;
   selm_record rec;
-  if ((rc = selm_record_open(&rec, path, opt->force, sc, &sim.fluid, sim.stepper->method))) {
+  if ((rc = selm_record_open(&rec, path, opt->force, sc, &sim.fluid,
+                             sim.stepper->method))) {
     selm_sim_free(&sim);
     return rc;
   }
@@ -49,25 +62,26 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   selm_progress prog;
   selm_progress_start(&prog, opt->progress, t0, t_end, 0, sc->units.time);
 
-  double next_row = t0 + sc->output.every;
-  double next_snap = t0 + sc->output.snapshot_every;
+  cadence rows = {t0, sc->output.every, 1}, snaps = {t0, sc->output.snapshot_every, 1};
   long snap_step = -1;
   bool numerical = false;
   rc = selm_record_row(&rec, &sim.fluid, &sim.fft, 0, t0, selm_sim_fluid_state(&sim));
   if (!rc && sc->output.snapshot_every > 0) {
-    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, 0, t0, selm_sim_fluid_state(&sim));
+    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, 0, t0,
+                              selm_sim_fluid_state(&sim));
     snap_step = 0;
   }
-  while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end * (1 - 1e-14))) {
-    const double tstop = fixed ? t_end : fmin(t_end, fmin(next_row, next_snap));
+  while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end)) {
+    const double tstop =
+        fixed ? t_end : fmin(t_end, fmin(cadence_next(&rows), cadence_next(&snaps)));
     if ((rc = selm_sim_step(&sim, tstop))) {
       numerical = rc == SELM_ENUMERIC || rc == SELM_ESOLVER;
       break;
     }
     double complex *w = selm_sim_fluid_state(&sim);
-    if (due(sc, sim.step, sim.t, sc->output.every, &next_row))
+    if (due(sc, sim.step, sim.t, &rows))
       rc = selm_record_row(&rec, &sim.fluid, &sim.fft, sim.step, sim.t, w);
-    if (!rc && due(sc, sim.step, sim.t, sc->output.snapshot_every, &next_snap)) {
+    if (!rc && due(sc, sim.step, sim.t, &snaps)) {
       rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t, w);
       snap_step = sim.step;
     }

@@ -19,8 +19,10 @@ void selm_sim_free(selm_sim *o) {
 
 static int build(const selm_scene *sc, double t0, selm_sim *o) {
   int rc;
-  if (SUNContext_Create(NULL, &o->ctx)) return selm_fail(SELM_ESOLVER, "SUNContext_Create failed");
-  if ((rc = selm_fluid_init(&o->fluid, sc->n, sc->dx, sc->viscosity, sc->density, &sc->shear)))
+  if (SUNContext_Create(NULL, &o->ctx))
+    return selm_fail(SELM_ESOLVER, "SUNContext_Create failed");
+  if ((rc = selm_fluid_init(&o->fluid, sc->n, sc->dx, sc->viscosity, sc->density,
+                            &sc->shear)))
     return rc;
   o->have_fluid = true;
   o->fluid.branch = selm_shear_branch(&sc->shear, t0);
@@ -29,7 +31,8 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
   o->sys.fluid = &o->fluid;
   if ((rc = selm_state_create(o->ctx, &o->sys, &o->y))) return rc;
   if (!(o->good = N_VClone(o->y))) return selm_fail(SELM_ENOMEM, "out of memory");
-  if ((rc = selm_initial_fluid(sc, &o->fluid, &o->fft, t0, selm_state_fluid(o->y)))) return rc;
+  if ((rc = selm_initial_fluid(sc, &o->fluid, &o->fft, t0, selm_state_fluid(o->y))))
+    return rc;
   return selm_stepper_create(sc, &o->sys, o->ctx, t0, o->y, &o->stepper);
 }
 
@@ -51,18 +54,31 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   N_VScale(1.0, sim->y, sim->good);
   sim->t_good = sim->t;
   double t;
+  /* Adaptive runs stop at the remap so they remap exactly at s = +-1/2; fixed-step
+   * runs remap at the end of the step that crossed. */
+  const bool fixed = sc->integrator.step > 0;
+  int next_branch;
+  const double t_remap =
+      fixed ? INFINITY
+            : selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
+  /* A remap within roundoff of the caller's stop is taken there, not a step later. */
+  if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
   if (selm_stepper_step(sim->stepper, tstop, sim->y, &t))
-    return selm_fail_context(SELM_ESOLVER, "the integrator failed in step %ld after t = %.9g: ",
-                             sim->step + 1, sim->t_good);
+    return selm_fail_context(
+        SELM_ESOLVER, "the integrator failed in step %ld after t = %.9g: ", sim->step + 1,
+        sim->t_good);
   sim->step++;
   /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
-  sim->t = sc->integrator.step > 0 ? sim->step * sc->integrator.step : t;
+  sim->t = fixed ? sim->step * sc->integrator.step : t;
   if (!isfinite(N_VDotProd(sim->y, sim->y)))
-    return selm_fail(SELM_ENUMERIC,
-                     "numerical failure in step %ld at t = %.9g: the fluid velocity is not "
-                     "finite (NaN or Inf); the last good state is at t = %.9g",
-                     sim->step, sim->t, sim->t_good);
-  const int branch = selm_shear_branch(&sc->shear, sim->t);
+    return selm_fail(
+        SELM_ENUMERIC,
+        "numerical failure in step %ld at t = %.9g: the fluid velocity is not "
+        "finite (NaN or Inf); the last good state is at t = %.9g",
+        sim->step, sim->t, sim->t_good);
+  const int branch =
+      sim->t >= t_remap ? next_branch
+                        : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
   if (branch != sim->fluid.branch) {
     double removed;
     selm_fluid_remap(&sim->fluid, sim->t, branch, selm_sim_fluid_state(sim), &removed);

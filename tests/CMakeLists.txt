@@ -16,4 +16,7 @@ selm_test(test_symbols foundation)
 
 selm_test(test_remap foundation)
 selm_test(test_order foundation)
+selm_test(test_couette foundation)
+selm_test(test_methods foundation)
+target_compile_definitions(test_methods PRIVATE SELM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_subdirectory(bad_scenes)

@@ -147,10 +147,9 @@ static int check_kelvin_through_remaps(void) {
     const double t0 = sim.t;
     REQUIRE_OK(selm_sim_step(&sim, sc.duration));
     ref_propagate_steady(&ref, w, t0, sim.t);
-    const int branch = selm_shear_branch(&sc.shear, sim.t);
-    if (branch != ref.branch) {
+    if (sim.fluid.branch != ref.branch) {
       double removed;
-      selm_fluid_remap(&ref, sim.t, branch, w, &removed);
+      selm_fluid_remap(&ref, sim.t, sim.fluid.branch, w, &removed);
       printf("remap at t = %.2f (strain %.2f): energy fraction removed %.2e\n", sim.t,
              selm_shear_strain(&sc.shear, sim.t), removed);
     }
