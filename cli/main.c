@@ -16,6 +16,7 @@
 #include "error.h"
 #include "run.h"
 #include "scene.h"
+#include "sim.h"
 #include "selm_version.h"
 
 enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2, EXIT_NUMERIC = 3 };
@@ -133,6 +134,22 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
   return exit_code(rc);
 }
 
+/* Build everything the scene names, as a run would, without integrating: this also
+ * catches what only a built model can check (tables, stability, snapshots). */
+static int check_scene(selm_scene *sc, const char *path) {
+  sc->fft_planner = SELM_FFT_ESTIMATE; /* planning quality is irrelevant here */
+  selm_sim sim;
+  const int rc = selm_sim_create(sc, 0.0, &sim);
+  if (rc) {
+    fprintf(stderr, "selm: %s\n", selm_last_error());
+    return exit_code(rc);
+  }
+  printf("%s: ok (%s, %d x %d x %d, %.6g %s)\n", path, sim.stepper->method, sc->n[0],
+         sc->n[1], sc->n[2], sc->duration, sc->units.time);
+  selm_sim_free(&sim);
+  return 0;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) return usage(stderr, EXIT_USAGE);
   const char *cmd = argv[1];
@@ -161,8 +178,7 @@ int main(int argc, char **argv) {
     return exit_code(rc);
   }
   if (is_check) {
-    printf("%s: ok\n", a.scene);
-    code = 0;
+    code = check_scene(&sc, a.scene);
   } else {
     if (is_demo && !a.output) a.output = "demo.h5";
     code = run_scene(&sc, &a);

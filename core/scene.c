@@ -157,12 +157,10 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
     s->integrator.table = strdup(
         s->integrator.method == SELM_METHOD_ERK ? "ARK324L2SA_ERK_4_2_3" : "ARK324L2SA");
   long order = 5;
-  TRY(selm_yaml_long(&in, "max_order", 1, 5, &order));
   if (s->integrator.method != SELM_METHOD_CVODE && selm_yaml_has(&in, "max_order"))
     return selm_yaml_error(&in, "max_order", "applies to method cvode only");
+  TRY(selm_yaml_long(&in, "max_order", 1, 5, &order));
   s->integrator.max_order = (int)order;
-  s->integrator.stability_check = true;
-  TRY(selm_yaml_bool(&in, "stability_check", &s->integrator.stability_check));
 
   const bool fixed = selm_yaml_has(&in, "step");
   const bool rtol = selm_yaml_has(&in, "rtol"), atol = selm_yaml_has(&in, "atol");
@@ -179,6 +177,13 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   if (fixed && s->integrator.method == SELM_METHOD_CVODE)
     return selm_yaml_error(&in, "step",
                            "CVODE (BDF) chooses its own steps; give rtol and atol");
+  /* The stability check guards fixed explicit steps; elsewhere it would do nothing. */
+  if (selm_yaml_has(&in, "stability_check") &&
+      !(fixed && s->integrator.method == SELM_METHOD_ERK))
+    return selm_yaml_error(&in, "stability_check",
+                           "applies to method erk with a fixed step only");
+  s->integrator.stability_check = true;
+  TRY(selm_yaml_bool(&in, "stability_check", &s->integrator.stability_check));
   if (fixed) {
     TRY(selm_yaml_double(&in, "step", &s->integrator.step));
     TRY(positive(&in, "step", s->integrator.step));
@@ -238,7 +243,7 @@ static char *default_output(const char *scene_path) {
 
 static int parse_output(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {"file", "every", "snapshot_every", NULL};
-  selm_ynode o;
+  selm_ynode o = *root; /* messages about defaults point at the root */
   int rc = section(root, "output", keys, &o);
   if (rc && rc != SELM_YAML_ABSENT) return rc;
   const bool have = rc == SELM_OK;
@@ -343,6 +348,11 @@ static int parse_initial(const selm_ynode *root, selm_scene *s) {
       TRY(parse_mode(&it, s, &s->initial.modes[i]));
     }
   }
+  if (kind == SELM_INIT_SNAPSHOT && s->start_at_rest)
+    return selm_yaml_error(
+        &in, "type",
+        "a snapshot already holds w' = u - U; with shear.start: rest the "
+        "background would be subtracted twice (use start: sheared)");
   if (kind == SELM_INIT_SNAPSHOT) {
     char *file = NULL;
     NEED(&in, "file", selm_yaml_string(&in, "file", &file));

@@ -93,9 +93,6 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   if (numerical) {
     /* Keep the last good state; the failure message is the run's status. */
     snprintf(status, sizeof status, "failed: %s", selm_last_error());
-    sim.t = sim.t_good;
-    sim.step--;
-    N_VScale(1.0, sim.good, sim.y);
     rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
                               selm_sim_fluid_state(&sim));
   } else if (!rc && snap_step != sim.step) {

@@ -39,7 +39,7 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
 int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim) {
   memset(sim, 0, sizeof *sim);
   sim->scene = sc;
-  sim->t = sim->t_good = t0;
+  sim->t = t0;
   const int rc = build(sc, t0, sim);
   if (rc) selm_sim_free(sim);
   return rc;
@@ -49,10 +49,18 @@ int selm_sim_reset(selm_sim *sim) {
   return selm_stepper_reset(sim->stepper, sim->t, sim->y);
 }
 
+/* Go back to the state before the failed step; returns code. */
+static int restore(selm_sim *sim, double t_good, int code) {
+  N_VScale(1.0, sim->good, sim->y);
+  sim->t = t_good;
+  sim->step--;
+  return code;
+}
+
 int selm_sim_step(selm_sim *sim, double tstop) {
   const selm_scene *sc = sim->scene;
   N_VScale(1.0, sim->y, sim->good);
-  sim->t_good = sim->t;
+  const double t_good = sim->t;
   double t;
   /* Adaptive runs stop at the remap so they remap exactly at s = +-1/2; fixed-step
    * runs remap at the end of the step that crossed. */
@@ -63,19 +71,21 @@ int selm_sim_step(selm_sim *sim, double tstop) {
             : selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
   /* A remap within roundoff of the caller's stop is taken there, not a step later. */
   if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
-  if (selm_stepper_step(sim->stepper, tstop, sim->y, &t))
-    return selm_fail_context(
-        SELM_ESOLVER, "the integrator failed in step %ld after t = %.9g: ", sim->step + 1,
-        sim->t_good);
   sim->step++;
+  if (selm_stepper_step(sim->stepper, tstop, sim->y, &t))
+    return restore(sim, t_good,
+                   selm_fail_context(SELM_ESOLVER,
+                                     "the integrator failed in step %ld after t = %.9g: ",
+                                     sim->step, t_good));
   /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
   sim->t = fixed ? sim->step * sc->integrator.step : t;
   if (!isfinite(N_VDotProd(sim->y, sim->y)))
-    return selm_fail(
-        SELM_ENUMERIC,
-        "numerical failure in step %ld at t = %.9g: the fluid velocity is not "
-        "finite (NaN or Inf); the last good state is at t = %.9g",
-        sim->step, sim->t, sim->t_good);
+    return restore(
+        sim, t_good,
+        selm_fail(SELM_ENUMERIC,
+                  "numerical failure in step %ld at t = %.9g: the fluid velocity "
+                  "is not finite (NaN or Inf); the last good state is at t = %.9g",
+                  sim->step, sim->t, t_good));
   const int branch =
       sim->t >= t_remap ? next_branch
                         : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);

@@ -22,9 +22,9 @@ typedef struct {
   selm_fft fft;
   selm_system sys;
   N_Vector y;    /* the state */
-  N_Vector good; /* the state before the last step */
+  N_Vector good; /* the state before the current step */
   selm_stepper stepper;
-  double t, t_good;
+  double t;
   long step;
   long remaps;
   double removed_energy_max; /* largest fraction a remap's re-projection removed */
@@ -44,8 +44,8 @@ int selm_sim_reset(selm_sim *sim);
 
 /* One step, never past tstop for adaptive integrators. On failure (SELM_ENUMERIC
  * for a non-finite state, SELM_ESOLVER for an integrator failure) the message names
- * the step, the time and the quantity, and sim->good holds the last good state at
- * sim->t_good. */
+ * the step, the time and the quantity, and the simulation is back at the last good
+ * state (its time and step count too). */
 int selm_sim_step(selm_sim *sim, double tstop);
 
 #endif

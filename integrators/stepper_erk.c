@@ -3,6 +3,7 @@
  * work unless the scene sets stability_check: false (to study the instability). */
 #include <arkode/arkode_erkstep.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -77,12 +78,25 @@ static int check_stability(const selm_scene *sc, const selm_system *sys,
       name, ah, limit, h * limit / ah);
 }
 
+/* ARKODE 6.4's ERK tables (arkode_butcher_erk.h). Checked here first because
+ * ARKodeButcherTable_LoadERKByName prints its own error for an unknown name. */
+static const char *const erk_tables[] = {
+    "HEUN_EULER_2_1_2",     "BOGACKI_SHAMPINE_4_2_3", "ARK324L2SA_ERK_4_2_3",
+    "ZONNEVELD_5_3_4",      "ARK436L2SA_ERK_6_3_4",   "SAYFY_ABURUB_6_3_4",
+    "CASH_KARP_6_4_5",      "FEHLBERG_6_4_5",         "DORMAND_PRINCE_7_4_5",
+    "ARK548L2SA_ERK_8_4_5", "VERNER_8_5_6",           "FEHLBERG_13_7_8",
+    "KNOTH_WOLKE_3_3",      "ARK437L2SA_ERK_7_3_4",   "ARK548L2SAb_ERK_8_4_5"};
+
 static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
                      selm_stepper st) {
   char name[96];
   const char *t = sc->integrator.table;
-  snprintf(name, sizeof name, "%s%s", strncmp(t, "ARKODE_", 7) ? "ARKODE_" : "", t);
-  ARKodeButcherTable B = ARKodeButcherTable_LoadERKByName(name);
+  if (!strncmp(t, "ARKODE_", 7)) t += 7;
+  bool known = false;
+  for (size_t i = 0; i < sizeof erk_tables / sizeof erk_tables[0]; i++)
+    known |= !strcmp(erk_tables[i], t);
+  snprintf(name, sizeof name, "ARKODE_%s", t);
+  ARKodeButcherTable B = known ? ARKodeButcherTable_LoadERKByName(name) : NULL;
   if (!B)
     return selm_scene_error(
         sc, "integrator.table",

@@ -8,7 +8,8 @@ void ref_propagate_steady(const selm_fluid *f, double complex *w, double t0, dou
   const double sa = rate * t0 - f->branch, sb = rate * t1 - f->branch, dt = t1 - t0;
   /* int s dt and int s^2 dt over [t0, t1] for s linear in t */
   const double is1 = rate != 0 ? (sb * sb - sa * sa) / (2 * rate) : sa * dt;
-  const double is2 = rate != 0 ? (sb * sb * sb - sa * sa * sa) / (3 * rate) : sa * sa * dt;
+  const double is2 =
+      rate != 0 ? (sb * sb * sb - sa * sa * sa) / (3 * rate) : sa * sa * dt;
   selm_mode_iter it;
   selm_mode m0;
   for (selm_mode_iter_init(&it, &f->sym, sa); selm_mode_iter_next(&it, &m0);) {
@@ -32,7 +33,8 @@ void ref_propagate_steady(const selm_fluid *f, double complex *w, double t0, dou
   }
 }
 
-double ref_rel_diff(const selm_fluid *f, const double complex *a, const double complex *b) {
+double ref_rel_diff(const selm_fluid *f, const double complex *a,
+                    const double complex *b) {
   double num = 0, den = 0;
   for (size_t i = 0; i < 3 * f->lat.nspec; i++) {
     num = fmax(num, cabs(a[i] - b[i]));
@@ -49,12 +51,14 @@ static double forced(double a, double om, double t0, double t1) {
   return (at1 - exp(-a * (t1 - t0)) * at0) / den;
 }
 
-void ref_propagate_sawtooth(const selm_fluid *f, double complex *w, double t0, double t1) {
+void ref_propagate_sawtooth(const selm_fluid *f, double complex *w, double t0,
+                            double t1) {
   const double nu = f->mu / f->rho, g0 = f->shear.amplitude, om = f->shear.omega;
   for (int m3 = 0; m3 < f->lat.n[2]; m3++) {
     const size_t idx = selm_lattice_spec_index(&f->lat, 0, 0, m3);
     const double a = nu * f->sym.c[2][m3];
     /* dw/dt = -a w + g0 om^2 sin(om t) sawtooth */
-    w[idx] = exp(-a * (t1 - t0)) * w[idx] + g0 * om * om * f->sawtooth[m3] * forced(a, om, t0, t1);
+    w[idx] = exp(-a * (t1 - t0)) * w[idx] +
+             g0 * om * om * f->sawtooth[m3] * forced(a, om, t0, t1);
   }
 }

@@ -25,6 +25,7 @@ void ref_propagate_steady(const selm_fluid *f, double complex *w, double t0, dou
 void ref_propagate_sawtooth(const selm_fluid *f, double complex *w, double t0, double t1);
 
 /* Relative max-norm difference max|a - b| / max|b| over 3 components. */
-double ref_rel_diff(const selm_fluid *f, const double complex *a, const double complex *b);
+double ref_rel_diff(const selm_fluid *f, const double complex *a,
+                    const double complex *b);
 
 #endif

@@ -15,7 +15,7 @@ shear:
   rate: 0.1
   start: rest
 integrator:
-  method: imex
+  method: erk
   step: 0.01
   stability_check: yes  # <-- YAML 1.2: only true/false
 run:

@@ -13,7 +13,7 @@ temperature: 0
 shear:
   protocol: steady
   rate: 0.1
-  start: rest
+  start: sheared
 integrator:
   method: imex
   step: 0.01

@@ -26,8 +26,10 @@ static double series(double zp, double L, double nu, double t) {
 }
 
 /* Max |u_x - series| / V over the nodes at time t_end, for an N-point lattice of
- * length 1 sheared at rate; *semi gets the deviation from the semi-discrete exact solution. */
-static double couette_error(int n, double rate, double t_end, double *semi, long *remaps) {
+ * length 1 sheared at rate; *semi gets the deviation from the semi-discrete exact
+ * solution. */
+static double couette_error(int n, double rate, double t_end, double *semi,
+                            long *remaps) {
   const double L = 1.0, nu = 1.0, dx = L / n, V = rate * L;
   char text[1024];
   snprintf(text, sizeof text,
@@ -40,7 +42,8 @@ static double couette_error(int n, double rate, double t_end, double *semi, long
            n, n, dx, nu, rate, t_end);
   selm_scene sc;
   selm_sim sim;
-  if (selm_scene_parse("couette", text, strlen(text), &sc) || selm_sim_create(&sc, 0, &sim))
+  if (selm_scene_parse("couette", text, strlen(text), &sc) ||
+      selm_sim_create(&sc, 0, &sim))
     return NAN;
   const size_t len = 3 * sim.fluid.lat.nspec;
   double complex *ref = malloc(sizeof *ref * len);
@@ -76,18 +79,21 @@ int main(void) {
     printf("N = %2d: |u - series|/V = %.3e", n, err);
     if (n > 16) printf(" (ratio %.2f; O(dx^2) predicts 4)", prev / err);
     printf(", |u - semi-discrete exact| = %.2e\n", semi);
-    CHECK(semi < 1e-8, "N = %d: lattice solution deviates from the exact semi-discrete one by "
-                       "%.3e", n, semi);
+    CHECK(semi < 1e-8,
+          "N = %d: lattice solution deviates from the exact semi-discrete one by "
+          "%.3e",
+          n, semi);
     if (n == 64)
-      CHECK(fabs(prev / err - 4) < 0.4, "convergence to the series is not O(dx^2): ratio %.2f",
-            prev / err);
+      CHECK(fabs(prev / err - 4) < 0.4,
+            "convergence to the series is not O(dx^2): ratio %.2f", prev / err);
     prev = err;
   }
   /* Fast enough to cross two remaps: the sawtooth modes are not affected by them. */
   double semi;
   long remaps;
   couette_error(16, 30.0, 0.06, &semi, &remaps);
-  printf("through %ld remaps (strain 1.8): |u - semi-discrete exact| = %.2e\n", remaps, semi);
+  printf("through %ld remaps (strain 1.8): |u - semi-discrete exact| = %.2e\n", remaps,
+         semi);
   CHECK(remaps == 2, "expected 2 remaps, got %ld", remaps);
   CHECK(semi < 1e-8, "start-up Couette through remaps deviates by %.3e", semi);
   TEST_END();

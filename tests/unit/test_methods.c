@@ -14,8 +14,8 @@
 #include "sim.h"
 #include "testing.h"
 
-static const char *const methods[3] = {"method: imex, table: ARK436L2SA",
-                                       "method: cvode", "method: erk, table: DORMAND_PRINCE_7_4_5"};
+static const char *const methods[3] = {"method: imex, table: ARK436L2SA", "method: cvode",
+                                       "method: erk, table: DORMAND_PRINCE_7_4_5"};
 
 /* Kelvin modes and start-up shear through two remaps (strain 2.25). */
 static int scene_text(char *buf, size_t cap, const char *method, const char *steps) {
@@ -66,8 +66,8 @@ static double method_error(const char *method, double rtol, double complex **fin
   *final = malloc(sizeof **final * len);
   memcpy(*final, selm_sim_fluid_state(&sim), sizeof **final * len);
   *ffts_step = sim.fft.count;
-  printf("  %-42s rtol %.0e: %5ld steps, %ld remap(s), error vs exact %.2e\n", method, rtol,
-         sim.step, sim.remaps, err);
+  printf("  %-42s rtol %.0e: %5ld steps, %ld remap(s), error vs exact %.2e\n", method,
+         rtol, sim.step, sim.remaps, err);
   free(w);
   selm_fluid_free(&ref);
   selm_sim_free(&sim);
@@ -87,7 +87,8 @@ static void check_agreement(void) {
       /* global error within a modest multiple of the requested tolerance */
       CHECK(err[r][m] < 50 * rtols[r], "%s at rtol %g: error %.3e", methods[m], rtols[r],
             err[r][m]);
-      CHECK(ffts == 0, "%s: %ld FFTs in a fluid-only deterministic run", methods[m], ffts);
+      CHECK(ffts == 0, "%s: %ld FFTs in a fluid-only deterministic run", methods[m],
+            ffts);
     }
   const size_t len = 3 * 12 * 12 * 7;
   for (int r = 0; r < 2; r++)
@@ -97,20 +98,23 @@ static void check_agreement(void) {
         d = fmax(d, cabs(fin[r][m][i] - fin[r][0][i]));
         s = fmax(s, cabs(fin[r][0][i]));
       }
-      printf("  |%s - ARKStep| / max = %.2e at rtol %.0e\n", m == 1 ? "CVODE" : "ERK", d / s,
-             rtols[r]);
-      CHECK(d / s < 100 * rtols[r], "method %d differs from ARKStep by %.3e at rtol %g", m, d / s,
-            rtols[r]);
+      printf("  |%s - ARKStep| / max = %.2e at rtol %.0e\n", m == 1 ? "CVODE" : "ERK",
+             d / s, rtols[r]);
+      CHECK(d / s < 100 * rtols[r], "method %d differs from ARKStep by %.3e at rtol %g",
+            m, d / s, rtols[r]);
     }
   for (int m = 0; m < 3; m++)
-    CHECK(err[1][m] < err[0][m] / 10, "%s: tightening rtol 100x reduced the error only from %.3e "
-                                      "to %.3e", methods[m], err[0][m], err[1][m]);
+    CHECK(err[1][m] < err[0][m] / 10,
+          "%s: tightening rtol 100x reduced the error only from %.3e "
+          "to %.3e",
+          methods[m], err[0][m], err[1][m]);
   for (int r = 0; r < 2; r++)
     for (int m = 0; m < 3; m++) free(fin[r][m]);
 }
 
 /* Every value of every dataset in the file is finite. */
-static herr_t check_finite(hid_t loc, const char *name, const H5O_info_t *info, void *bad) {
+static herr_t check_finite(hid_t loc, const char *name, const H5O_info_t *info,
+                           void *bad) {
   if (info->type != H5O_TYPE_DATASET) return 0;
   hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
   hid_t type = H5Dget_type(d);
@@ -147,7 +151,8 @@ static void check_erk_instability(const char *dir) {
   int rc = selm_run(&sc, &opt, NULL);
   printf("ERK beyond its stability limit: %s\n", selm_last_error());
   CHECK(rc == SELM_EINVAL, "an unstable explicit step was not refused (rc %d)", rc);
-  CHECK(strstr(selm_last_error(), "integrator.step") != NULL, "message does not name the key");
+  CHECK(strstr(selm_last_error(), "integrator.step") != NULL,
+        "message does not name the key");
   CHECK(access(path, F_OK) != 0, "a refused scene left an output file");
   selm_scene_free(&sc);
   /* run anyway: the blow-up stops with a diagnostic, the output has no NaN */
@@ -159,7 +164,8 @@ static void check_erk_instability(const char *dir) {
   rc = selm_run(&sc, &opt, NULL);
   const char *msg = selm_last_error();
   printf("forced to run: %s\n", msg);
-  CHECK(rc == SELM_ENUMERIC, "the blow-up was not reported as a numerical failure (rc %d)", rc);
+  CHECK(rc == SELM_ENUMERIC,
+        "the blow-up was not reported as a numerical failure (rc %d)", rc);
   CHECK(strstr(msg, "step") && strstr(msg, "t =") && strstr(msg, "not finite"),
         "the diagnostic does not name the step, the time and the quantity");
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -197,11 +203,63 @@ static void check_demo_ffts(const char *dir) {
   selm_run_stats st;
   const int rc = selm_run(&sc, &opt, &st);
   CHECK(rc == SELM_OK, "demo run failed: %s", selm_last_error());
-  printf("demo scene: %ld steps, %ld FFTs in steps, %ld for output\n", st.steps, st.ffts_step,
-         st.ffts_output);
+  printf("demo scene: %ld steps, %ld FFTs in steps, %ld for output\n", st.steps,
+         st.ffts_step, st.ffts_output);
   CHECK(st.ffts_step == 0, "the fluid-only demo did %ld FFTs in its steps", st.ffts_step);
   CHECK(st.ffts_output > 0, "the output FFTs were not counted");
   selm_scene_free(&sc);
+  unlink(path);
+}
+
+/* A run seeded from the last snapshot of an earlier run starts from that state. The
+ * earlier run ends at strain 1 (lattice strain 0 after one remap). */
+static void check_snapshot_restart(const char *dir) {
+  char text[2048], path[512];
+  snprintf(path, sizeof path, "%s/first.h5", dir);
+  /* fixed steps, so the re-integration below takes exactly the same steps */
+  snprintf(text, sizeof text,
+           "grid: {N: 12, dx: 1.0}\n"
+           "fluid: {viscosity: 0.2, density: 1.0}\n"
+           "shear: {protocol: steady, rate: 0.5, start: rest}\n"
+           "integrator: {method: imex, step: 0.05}\n"
+           "run: {duration: 2.0}\n"
+           "initial:\n  type: modes\n  modes:\n"
+           "    - {m: [2, 1, -3], amplitude: [0.3, 0.5, 0.2], phase: 0.4}\n"
+           "fft: {planner: estimate}\n");
+  selm_scene a, b;
+  selm_scene_parse("first.yaml", text, strlen(text), &a);
+  selm_run_options opt = {.output = path, .force = true};
+  CHECK(selm_run(&a, &opt, NULL) == SELM_OK, "first run: %s", selm_last_error());
+  char second[2048];
+  snprintf(second, sizeof second,
+           "grid: {N: 12, dx: 1.0}\n"
+           "fluid: {viscosity: 0.2, density: 1.0}\n"
+           "shear: {protocol: steady, rate: 0.5}\n"
+           "integrator: {method: imex, rtol: 1e-8, atol: 1e-11}\n"
+           "run: {duration: 1.0}\n"
+           "initial: {type: snapshot, file: %s}\n"
+           "fft: {planner: estimate}\n",
+           path);
+  if (selm_scene_parse("second.yaml", second, strlen(second), &b)) {
+    CHECK(0, "second scene: %s", selm_last_error());
+    selm_scene_free(&a);
+    return;
+  }
+  /* the first run's final state, integrated again to compare */
+  selm_sim sa, sb;
+  selm_sim_create(&a, 0.0, &sa);
+  while (sa.step < a.steps) selm_sim_step(&sa, a.duration);
+  CHECK(selm_sim_create(&b, 0.0, &sb) == SELM_OK, "seeding from a snapshot: %s",
+        selm_last_error());
+  const double d =
+      ref_rel_diff(&sa.fluid, selm_sim_fluid_state(&sb), selm_sim_fluid_state(&sa));
+  printf("restart from a snapshot at strain 1: |initial - earlier final| / max = %.2e\n",
+         d);
+  CHECK(d < 1e-13, "the seeded state differs from the snapshot by %.3e", d);
+  selm_sim_free(&sa);
+  selm_sim_free(&sb);
+  selm_scene_free(&a);
+  selm_scene_free(&b);
   unlink(path);
 }
 
@@ -211,6 +269,7 @@ int main(void) {
   check_agreement();
   check_erk_instability(dir);
   check_demo_ffts(dir);
+  check_snapshot_restart(dir);
   rmdir(dir);
   TEST_END();
 }

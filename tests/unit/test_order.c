@@ -19,12 +19,15 @@ typedef struct {
   double viscosity, duration;
   const char *shear; /* the scene's shear mapping */
   const char *initial;
-  bool oscillatory;  /* which reference solution applies */
+  bool oscillatory; /* which reference solution applies */
 } problem;
 
 /* Kelvin modes under steady shear over strain 0..0.45: no remap, smooth in time. */
 static const problem nonstiff = {
-    {8, 8, 8}, 0.5, 1.0, "{protocol: steady, rate: 0.45}",
+    {8, 8, 8},
+    0.5,
+    1.0,
+    "{protocol: steady, rate: 0.45}",
     "  type: modes\n  modes:\n"
     "    - {m: [1, 0, 1], amplitude: [1.0, 0.0, -1.0]}\n"
     "    - {m: [2, 1, 1], amplitude: [0.3, 0.5, 0.2], phase: 0.4}\n"
@@ -34,9 +37,10 @@ static const problem nonstiff = {
  * sawtooth term forces every mode (0, 0, m3), up to a = 4 nu / dx^2 = 600, so the
  * finest forced modes have a h >= 100 while their forced response is smooth in time
  * (the Prothero-Robinson situation where order reduction shows). */
-static const problem stiff = {{64, 4, 64}, 150.0, 6.283185307179586,
-                              "{protocol: oscillatory, amplitude: 0.4, omega: 1.0}",
-                              "  type: zero\n", true};
+static const problem stiff = {
+    {64, 4, 64},       150.0,
+    6.283185307179586, "{protocol: oscillatory, amplitude: 0.4, omega: 1.0}",
+    "  type: zero\n",  true};
 
 /* Relative error at the end of a fixed-step run with `steps` steps; amax_h gets the
  * lattice's largest decay rate times the step. */
@@ -51,7 +55,8 @@ static double run_error(const problem *p, const char *table, int steps, double *
            "run: {steps: %d}\n"
            "initial:\n%s"
            "fft: {planner: estimate}\n",
-           p->n[0], p->n[1], p->n[2], p->viscosity, p->shear, table, h, steps, p->initial);
+           p->n[0], p->n[1], p->n[2], p->viscosity, p->shear, table, h, steps,
+           p->initial);
   selm_scene sc;
   selm_sim sim;
   if (selm_scene_parse("order", text, strlen(text), &sc)) return NAN;
@@ -92,13 +97,14 @@ int main(void) {
       printf("  h=T/%d: %.3e", steps[i], err[i]);
     }
     const double order = log2(err[2] / err[3]);
-    printf("\n    observed order (last pair) %.3f, expected %d; pairs:", order, expected[k]);
+    printf("\n    observed order (last pair) %.3f, expected %d; pairs:", order,
+           expected[k]);
     for (int i = 0; i < 3; i++) printf(" %.3f", log2(err[i] / err[i + 1]));
     printf("\n");
-    CHECK(err[3] > 1e-13, "%s: error %.3e too close to roundoff to measure an order", tables[k],
-          err[3]);
-    CHECK(fabs(order - expected[k]) <= 0.2, "%s: observed order %.3f, expected %d", tables[k],
-          order, expected[k]);
+    CHECK(err[3] > 1e-13, "%s: error %.3e too close to roundoff to measure an order",
+          tables[k], err[3]);
+    CHECK(fabs(order - expected[k]) <= 0.2, "%s: observed order %.3f, expected %d",
+          tables[k], order, expected[k]);
   }
   /* Stiff: the largest forced rate a_max times h is at least 100. */
   const int ssteps[3] = {8, 16, 32};
@@ -109,11 +115,12 @@ int main(void) {
       err[i] = run_error(&stiff, tables[k], ssteps[i], &amax_h[i]);
       printf("  a_max h = %.0f: error %.3e", amax_h[i], err[i]);
       CHECK(amax_h[i] >= 100, "the stiff case has a_max h = %.1f < 100", amax_h[i]);
-      CHECK(isfinite(err[i]) && err[i] < 1.0, "%s unstable at a_max h = %.0f (error %.3e)",
-            tables[k], amax_h[i], err[i]);
+      CHECK(isfinite(err[i]) && err[i] < 1.0,
+            "%s unstable at a_max h = %.0f (error %.3e)", tables[k], amax_h[i], err[i]);
     }
-    printf("\n    observed order in the stiff regime: %.2f, %.2f (reported, not required)\n",
-           log2(err[0] / err[1]), log2(err[1] / err[2]));
+    printf(
+        "\n    observed order in the stiff regime: %.2f, %.2f (reported, not required)\n",
+        log2(err[0] / err[1]), log2(err[1] / err[2]));
   }
   TEST_END();
 }

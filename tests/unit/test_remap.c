@@ -36,7 +36,8 @@ static int check_permutation(int n) {
   CHECK(bad == 0, "N=%d: remap is not a permutation (%zu entries)", n, bad);
   /* +1 then -1 is the identity, bit for bit */
   selm_remap_spectrum(&lat, b, 3, -1, work);
-  CHECK(!memcmp(a, b, sizeof *a * 3 * ns), "N=%d: remap(+1) then remap(-1) is not identity", n);
+  CHECK(!memcmp(a, b, sizeof *a * 3 * ns),
+        "N=%d: remap(+1) then remap(-1) is not identity", n);
   /* +2 equals +1 twice */
   memcpy(b, a, sizeof *a * 3 * ns);
   selm_remap_spectrum(&lat, b, 3, 2, work);
@@ -59,7 +60,8 @@ static int check_real_space(int n) {
   REQUIRE_OK(selm_fft_init(&fft, &lat, SELM_FFT_ESTIMATE));
   const size_t nr = lat.nreal, ns = lat.nspec;
   double *old = malloc(sizeof *old * nr);
-  double complex *spec = malloc(sizeof *spec * ns), *work = malloc(sizeof *work * n * lat.n2h);
+  double complex *spec = malloc(sizeof *spec * ns),
+                 *work = malloc(sizeof *work * n * lat.n2h);
   srand(7);
   for (size_t i = 0; i < nr; i++) old[i] = fft.real[i] = 2.0 * rand() / RAND_MAX - 1;
   selm_fft_forward(&fft, 1);
@@ -109,7 +111,8 @@ static void check_smooth_removal(void) {
     /* O(dx^4): the ratio tends to 16; the last pair must be within 10% of it. */
     if (n > 32) printf("  (ratio to N/2: %.2f, O(dx^4) predicts 16)", prev / r);
     if (n == 128)
-      CHECK(fabs(prev / r - 16) < 1.6, "removal does not scale as dx^4: ratio %.2f", prev / r);
+      CHECK(fabs(prev / r - 16) < 1.6, "removal does not scale as dx^4: ratio %.2f",
+            prev / r);
     printf("\n");
     CHECK(r >= 0 && r < 0.02, "removed fraction %.3e out of range", r);
     prev = r;
@@ -155,11 +158,13 @@ static int check_kelvin_through_remaps(void) {
     }
     worst = fmax(worst, ref_rel_diff(&ref, selm_sim_fluid_state(&sim), w));
   }
-  printf("Kelvin modes through %ld remaps: max relative error vs the semi-discrete solution "
-         "= %.2e\n",
-         sim.remaps, worst);
+  printf(
+      "Kelvin modes through %ld remaps: max relative error vs the semi-discrete solution "
+      "= %.2e\n",
+      sim.remaps, worst);
   CHECK(sim.remaps == 3, "expected 3 remaps, got %ld", sim.remaps);
-  CHECK(worst < 1e-9, "integrated Kelvin modes deviate from the exact solution by %.3e", worst);
+  CHECK(worst < 1e-9, "integrated Kelvin modes deviate from the exact solution by %.3e",
+        worst);
   free(w);
   selm_fluid_free(&ref);
   selm_sim_free(&sim);

@@ -13,7 +13,8 @@
 static const selm_lattice *L_;
 static double at(const double *f, int i1, int i2, int i3) {
   const int *n = L_->n;
-  return f[selm_lattice_real_index(L_, selm_lattice_wrap(i1, n[0]), selm_lattice_wrap(i2, n[1]),
+  return f[selm_lattice_real_index(L_, selm_lattice_wrap(i1, n[0]),
+                                   selm_lattice_wrap(i2, n[1]),
                                    selm_lattice_wrap(i3, n[2]))];
 }
 
@@ -43,7 +44,8 @@ static double max_abs(const double *f, size_t n) {
 }
 
 /* Weighted real inner product of two half spectra (Parseval for real fields). */
-static double inner(const selm_fluid *f, const double complex *a, const double complex *b) {
+static double inner(const selm_fluid *f, const double complex *a,
+                    const double complex *b) {
   double s = 0;
   const size_t ns = f->lat.nspec;
   selm_mode_iter it;
@@ -79,8 +81,8 @@ static int check_lattice(const int n[3], double dx, unsigned seed) {
         for (int k = 0; k < n[2]; k++) {
           const double *fc = w + c * nr;
           ref[c * nr + selm_lattice_real_index(&f.lat, i, j, k)] =
-              ((1 + s * s) * d2(fc, i, j, k, 0) + d2(fc, i, j, k, 1) + d2(fc, i, j, k, 2) -
-               2 * s * dcross13(fc, i, j, k)) /
+              ((1 + s * s) * d2(fc, i, j, k, 0) + d2(fc, i, j, k, 1) +
+               d2(fc, i, j, k, 2) - 2 * s * dcross13(fc, i, j, k)) /
               (dx * dx);
         }
   selm_mode_iter it;
@@ -98,9 +100,10 @@ static int check_lattice(const int n[3], double dx, unsigned seed) {
   double err = 0;
   for (size_t i = 0; i < 3 * nr; i++) err = fmax(err, fabs(fft.real[i] - ref[i]));
   const double scale = max_abs(ref, 3 * nr);
-  printf("N = %d x %d x %d, s = %+.4f: Laplacian  |symbol - stencil| / max = %.2e\n", n[0],
-         n[1], n[2], s, err / scale);
-  CHECK(err <= 1e-12 * scale, "Laplacian symbol differs from the stencils by %.3e", err / scale);
+  printf("N = %d x %d x %d, s = %+.4f: Laplacian  |symbol - stencil| / max = %.2e\n",
+         n[0], n[1], n[2], s, err / scale);
+  CHECK(err <= 1e-12 * scale, "Laplacian symbol differs from the stencils by %.3e",
+        err / scale);
   CHECK(lap_zero_off_origin == 0, "l >= 0 at %d modes with k != 0 (max %.3e)",
         lap_zero_off_origin, lap_max);
 
@@ -139,20 +142,21 @@ static int check_lattice(const int n[3], double dx, unsigned seed) {
   memcpy(pb, b, sizeof *b * 3 * ns);
   selm_fluid_project(&f, s, pb);
   const double lhs = inner(&f, pw, b), rhs = inner(&f, wh, pb);
-  CHECK(fabs(lhs - rhs) <= 1e-12 * (fabs(lhs) + fabs(rhs)), "<Pa,b> = %.15g != <a,Pb> = %.15g",
-        lhs, rhs);
+  CHECK(fabs(lhs - rhs) <= 1e-12 * (fabs(lhs) + fabs(rhs)),
+        "<Pa,b> = %.15g != <a,Pb> = %.15g", lhs, rhs);
   selm_fft_backward(&fft, pw, 3);
   memcpy(w, fft.real, sizeof *w * 3 * nr);
   err = 0;
   for (int i = 0; i < n[0]; i++)
     for (int j = 0; j < n[1]; j++)
       for (int k = 0; k < n[2]; k++)
-        err = fmax(err, fabs(d1(w, i, j, k, 0) + d1(w + nr, i, j, k, 1) +
-                             d1(w + 2 * nr, i, j, k, 2) - s * d1(w + 2 * nr, i, j, k, 0)) /
-                            dx);
+        err =
+            fmax(err, fabs(d1(w, i, j, k, 0) + d1(w + nr, i, j, k, 1) +
+                           d1(w + 2 * nr, i, j, k, 2) - s * d1(w + 2 * nr, i, j, k, 0)) /
+                          dx);
   const double vscale = max_abs(w, 3 * nr) / dx;
-  printf("%*s projection: |PPw - Pw| = %.1e, <Pa,b>-<a,Pb> = %.1e, max|div Pw| = %.1e\n", 28,
-         "", idem / norm, fabs(lhs - rhs) / fabs(lhs), err / vscale);
+  printf("%*s projection: |PPw - Pw| = %.1e, <Pa,b>-<a,Pb> = %.1e, max|div Pw| = %.1e\n",
+         28, "", idem / norm, fabs(lhs - rhs) / fabs(lhs), err / vscale);
   CHECK(err <= 1e-13 * vscale, "projected field not divergence-free: %.3e", err / vscale);
 
   /* The modal solve inverts (I - gamma nu l) exactly. */

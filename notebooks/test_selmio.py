@@ -1,0 +1,151 @@
+"""Unit test of selmio on a selm output file (the demo run by ctest).
+
+    /usr/bin/python3 test_selmio.py OUT.h5
+
+Checks the metadata and units, the shapes, that the helpers agree with the raw file
+(u = w + U, node coordinates, profiles), and, for the start-up problem, that the
+fluid is at rest in the lab at t = 0 (which fixes the sign and origin of U).
+Exits non-zero on the first failure.
+"""
+
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import selmio  # noqa: E402
+
+SERIES = {"step", "t", "strain", "strain_lattice", "shear_rate", "kinetic_energy",
+          "max_divergence"}
+STATS = {"steps", "step_attempts", "error_test_failures", "nonlinear_iterations",
+         "rhs_explicit", "rhs_implicit", "linear_solves", "remaps",
+         "remap_removed_energy_max", "ffts_step", "ffts_output", "wall_seconds",
+         "last_step_size"}
+
+
+def check(cond, what):
+    if not cond:
+        raise AssertionError(what)
+    print(f"ok  {what}")
+
+
+def main(path):
+    with selmio.open(path) as out, h5py.File(path, "r") as raw:
+        # --- metadata
+        check(out.status == "completed" and out.completed, f"status {out.status!r}")
+        check(bool(out.version) and bool(out.git) and bool(out.created), "version")
+        check(len(out.scene_text) > 0 and isinstance(out.scene_text, str), "scene text")
+        u = out.units
+        check({"system", "length", "time", "mass", "temperature", "k_B"} <= set(u),
+              "units keys")
+        check(all(isinstance(u[k], str) for k in ("length", "time", "mass")),
+              "unit strings decoded")
+        g = out.grid
+        n1, n2, n3 = g["N"]
+        dx = g["dx"]
+        check(np.allclose(g["L"], np.array(g["N"]) * dx), "L = N dx")
+        check(abs(g["zbar"] - (n3 - 1) * dx / 2) < 1e-12 * g["L"][2],
+              "zbar = (N3 - 1) dx / 2")
+        check({"viscosity", "density", "temperature"} <= set(out.fluid), "fluid keys")
+        check({"protocol", "rate", "amplitude", "omega", "start"} <= set(out.shear),
+              "shear keys")
+        check(set(out.run_statistics) == STATS, "run statistics keys")
+        meta = out.metadata()
+        check(meta["grid"]["N"] == g["N"] and meta["status"] == out.status, "metadata")
+
+        # --- units from the file
+        tu = out.timeseries_units()
+        L_, T_, M_ = u["length"], u["time"], u["mass"]
+        check(tu["t"] == T_ and tu["shear_rate"] == f"{T_}^-1"
+              and tu["kinetic_energy"] == f"{M_} {L_}^2 {T_}^-2"
+              and tu["max_divergence"] == f"{T_}^-1" and tu["strain"] == "1",
+              f"time-series units {tu}")
+        check(out.velocity_units == f"{L_} {T_}^-1", "velocity units")
+
+        # --- time series
+        ts = out.timeseries()
+        nrow = len(ts["t"])
+        check(set(ts) == SERIES and all(len(v) == nrow for v in ts.values()),
+              "time-series columns")
+        check(ts["step"].dtype.kind == "i" and np.all(np.diff(ts["t"]) > 0),
+              "steps are ints, t increases")
+        check(np.allclose(ts["strain"], selmio.strain(out.shear, ts["t"]),
+                          rtol=1e-12, atol=1e-12), "strain = S(t)")
+        check(np.allclose(ts["shear_rate"], out.shear_rate(ts["t"]), rtol=1e-12,
+                          atol=0), "shear_rate from the protocol")
+        branch = ts["strain"] - ts["strain_lattice"]
+        check(np.allclose(branch, np.rint(branch), atol=1e-9)
+              and np.all(np.abs(ts["strain_lattice"]) <= 0.5 + 1e-9),
+              "lattice strain = S - integer, in [-1/2, 1/2]")
+        if out.shear["protocol"] == "steady":
+            check(out.run_statistics["remaps"] == abs(round(branch[-1] - branch[0])),
+                  "remaps counted")
+        check(out.run_statistics["steps"] == ts["step"][-1], "steps = last row's step")
+
+        # --- snapshots
+        n = out.n_snapshots
+        shape = (3, n1, n2, n3)
+        info = out.snapshot_info()
+        check(set(info) == {"step", "t", "strain", "strain_lattice"}
+              and all(len(v) == n for v in info.values()), "snapshot metadata")
+        check(n >= 1 and out.w().shape == (n,) + shape and out.w(-1).shape == shape,
+              f"w shapes ({n} snapshots of {shape})")
+        check(np.array_equal(out.w(-1), raw["fields/velocity"][n - 1]), "w(-1) is raw")
+        check(np.isclose(out.snapshot_times[-1], ts["t"][-1]), "last snapshot at t_end")
+
+        # --- u = w + U, coordinates, profiles
+        zc = np.arange(n3) * dx - g["zbar"]
+        allu = out.velocity()
+        for i in range(n):
+            t = out.snapshot_times[i]
+            rate = float(out.shear_rate(t))
+            wraw = raw["fields/velocity"][i]
+            ui = out.velocity(i)
+            expect = wraw.copy()
+            expect[0] += rate * zc[None, None, :]
+            if not (np.allclose(ui, expect, rtol=0, atol=1e-12 * (1 + abs(rate) * g["L"][2]))
+                    and np.array_equal(ui[1:], wraw[1:])
+                    and np.allclose(allu[i], ui, rtol=0, atol=0)):
+                check(False, f"u = w + U at snapshot {i}")
+            U = out.background(i)
+            if not np.allclose(ui - wraw, U, rtol=0, atol=1e-12):
+                check(False, f"background at snapshot {i}")
+            z, ux = out.profile_ux(i)
+            if not np.allclose(ux, ui[0].mean(axis=(0, 1)), rtol=0, atol=1e-12):
+                check(False, f"profile at snapshot {i}")
+        check(True, "u = w + U, background and profiles at every snapshot")
+        z, uxall = out.profile_ux()
+        check(uxall.shape == (n, n3) and np.allclose(z, np.arange(n3) * dx),
+              "profile_ux() shapes")
+        k = n // 2
+        x, y, zz = out.node_coordinates(k)
+        s = out.snapshot_lattice_strains[k]
+        ii, jj, kk = np.meshgrid(np.arange(n1), np.arange(n2), np.arange(n3),
+                                 indexing="ij")
+        check(x.shape == (n1, n2, n3)
+              and np.allclose(x, ii * dx + s * kk * dx) and np.allclose(y, jj * dx)
+              and np.allclose(zz, kk * dx), f"node coordinates at s = {s:.3g}")
+        xw = out.node_coordinates(k, wrap=True)[0]
+        check(np.all((xw >= 0) & (xw < g["L"][0])), "wrapped x in [0, L1)")
+
+        # --- the start-up problem: at rest in the lab at t = 0
+        if out.shear["start"] == "rest" and out.snapshot_times[0] == 0:
+            V = abs(out.shear_rate(0.0)) * g["L"][2]
+            u0 = out.velocity(0)
+            check(np.max(np.abs(u0[0])) < 1e-12 * V and np.max(np.abs(u0[2])) < 1e-12 * V,
+                  "fluid at rest at t = 0 (u_x = u_z = 0)")
+            if out.name == "demo":  # the scene's shearing wave: u_y = cos(2 pi (i + 2k)/N)
+                wave = np.cos(2 * np.pi * (ii / n1 + 2 * kk / n3))
+                check(np.allclose(u0[1], wave, atol=1e-12), "demo's initial Kelvin wave")
+        with selmio.open(path) as again:
+            again_ts = again.timeseries()
+        check(np.array_equal(again_ts["t"], ts["t"]), "reopen")
+    print("selmio_unit: all checks passed")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: test_selmio.py OUT.h5")
+    main(sys.argv[1])
