@@ -1,0 +1,3 @@
+# Benchmarks (not tests): bench/run runs them and prints a stable table.
+add_executable(bench_fluid bench_fluid.c)
+target_link_libraries(bench_fluid PRIVATE selm_integrators)

@@ -219,23 +219,25 @@ static double min_quotient(N_Vector num, N_Vector denom) {
   return m;
 }
 
+/* z += a x over n entries; z and x never alias here (see linear_combination). */
+static inline void axpy(sunindextype n, double a, const double *restrict x,
+                        double *restrict z) {
+  for (sunindextype j = 0; j < n; j++) z[j] += a * x[j];
+}
+
+/* z = sum_i c_i X_i in blocks that stay in L1, so each input is read once and z is
+ * written once (ARKODE's stage sums combine up to 2s vectors). As in SUNDIALS' own
+ * vectors, z may be X[0] but no other X[i]. */
+enum { BLOCK = 1024 };
+
 static int linear_combination(int nv, double *c, N_Vector *X, N_Vector z) {
   double *zd = D(z);
+  const double *x0 = D(X[0]);
   const sunindextype n = N(z);
-  int start = 0;
-  if (X[0] == z) { /* z = c0 z + sum_{i>0} ci Xi */
-    if (c[0] != 1.0)
-      for (sunindextype j = 0; j < n; j++) zd[j] *= c[0];
-    start = 1;
-  } else {
-    const double *x0 = D(X[0]);
-    for (sunindextype j = 0; j < n; j++) zd[j] = c[0] * x0[j];
-    start = 1;
-  }
-  for (int i = start; i < nv; i++) {
-    const double *xi = D(X[i]);
-    const double ci = c[i];
-    for (sunindextype j = 0; j < n; j++) zd[j] += ci * xi[j];
+  for (sunindextype b = 0; b < n; b += BLOCK) {
+    const sunindextype m = b + BLOCK < n ? BLOCK : n - b;
+    for (sunindextype j = b; j < b + m; j++) zd[j] = c[0] * x0[j];
+    for (int i = 1; i < nv; i++) axpy(m, c[i], D(X[i]) + b, zd + b);
   }
   return 0;
 }
