@@ -9,7 +9,7 @@
 
 void selm_sim_free(selm_sim *o) {
   selm_stepper_destroy(o->stepper);
-  if (o->y) N_VDestroy(o->y);
+  selm_state_destroy(o->y);
   if (o->good) N_VDestroy(o->good);
   if (o->have_fft) selm_fft_free(&o->fft);
   if (o->have_fluid) selm_fluid_free(&o->fluid);

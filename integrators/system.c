@@ -9,13 +9,22 @@ int selm_state_create(SUNContext ctx, const selm_system *sys, N_Vector *y) {
   parts[0] = selm_nvector_new((sunindextype)selm_fluid_state_length(sys->fluid), ctx);
   if (!parts[0]) return selm_fail(SELM_ENOMEM, "state: cannot allocate the fluid vector");
   *y = N_VNew_ManyVector(1, parts, ctx);
-  /* The ManyVector references its subvectors; give ownership to it. */
   if (!*y) {
     N_VDestroy(parts[0]);
     return selm_fail(SELM_ENOMEM, "state: cannot create the ManyVector");
   }
   N_VConst(0.0, *y);
   return SELM_OK;
+}
+
+void selm_state_destroy(N_Vector y) {
+  if (!y) return;
+  const sunindextype n = N_VGetNumSubvectors_ManyVector(y);
+  N_Vector parts[2];
+  for (sunindextype i = 0; i < n && i < 2; i++)
+    parts[i] = N_VGetSubvector_ManyVector(y, i);
+  N_VDestroy(y);
+  for (sunindextype i = 0; i < n && i < 2; i++) N_VDestroy(parts[i]);
 }
 
 double complex *selm_state_fluid(N_Vector y) {

@@ -24,6 +24,10 @@ typedef struct {
 /* A new state vector for sys, set to zero. */
 int selm_state_create(SUNContext ctx, const selm_system *sys, N_Vector *y);
 
+/* Destroy a state made by selm_state_create (a ManyVector does not own the
+ * subvectors it was built from; its clones do). */
+void selm_state_destroy(N_Vector y);
+
 /* The fluid half spectrum inside y. */
 double complex *selm_state_fluid(N_Vector y);
 
