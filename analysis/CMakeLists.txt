@@ -1,4 +1,5 @@
-# analysis: stress estimators, rheology fits and sweeps (see the open issues);
-# for now only the layer the command line links against.
-add_library(selm_analysis INTERFACE)
-target_link_libraries(selm_analysis INTERFACE selm_integrators)
+# analysis: statistics of time series (stats.c); stress estimators, rheology fits and
+# sweeps to come (see the open issues).
+add_library(selm_analysis STATIC stats.c)
+target_include_directories(selm_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(selm_analysis PUBLIC selm_integrators GSL::gsl)

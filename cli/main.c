@@ -25,7 +25,7 @@ static const char usage_text[] =
     "usage: selm <command> [options]\n"
     "\n"
     "commands:\n"
-    "  run SCENE.yaml [-o OUT.h5] [--force] [-q]\n"
+    "  run SCENE.yaml [-o OUT.h5] [--force] [-q] [--resume CHECKPOINT]\n"
     "                 integrate the scene; writes OUT.h5 (default: the scene's\n"
     "                 output.file, else SCENE.h5 in the current directory)\n"
     "  check SCENE.yaml\n"
@@ -37,6 +37,7 @@ static const char usage_text[] =
     "options:\n"
     "  -o, --output FILE  output file\n"
     "  --force            overwrite an existing output file\n"
+    "  --resume FILE      continue from a checkpoint (scene key checkpoint)\n"
     "  -q, --quiet        no progress line and no statistics\n"
     "  --version          print the version\n"
     "\n"
@@ -61,7 +62,8 @@ static int exit_code(int rc) {
 }
 
 static void print_stats(const selm_run_stats *s) {
-  const double per = s->steps > 0 ? 1.0 / (double)s->steps : 0.0;
+  const long n = s->steps - s->step0; /* steps taken by this process */
+  const double per = n > 0 ? 1.0 / (double)n : 0.0;
   fprintf(stderr,
           "selm: run statistics\n"
           "  method               %s\n"
@@ -70,18 +72,21 @@ static void print_stats(const selm_run_stats *s) {
           "  nonlinear iterations %ld, linear solves %ld\n"
           "  remaps               %ld (largest energy fraction removed %.3g)\n"
           "  FFTs                 %ld in steps (%.2f per step), %ld for output\n"
+          "  normal variates      %ld (%.1f per step)\n"
           "  last step size       %.6g\n"
           "  wall time            %.3f s (%.1f steps/s)\n",
           s->method, s->steps, s->integrator.attempts, s->integrator.error_fails,
           s->rhs_explicit, s->rhs_implicit, s->rhs_explicit * per, s->rhs_implicit * per,
           s->integrator.nonlin_iters, s->linear_solves, s->remaps, s->removed_energy_max,
-          s->ffts_step, s->ffts_step * per, s->ffts_output, s->integrator.last_step,
-          s->wall_seconds, s->wall_seconds > 0 ? s->steps / s->wall_seconds : 0.0);
+          s->ffts_step, s->ffts_step * per, s->ffts_output, s->variates,
+          s->variates * per, s->integrator.last_step, s->wall_seconds,
+          s->wall_seconds > 0 ? n / s->wall_seconds : 0.0);
 }
 
 typedef struct {
   const char *scene;
   const char *output;
+  const char *resume;
   bool force, quiet, help;
 } cli_args;
 
@@ -95,6 +100,12 @@ static int parse_args(int argc, char **argv, bool want_scene, cli_args *a) {
         return EXIT_USAGE;
       }
       a->output = argv[i];
+    } else if (!strcmp(s, "--resume")) {
+      if (++i >= argc) {
+        fprintf(stderr, "selm: --resume needs a checkpoint file\n");
+        return EXIT_USAGE;
+      }
+      a->resume = argv[i];
     } else if (!strcmp(s, "--force")) {
       a->force = true;
     } else if (!strcmp(s, "-q") || !strcmp(s, "--quiet")) {
@@ -122,7 +133,8 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
   selm_run_options opt = {.output = a->output,
                           .force = a->force,
                           .progress = !a->quiet && isatty(fileno(stderr)),
-                          .print_stats = !a->quiet};
+                          .print_stats = !a->quiet,
+                          .resume = a->resume};
   selm_run_stats stats;
   memset(&stats, 0, sizeof stats);
   const int rc = selm_run(sc, &opt, &stats);

@@ -319,3 +319,77 @@ int selm_h5_read_element(const char *path, const char *dset, hsize_t index,
   H5Fclose(file);
   return rc;
 }
+
+int selm_h5_dataset_doubles(selm_h5 *h, const char *path, const double *v, size_t n) {
+  const hsize_t dims[1] = {n};
+  hid_t space = H5Screate_simple(1, dims, NULL);
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t d =
+      H5Dcreate2(h->file, path, H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  int rc = SELM_OK;
+  if (d < 0 || H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0)
+    rc = selm_fail(SELM_EIO, "%s: cannot write dataset %s", h->part, path);
+  if (d >= 0) H5Dclose(d);
+  H5Pclose(lcpl);
+  H5Sclose(space);
+  return rc;
+}
+
+int selm_h5_open_read(const char *path, hid_t *file) {
+  quiet_hdf5();
+  *file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (*file < 0) return selm_fail(SELM_EIO, "%s: cannot open as an HDF5 file", path);
+  return SELM_OK;
+}
+
+int selm_h5_read_doubles(hid_t file, const char *path, double *v, size_t n) {
+  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+  if (d < 0) return selm_fail(SELM_EIO, "no dataset %s", path);
+  hid_t sp = H5Dget_space(d);
+  const hssize_t have = H5Sget_simple_extent_npoints(sp);
+  int rc = SELM_OK;
+  if (have != (hssize_t)n)
+    rc = selm_fail(SELM_EIO, "dataset %s has %lld values, expected %zu", path,
+                   (long long)have, n);
+  else if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0)
+    rc = selm_fail(SELM_EIO, "cannot read dataset %s", path);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return rc;
+}
+
+static int read_attr(hid_t file, const char *obj, const char *name, hid_t type, void *v) {
+  hid_t a = H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return selm_fail(SELM_EIO, "no attribute %s on %s", name, obj);
+  const int rc = H5Aread(a, type, v) < 0
+                     ? selm_fail(SELM_EIO, "cannot read attribute %s", name)
+                     : SELM_OK;
+  H5Aclose(a);
+  return rc;
+}
+
+int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, double *v) {
+  return read_attr(file, obj, name, H5T_NATIVE_DOUBLE, v);
+}
+
+int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *v) {
+  return read_attr(file, obj, name, H5T_NATIVE_LONG, v);
+}
+
+int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char **v) {
+  hid_t a = H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return selm_fail(SELM_EIO, "no attribute %s on %s", name, obj);
+  hid_t t = H5Aget_type(a);
+  const size_t n = H5Tget_size(t);
+  int rc = SELM_OK;
+  *v = calloc(n + 1, 1);
+  if (!*v)
+    rc = selm_fail(SELM_ENOMEM, "out of memory");
+  else if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) > 0 ||
+           H5Aread(a, t, *v) < 0)
+    rc = selm_fail(SELM_EIO, "attribute %s is not a fixed-length string", name);
+  H5Tclose(t);
+  H5Aclose(a);
+  return rc;
+}

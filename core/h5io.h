@@ -66,6 +66,18 @@ int selm_h5_frames_open(selm_h5 *h, const char *path, int rank, const hsize_t *d
 int selm_h5_frames_append(selm_h5_frames *f, const double *frame);
 void selm_h5_frames_close(selm_h5_frames *f);
 
+/* A 1-D double dataset with n values. */
+int selm_h5_dataset_doubles(selm_h5 *h, const char *path, const double *v, size_t n);
+
+/* Reading an existing file. */
+int selm_h5_open_read(const char *path, hid_t *file);
+/* Read a 1-D double dataset that must hold exactly n values. */
+int selm_h5_read_doubles(hid_t file, const char *path, double *v, size_t n);
+int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, double *v);
+int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *v);
+/* *v is malloc'd; the caller frees it. */
+int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char **v);
+
 /* Read the last frame of dataset dset in file path; its frame dims must equal dims.
  * frame receives prod(dims) doubles. */
 int selm_h5_read_last_frame(const char *path, const char *dset, int rank,

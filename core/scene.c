@@ -76,15 +76,83 @@ static int parse_fluid(const selm_ynode *root, selm_scene *s) {
   return positive(&f, "density", s->density);
 }
 
+/* k * unit for an integer k, to relative roundoff. */
+static bool is_multiple(double x, double unit) {
+  const double k = round(x / unit);
+  return k >= 1 && fabs(x - k * unit) <= 1e-9 * x;
+}
+
 static int parse_temperature(const selm_ynode *root, selm_scene *s) {
   s->temperature = 0.0;
   TRY(selm_yaml_double(root, "temperature", &s->temperature));
   if (s->temperature < 0)
     return selm_yaml_error(root, "temperature", "must be >= 0 (got %g)", s->temperature);
-  if (s->temperature > 0)
-    return selm_yaml_error(root, "temperature",
-                           "thermal fluctuations (temperature > 0) are not implemented "
-                           "yet; use 0");
+  return SELM_OK;
+}
+
+/* noise: the stochastic splitting layer; needs temperature > 0 and a fixed step. */
+static int parse_noise(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"scheme", "seed", "base_step", NULL};
+  static const char *const schemes[] = {"fdt", "em", "exp", NULL};
+  selm_ynode nz = *root;
+  s->noise.scheme = SELM_NOISE_FDT;
+  s->noise.seed = 1;
+  s->noise.base_step = s->integrator.step;
+  s->noise.substeps = 1;
+  int rc = section(root, "noise", keys, &nz);
+  if (rc && rc != SELM_YAML_ABSENT) return rc;
+  if (s->temperature == 0) {
+    if (rc == SELM_OK)
+      return selm_yaml_error(root, "noise",
+                             "needs temperature > 0 (there is no noise at 0)");
+    return SELM_OK;
+  }
+  if (s->integrator.method == SELM_METHOD_CVODE)
+    return selm_yaml_error(
+        root, "temperature",
+        "thermal noise is injected between fixed steps; CVODE is adaptive "
+        "(use method imex or erk with a fixed step)");
+  if (!(s->integrator.step > 0))
+    return selm_yaml_error(
+        root, "temperature",
+        "thermal noise needs a fixed integrator.step (the splitting layer "
+        "injects it between steps)");
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  int scheme = SELM_NOISE_FDT;
+  TRY(selm_yaml_enum(&nz, "scheme", schemes, &scheme));
+  s->noise.scheme = (selm_noise_scheme)scheme;
+  long seed = 1;
+  TRY(selm_yaml_long(&nz, "seed", 0, 9223372036854775807L, &seed));
+  s->noise.seed = (unsigned long long)seed;
+  TRY(selm_yaml_double(&nz, "base_step", &s->noise.base_step));
+  TRY(positive(&nz, "base_step", s->noise.base_step));
+  const double r = s->integrator.step / s->noise.base_step;
+  if (fabs(r - round(r)) > 1e-9 * r || round(r) < 1)
+    return selm_yaml_error(
+        &nz, "base_step",
+        "the integrator step %g must be a whole multiple of base_step %g",
+        s->integrator.step, s->noise.base_step);
+  if (round(r) > 4096)
+    return selm_yaml_error(&nz, "base_step", "step / base_step = %g exceeds 4096",
+                           round(r));
+  s->noise.substeps = (int)lround(r);
+  return SELM_OK;
+}
+
+/* checkpoint: periodic restart files (selm run --resume FILE). */
+static int parse_checkpoint(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"every", "file", NULL};
+  selm_ynode ck;
+  s->checkpoint.every = 0;
+  int rc = section(root, "checkpoint", keys, &ck);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  NEED(&ck, "every", selm_yaml_double(&ck, "every", &s->checkpoint.every));
+  TRY(positive(&ck, "every", s->checkpoint.every));
+  if (s->integrator.step > 0 && !is_multiple(s->checkpoint.every, s->integrator.step))
+    return selm_yaml_error(&ck, "every", "%g is not a whole number of fixed steps of %g",
+                           s->checkpoint.every, s->integrator.step);
+  TRY(selm_yaml_string(&ck, "file", &s->checkpoint.file));
   return SELM_OK;
 }
 
@@ -196,12 +264,6 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
     TRY(positive(&in, "atol", s->integrator.atol));
   }
   return SELM_OK;
-}
-
-/* k * unit for an integer k, to relative roundoff. */
-static bool is_multiple(double x, double unit) {
-  const double k = round(x / unit);
-  return k >= 1 && fabs(x - k * unit) <= 1e-9 * x;
 }
 
 static int parse_run(const selm_ynode *root, selm_scene *s) {
@@ -320,13 +382,17 @@ static char *resolve(const char *scene_path, const char *p) {
 }
 
 static int parse_initial(const selm_ynode *root, selm_scene *s) {
-  static const char *const keys[] = {"type", "modes", "file", NULL};
+  static const char *const keys[] = {"type", "modes", "file", "thermal", NULL};
   static const char *const types[] = {"zero", "modes", "snapshot", NULL};
   selm_ynode in;
   s->initial.kind = SELM_INIT_ZERO;
+  s->initial.thermal = false;
   int rc = section(root, "initial", keys, &in);
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (rc) return rc;
+  TRY(selm_yaml_bool(&in, "thermal", &s->initial.thermal));
+  if (s->initial.thermal && s->temperature == 0)
+    return selm_yaml_error(&in, "thermal", "an equilibrium sample needs temperature > 0");
   int kind = 0;
   NEED(&in, "type", selm_yaml_enum(&in, "type", types, &kind));
   s->initial.kind = (selm_init_kind)kind;
@@ -380,9 +446,9 @@ static int parse_fft(const selm_ynode *root, selm_scene *s) {
 }
 
 static int parse_document(selm_yaml *y, selm_scene *s) {
-  static const char *const keys[] = {"name",        "units",   "grid",       "fluid",
-                                     "temperature", "shear",   "integrator", "run",
-                                     "output",      "initial", "fft",        NULL};
+  static const char *const keys[] = {
+      "name",  "units", "grid",   "fluid",   "temperature", "shear", "integrator",
+      "noise", "run",   "output", "initial", "checkpoint",  "fft",   NULL};
   selm_ynode root;
   TRY(selm_yaml_root(y, &root));
   TRY(selm_yaml_keys(&root, keys));
@@ -393,9 +459,11 @@ static int parse_document(selm_yaml *y, selm_scene *s) {
   TRY(parse_temperature(&root, s));
   TRY(parse_shear(&root, s));
   TRY(parse_integrator(&root, s));
+  TRY(parse_noise(&root, s));
   TRY(parse_run(&root, s));
   TRY(parse_output(&root, s));
   TRY(parse_initial(&root, s));
+  TRY(parse_checkpoint(&root, s));
   TRY(parse_fft(&root, s));
   return SELM_OK;
 }
@@ -463,6 +531,7 @@ void selm_scene_free(selm_scene *s) {
   free(s->output.file);
   free(s->initial.modes);
   free(s->initial.file);
+  free(s->checkpoint.file);
   free(s->lines);
   memset(s, 0, sizeof *s);
 }

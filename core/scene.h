@@ -18,6 +18,8 @@
 
 typedef enum { SELM_METHOD_IMEX, SELM_METHOD_CVODE, SELM_METHOD_ERK } selm_method;
 typedef enum { SELM_INIT_ZERO, SELM_INIT_MODES, SELM_INIT_SNAPSHOT } selm_init_kind;
+/* The stochastic splitting schemes of DESIGN.md §5. */
+typedef enum { SELM_NOISE_FDT, SELM_NOISE_EM, SELM_NOISE_EXP } selm_noise_scheme;
 
 typedef struct {
   int m[3];            /* signed wave indices */
@@ -65,8 +67,21 @@ typedef struct {
     selm_init_kind kind;
     selm_scene_mode *modes;
     int nmodes;
-    char *file; /* snapshot source */
+    char *file;   /* snapshot source */
+    bool thermal; /* add an equilibrium sample at the scene's temperature */
   } initial;
+
+  struct {
+    selm_noise_scheme scheme;
+    unsigned long long seed;
+    double base_step; /* the Brownian path's finest step (same-path refinement) */
+    int substeps;     /* integrator.step / base_step */
+  } noise;
+
+  struct {
+    double every; /* 0: none */
+    char *file;
+  } checkpoint;
 
   selm_fft_planner fft_planner;
 

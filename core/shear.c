@@ -102,3 +102,25 @@ double selm_shear_next_remap(const selm_shear *sh, double t, int n, int *next) {
   }
   return INFINITY;
 }
+
+void selm_shear_branch_moments(const selm_shear *sh, double t0, double t1, int n,
+                               double *m1, double *m2) {
+  const double dt = t1 - t0;
+  double i1 = 0, i2 = 0; /* int S dt, int S^2 dt */
+  switch (sh->kind) {
+  case SELM_SHEAR_NONE:
+    break;
+  case SELM_SHEAR_STEADY:
+    i1 = sh->rate * (t1 * t1 - t0 * t0) / 2;
+    i2 = sh->rate * sh->rate * (t1 * t1 * t1 - t0 * t0 * t0) / 3;
+    break;
+  case SELM_SHEAR_OSCILLATORY: {
+    const double g = sh->amplitude, w = sh->omega;
+    i1 = g * (cos(w * t0) - cos(w * t1)) / w;
+    i2 = g * g * (dt / 2 - (sin(2 * w * t1) - sin(2 * w * t0)) / (4 * w));
+    break;
+  }
+  }
+  *m1 = i1 - n * dt;
+  *m2 = i2 - 2.0 * n * i1 + (double)n * n * dt;
+}

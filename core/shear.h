@@ -43,4 +43,9 @@ int selm_shear_branch_update(const selm_shear *sh, double t, int n);
  * they remap exactly at s = +-1/2 whatever their step sizes. */
 double selm_shear_next_remap(const selm_shear *sh, double t, int n, int *next);
 
+/* Moments of the branch strain s = S - n over [t0, t1]: *m1 = int s dt and
+ * *m2 = int s^2 dt (closed forms; they give the exact decay of a mode over a step). */
+void selm_shear_branch_moments(const selm_shear *sh, double t0, double t1, int n,
+                               double *m1, double *m2);
+
 #endif

@@ -52,15 +52,21 @@ static inline void selm_mode_iter_init(selm_mode_iter *it, const selm_symbols *s
   it->idx = 0;
 }
 
+/* The sheared Laplacian symbol l(k, s) of the mode with storage indices m. */
+static inline double selm_symbol_laplacian(const selm_symbols *sym, const int m[3],
+                                           double s) {
+  const double c1 = sym->c[0][m[0]], c2 = sym->c[1][m[1]], c3 = sym->c[2][m[2]];
+  return -c1 * (1.0 + s * s) - c2 - c3 + 2.0 * s * sym->s[0][m[0]] * sym->s[2][m[2]];
+}
+
 static inline void selm_mode_at(const selm_symbols *sym, double s, int m1, int m2, int m3,
                                 selm_mode *md) {
-  const double c1 = sym->c[0][m1], c2 = sym->c[1][m2], c3 = sym->c[2][m3];
   const double s1 = sym->s[0][m1], s2 = sym->s[1][m2], s3 = sym->s[2][m3];
   md->m[0] = m1;
   md->m[1] = m2;
   md->m[2] = m3;
   md->idx = selm_lattice_spec_index(sym->lat, m1, m2, m3);
-  md->lap = -c1 * (1.0 + s * s) - c2 - c3 + 2.0 * s * s1 * s3;
+  md->lap = selm_symbol_laplacian(sym, md->m, s);
   md->d[0] = s1;
   md->d[1] = s2;
   md->d[2] = s3 - s * s1;

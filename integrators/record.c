@@ -61,6 +61,15 @@ static int write_metadata(selm_record *r, const selm_scene *sc, const selm_fluid
   TRY(selm_h5_attr_string(h, "/shear", "background",
                           "U = shear_rate(t) (z - zbar) e_x; velocity = w + U"));
 
+  if (sc->temperature > 0) {
+    static const char *const schemes[] = {"fdt", "em", "exp"};
+    TRY(selm_h5_group(h, "/noise"));
+    TRY(selm_h5_attr_string(h, "/noise", "scheme", schemes[sc->noise.scheme]));
+    TRY(selm_h5_attr_long(h, "/noise", "seed", (long)sc->noise.seed));
+    TRY(selm_h5_attr_double(h, "/noise", "base_step", sc->noise.base_step));
+    TRY(selm_h5_attr_double(h, "/noise", "C0",
+                            u->kB * sc->temperature / (f->rho * pow(f->lat.dx, 3))));
+  }
   TRY(selm_h5_group(h, "/integrator"));
   TRY(selm_h5_attr_string(h, "/integrator", "method", method));
   TRY(selm_h5_attr_double(h, "/integrator", "step", sc->integrator.step));
@@ -149,6 +158,10 @@ static int write_stats(selm_record *r, const selm_run_stats *st) {
   TRY(selm_h5_attr_long(h, g, "linear_solves", st->linear_solves));
   TRY(selm_h5_attr_long(h, g, "remaps", st->remaps));
   TRY(selm_h5_attr_double(h, g, "remap_removed_energy_max", st->removed_energy_max));
+  TRY(selm_h5_attr_double(h, g, "remap_removed_energy_mean", st->removed_energy_mean));
+  TRY(selm_h5_attr_long(h, g, "normal_variates", st->variates));
+  TRY(selm_h5_attr_long(h, g, "checkpoints", st->checkpoints));
+  TRY(selm_h5_attr_long(h, g, "first_step", st->step0));
   TRY(selm_h5_attr_long(h, g, "ffts_step", st->ffts_step));
   TRY(selm_h5_attr_long(h, g, "ffts_output", st->ffts_output));
   TRY(selm_h5_attr_double(h, g, "wall_seconds", st->wall_seconds));

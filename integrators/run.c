@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "progress.h"
+#include "checkpoint.h"
 #include "record.h"
 #include "sim.h"
 
@@ -14,6 +15,8 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   st->steps = sim->step;
   st->remaps = sim->remaps;
   st->removed_energy_max = sim->removed_energy_max;
+  st->removed_energy_mean = sim->remaps ? sim->removed_energy_sum / sim->remaps : 0.0;
+  st->variates = sim->have_noise ? sim->noise.th.variates : 0;
   st->rhs_explicit = sim->sys.n_explicit;
   st->rhs_implicit = sim->sys.n_implicit;
   st->linear_solves = sim->sys.n_solves;
@@ -27,8 +30,16 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
  * so they do not drift); fixed-step runs count steps instead. */
 typedef struct {
   double t0, every;
-  long k;
+  long k;    /* index of the next output */
+  long last; /* step of the last output (-1: none) */
 } cadence;
+
+/* The cadence of a run that starts (or resumes) at time t. */
+static cadence cadence_from(double t0, double every, double t) {
+  cadence c = {t0, every, 1, -1};
+  if (every > 0) c.k = (long)floor((t - t0) / every * (1 + 1e-12)) + 1;
+  return c;
+}
 
 static double cadence_next(const cadence *c) {
   return c->every > 0 ? c->t0 + (double)c->k * c->every : INFINITY;
@@ -40,7 +51,10 @@ static bool due(const selm_scene *sc, long n, double t, cadence *c) {
   const double h = sc->integrator.step;
   const bool hit = h > 0 ? n % lround(c->every / h) == 0
                          : t >= cadence_next(c) - 1e-12 * fabs(cadence_next(c));
-  if (hit) c->k++;
+  if (hit) {
+    c->k++;
+    c->last = n;
+  }
   return hit;
 }
 
@@ -52,39 +66,56 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   const bool fixed = sc->integrator.step > 0;
   selm_sim sim;
   if ((rc = selm_sim_create(sc, t0, &sim))) return rc;
+  if (opt->resume && (rc = selm_checkpoint_read(&sim, opt->resume))) {
+    selm_sim_free(&sim);
+    return rc;
+  }
+  char ckpt[4096];
+  snprintf(ckpt, sizeof ckpt, "%s", sc->checkpoint.file ? sc->checkpoint.file : "");
+  if (!ckpt[0]) snprintf(ckpt, sizeof ckpt, "%s.ckpt", path);
   selm_record rec;
   if ((rc = selm_record_open(&rec, path, opt->force, sc, &sim.fluid,
                              sim.stepper->method))) {
     selm_sim_free(&sim);
     return rc;
   }
-  const double wall0 = selm_wall_seconds();
+  const double wall0 = selm_wall_seconds(), t_start = sim.t;
+  const long step0 = sim.step;
   selm_progress prog;
-  selm_progress_start(&prog, opt->progress, t0, t_end, 0, sc->units.time);
+  selm_progress_start(&prog, opt->progress, t_start, t_end, step0, sc->units.time);
 
-  cadence rows = {t0, sc->output.every, 1}, snaps = {t0, sc->output.snapshot_every, 1};
-  long snap_step = -1;
+  cadence rows = cadence_from(t0, sc->output.every, t_start);
+  cadence snaps = cadence_from(t0, sc->output.snapshot_every, t_start);
+  cadence ckpts = cadence_from(t0, sc->checkpoint.every, t_start);
+  long snap_step = -1, checkpoints = 0;
   bool numerical = false;
-  rc = selm_record_row(&rec, &sim.fluid, &sim.fft, 0, t0, selm_sim_fluid_state(&sim));
+  rc = selm_record_row(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
+                       selm_sim_fluid_field(&sim));
   if (!rc && sc->output.snapshot_every > 0) {
-    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, 0, t0,
-                              selm_sim_fluid_state(&sim));
-    snap_step = 0;
+    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
+                              selm_sim_fluid_field(&sim));
+    snap_step = sim.step;
   }
   while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end)) {
     const double tstop =
-        fixed ? t_end : fmin(t_end, fmin(cadence_next(&rows), cadence_next(&snaps)));
+        fixed ? t_end
+              : fmin(t_end, fmin(cadence_next(&rows),
+                                 fmin(cadence_next(&snaps), cadence_next(&ckpts))));
     if ((rc = selm_sim_step(&sim, tstop))) {
       numerical = rc == SELM_ENUMERIC || rc == SELM_ESOLVER;
       break;
     }
-    double complex *w = selm_sim_fluid_state(&sim);
     if (due(sc, sim.step, sim.t, &rows))
-      rc = selm_record_row(&rec, &sim.fluid, &sim.fft, sim.step, sim.t, w);
+      rc = selm_record_row(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
+                           selm_sim_fluid_field(&sim));
     if (!rc && due(sc, sim.step, sim.t, &snaps)) {
-      rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t, w);
+      rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
+                                selm_sim_fluid_field(&sim));
       snap_step = sim.step;
     }
+    if (!rc && due(sc, sim.step, sim.t, &ckpts) &&
+        !(rc = selm_checkpoint_write(&sim, ckpt)))
+      checkpoints++;
     selm_progress_update(&prog, sim.step, sim.t);
   }
   selm_progress_finish(&prog);
@@ -94,13 +125,19 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
     /* Keep the last good state; the failure message is the run's status. */
     snprintf(status, sizeof status, "failed: %s", selm_last_error());
     rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                              selm_sim_fluid_state(&sim));
+                              selm_sim_fluid_field(&sim));
   } else if (!rc && snap_step != sim.step) {
     rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                              selm_sim_fluid_state(&sim));
+                              selm_sim_fluid_field(&sim));
   }
+  /* A finished run that checkpoints leaves its final state to be continued. */
+  if (!rc && !numerical && sc->checkpoint.every > 0 && ckpts.last != sim.step &&
+      !(rc = selm_checkpoint_write(&sim, ckpt)))
+    checkpoints++;
   selm_run_stats st = {0};
   collect(&sim, &rec, &st);
+  st.checkpoints = checkpoints;
+  st.step0 = step0;
   st.wall_seconds = selm_wall_seconds() - wall0;
   const int rc_close = selm_record_close(&rec, &st, status, numerical || !rc);
   selm_sim_free(&sim);

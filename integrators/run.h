@@ -19,6 +19,7 @@ typedef struct {
   bool force;         /* overwrite an existing output file */
   bool progress;      /* progress line on stderr */
   bool print_stats;   /* integrator statistics on stderr at the end */
+  const char *resume; /* continue from this checkpoint */
 } selm_run_options;
 
 typedef struct {
@@ -27,6 +28,10 @@ typedef struct {
   long rhs_explicit, rhs_implicit, linear_solves; /* counted by the system */
   long ffts_step, ffts_output;                    /* component FFTs */
   double removed_energy_max;                      /* by a remap's re-projection */
+  double removed_energy_mean;                     /* over the remaps */
+  long variates;                                  /* normal variates drawn */
+  long checkpoints;                               /* checkpoint files written */
+  long step0;                                     /* the step the run started from */
   double wall_seconds;
   double t_final;
   char method[96];

@@ -1,6 +1,7 @@
 #include "sim.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
 
@@ -11,6 +12,8 @@ void selm_sim_free(selm_sim *o) {
   selm_stepper_destroy(o->stepper);
   selm_state_destroy(o->y);
   if (o->good) N_VDestroy(o->good);
+  if (o->have_noise) selm_splitting_free(&o->noise);
+  free(o->total);
   if (o->have_fft) selm_fft_free(&o->fft);
   if (o->have_fluid) selm_fluid_free(&o->fluid);
   if (o->ctx) SUNContext_Free(&o->ctx);
@@ -31,9 +34,32 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
   o->sys.fluid = &o->fluid;
   if ((rc = selm_state_create(o->ctx, &o->sys, &o->y))) return rc;
   if (!(o->good = N_VClone(o->y))) return selm_fail(SELM_ENOMEM, "out of memory");
-  if ((rc = selm_initial_fluid(sc, &o->fluid, &o->fft, t0, selm_state_fluid(o->y))))
-    return rc;
-  return selm_stepper_create(sc, &o->sys, o->ctx, t0, o->y, &o->stepper);
+  double complex *w = selm_state_fluid(o->y);
+  if ((rc = selm_initial_fluid(sc, &o->fluid, &o->fft, t0, w))) return rc;
+  if (sc->temperature > 0) { /* T = 0 builds no noise layer and draws no numbers */
+    if ((rc = selm_splitting_init(&o->noise, sc, &o->fluid))) return rc;
+    o->have_noise = true;
+    if (o->noise.thermal &&
+        !(o->total = malloc(sizeof *o->total * 3 * o->fluid.lat.nspec)))
+      return selm_fail(SELM_ENOMEM, "out of memory");
+    if (sc->initial.thermal)
+      selm_splitting_equilibrium(&o->noise, &o->fluid, selm_fluid_strain(&o->fluid, t0),
+                                 w);
+  }
+  if ((rc = selm_stepper_create(sc, &o->sys, o->ctx, t0, o->y, &o->stepper))) return rc;
+  if (o->have_noise) {
+    if ((rc = selm_splitting_attach(&o->noise, sc, o->stepper->table))) return rc;
+    o->sys.noise = &o->noise;
+  }
+  return SELM_OK;
+}
+
+double complex *selm_sim_fluid_field(selm_sim *sim) {
+  double complex *w = selm_state_fluid(sim->y);
+  if (!sim->total) return w;
+  const double complex *th = sim->noise.thermal;
+  for (size_t i = 0; i < 3 * sim->fluid.lat.nspec; i++) sim->total[i] = w[i] + th[i];
+  return sim->total;
 }
 
 int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim) {
@@ -71,6 +97,10 @@ int selm_sim_step(selm_sim *sim, double tstop) {
             : selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
   /* A remap within roundoff of the caller's stop is taken there, not a step later. */
   if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
+  if (sim->have_noise) { /* the step the noise layer completes */
+    sim->noise.step = (uint64_t)sim->step;
+    sim->noise.t0 = sim->t;
+  }
   sim->step++;
   if (selm_stepper_step(sim->stepper, tstop, sim->y, &t))
     return restore(sim, t_good,
@@ -86,14 +116,28 @@ int selm_sim_step(selm_sim *sim, double tstop) {
                   "numerical failure in step %ld at t = %.9g: the fluid velocity "
                   "is not finite (NaN or Inf); the last good state is at t = %.9g",
                   sim->step, sim->t, t_good));
+  if (sim->have_noise && sim->noise.thermal)
+    selm_splitting_exp_step(&sim->noise, &sim->fluid, sim->t);
   const int branch =
       sim->t >= t_remap ? next_branch
                         : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
   if (branch != sim->fluid.branch) {
+    const int delta = branch - sim->fluid.branch;
     double removed;
-    selm_fluid_remap(&sim->fluid, sim->t, branch, selm_sim_fluid_state(sim), &removed);
+    double complex *w = selm_sim_fluid_state(sim);
+    selm_fluid_remap(&sim->fluid, sim->t, branch, w, &removed);
+    if (sim->have_noise) {
+      /* the field that carries the noise loses about a fifth of its variance to the
+       * re-projection; the layer puts it back (DESIGN §3) */
+      double complex *noisy = selm_splitting_field(&sim->noise, w);
+      if (noisy != w) removed = selm_fluid_remap_field(&sim->fluid, sim->t, delta, noisy);
+      selm_thermal_restore_remap(&sim->noise.th, &sim->fluid,
+                                 selm_fluid_strain(&sim->fluid, sim->t), delta,
+                                 (uint64_t)sim->step, noisy);
+    }
     sim->remaps++;
     sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
+    sim->removed_energy_sum += removed;
     return selm_sim_reset(sim);
   }
   return SELM_OK;

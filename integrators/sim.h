@@ -12,6 +12,7 @@
 #include "fft.h"
 #include "fluid.h"
 #include "scene.h"
+#include "splitting.h"
 #include "stepper.h"
 #include "system.h"
 
@@ -28,16 +29,23 @@ typedef struct {
   long step;
   long remaps;
   double removed_energy_max; /* largest fraction a remap's re-projection removed */
-  bool have_fluid, have_fft;
+  double removed_energy_sum; /* summed over the remaps */
+  selm_splitting noise;      /* T > 0 only (sys.noise points to it) */
+  double complex *total;     /* exp: state + thermal part, for output */
+  bool have_fluid, have_fft, have_noise;
 } selm_sim;
 
 /* Build the scene's simulation at t0 with its initial state. */
 int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim);
 void selm_sim_free(selm_sim *sim);
 
+/* The fluid part of the integrator's state. */
 static inline double complex *selm_sim_fluid_state(selm_sim *sim) {
   return selm_state_fluid(sim->y);
 }
+
+/* The whole fluid field w': the state, plus the thermal part of the exp scheme. */
+double complex *selm_sim_fluid_field(selm_sim *sim);
 
 /* Restart the integrator from the current state (after the caller changed it). */
 int selm_sim_reset(selm_sim *sim);

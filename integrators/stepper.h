@@ -9,6 +9,8 @@
 #define SELM_STEPPER_H
 
 #include <stdbool.h>
+#include <stdio.h> /* arkode_butcher.h uses FILE without including it */
+#include <arkode/arkode_butcher.h>
 #include <sundials/sundials_nvector.h>
 
 #include "scene.h"
@@ -36,7 +38,11 @@ typedef struct {
 struct selm_stepper_s {
   const selm_stepper_ops *ops;
   void *content;
-  char method[96]; /* e.g. "ARKStep IMEX ARKODE_ARK324L2SA" */
+  char method[96]; /* e.g. "ARKStep IMEX ARK324L2SA" */
+  /* The table whose stability function maps a viscous mode over one fixed step (the
+   * DIRK part of an IMEX pair, the ERK table of ERKStep; NULL for CVODE): the noise
+   * layer needs it (DESIGN.md §5). Owned by the stepper. */
+  ARKodeButcherTable table;
 };
 
 /* Build the stepper the scene asks for, at (t0, y0). Scene problems (unknown table,

@@ -29,8 +29,8 @@ static int query(void *mem, double *t, double *gamma) {
   return ARKStepGetCurrentTime(mem, t) || ARKStepGetCurrentGamma(mem, gamma);
 }
 
-static int project_after_step(double t, N_Vector y, void *sys) {
-  selm_system_project(sys, t, y);
+static int after_step(double t, N_Vector y, void *sys) {
+  selm_system_after_step(sys, t, y);
   return 0;
 }
 
@@ -62,6 +62,8 @@ static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
 
 static void ark_destroy(selm_stepper st) {
   ark_content *c = st->content;
+  if (st->table) ARKodeButcherTable_Free(st->table);
+  st->table = NULL;
   if (c) {
     ARKStepFree(&c->mem);
     SUNLinSolFree(c->ls);
@@ -84,13 +86,15 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                             "ARK436L2SA, ARK437L2SA, ARK548L2SA, ARK548L2SAb",
                             sc->integrator.table);
   snprintf(st->method, sizeof st->method, "ARKStep IMEX %s", pairs[pair][0]);
+  if (!(st->table = ARKodeButcherTable_LoadDIRKByName(pairs[pair][1])))
+    return selm_fail(SELM_ESOLVER, "cannot load the ARKODE table %s", pairs[pair][1]);
   void *mem = c->mem;
   ARK(ARKStepSetUserData(mem, sys));
   ARK(ARKStepSetTableName(mem, pairs[pair][1], pairs[pair][2]));
   /* The Lagrange interpolant needs no RHS at the post-processed state (Hermite would
    * cost one f_E and one f_I per step). It must be chosen before the first step. */
   ARK(ARKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE));
-  ARK(ARKStepSetPostprocessStepFn(mem, project_after_step));
+  ARK(ARKStepSetPostprocessStepFn(mem, after_step));
   if (c->fixed) {
     ARK(ARKStepSetFixedStep(mem, sc->integrator.step));
   } else {

@@ -18,8 +18,8 @@ typedef struct {
 
 #define ERK(call) SELM_SUN(call, ERKStepGetReturnFlagName)
 
-static int project_after_step(double t, N_Vector y, void *sys) {
-  selm_system_project(sys, t, y);
+static int after_step(double t, N_Vector y, void *sys) {
+  selm_system_after_step(sys, t, y);
   return 0;
 }
 
@@ -50,6 +50,8 @@ static int erk_stats(selm_stepper st, selm_stepper_stats *s) {
 
 static void erk_destroy(selm_stepper st) {
   erk_content *c = st->content;
+  if (st->table) ARKodeButcherTable_Free(st->table);
+  st->table = NULL;
   if (c) {
     ERKStepFree(&c->mem);
     free(c);
@@ -105,14 +107,17 @@ static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
         t);
   int rc = c->fixed && sc->integrator.stability_check ? check_stability(sc, sys, B, name)
                                                       : SELM_OK;
-  ARKodeButcherTable_Free(B);
-  if (rc) return rc;
+  if (rc) {
+    ARKodeButcherTable_Free(B);
+    return rc;
+  }
+  st->table = B;
   snprintf(st->method, sizeof st->method, "ERKStep %s", name);
   void *mem = c->mem;
   ERK(ERKStepSetUserData(mem, sys));
   ERK(ERKStepSetTableName(mem, name));
   ERK(ERKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE));
-  ERK(ERKStepSetPostprocessStepFn(mem, project_after_step));
+  ERK(ERKStepSetPostprocessStepFn(mem, after_step));
   if (c->fixed) {
     ERK(ERKStepSetFixedStep(mem, sc->integrator.step));
   } else {

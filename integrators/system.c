@@ -3,6 +3,7 @@
 #include "nvector_selm.h"
 
 #include "error.h"
+#include "splitting.h"
 
 int selm_state_create(SUNContext ctx, const selm_system *sys, N_Vector *y) {
   N_Vector parts[1];
@@ -63,4 +64,10 @@ void selm_system_solve(selm_system *sys, double t, double gamma, N_Vector b, N_V
 
 void selm_system_project(selm_system *sys, double t, N_Vector y) {
   selm_fluid_project(sys->fluid, selm_fluid_strain(sys->fluid, t), selm_state_fluid(y));
+}
+
+void selm_system_after_step(selm_system *sys, double t, N_Vector y) {
+  selm_system_project(sys, t, y);
+  if (sys->noise)
+    selm_splitting_after_step(sys->noise, sys->fluid, t, selm_state_fluid(y));
 }

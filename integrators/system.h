@@ -14,11 +14,14 @@
 
 #include "fluid.h"
 
+struct selm_splitting;
+
 typedef struct {
   selm_fluid *fluid;
-  long n_explicit; /* f_E evaluations */
-  long n_implicit; /* f_I evaluations */
-  long n_solves;   /* per-mode solves of (I - gamma J_I) x = b */
+  struct selm_splitting *noise; /* the stochastic splitting layer; NULL at T = 0 */
+  long n_explicit;              /* f_E evaluations */
+  long n_implicit;              /* f_I evaluations */
+  long n_solves;                /* per-mode solves of (I - gamma J_I) x = b */
 } selm_system;
 
 /* A new state vector for sys, set to zero. */
@@ -39,7 +42,11 @@ int selm_system_rhs_full(double t, N_Vector y, N_Vector ydot, void *sys);
 /* x = (I - gamma J_I)^{-1} b at time t. */
 void selm_system_solve(selm_system *sys, double t, double gamma, N_Vector b, N_Vector x);
 
-/* Project y onto the constraint space at time t (after every step). */
+/* Project y onto the constraint space at time t. */
 void selm_system_project(selm_system *sys, double t, N_Vector y);
+
+/* What follows every step (the integrators' post-process function): project, then
+ * let the splitting layer inject its noise. */
+void selm_system_after_step(selm_system *sys, double t, N_Vector y);
 
 #endif

@@ -122,13 +122,20 @@ void selm_fluid_project(const selm_fluid *f, double s, double complex *w) {
   }
 }
 
+double selm_fluid_remap_field(const selm_fluid *f, double t, int delta,
+                              double complex *w) {
+  const double e0 = selm_fluid_kinetic_energy(f, w);
+  selm_remap_spectrum(&f->lat, w, 3, delta, f->work);
+  selm_fluid_project(f, selm_fluid_strain(f, t), w);
+  return e0 > 0 ? 1.0 - selm_fluid_kinetic_energy(f, w) / e0 : 0.0;
+}
+
 void selm_fluid_remap(selm_fluid *f, double t, int new_branch, double complex *w,
                       double *removed) {
-  const double e0 = removed ? selm_fluid_kinetic_energy(f, w) : 0.0;
-  selm_remap_spectrum(&f->lat, w, 3, new_branch - f->branch, f->work);
+  const int delta = new_branch - f->branch;
   f->branch = new_branch;
-  selm_fluid_project(f, selm_fluid_strain(f, t), w);
-  if (removed) *removed = e0 > 0 ? 1.0 - selm_fluid_kinetic_energy(f, w) / e0 : 0.0;
+  const double r = selm_fluid_remap_field(f, t, delta, w);
+  if (removed) *removed = r;
 }
 
 double selm_fluid_kinetic_energy(const selm_fluid *f, const double complex *w) {
@@ -207,4 +214,25 @@ double selm_fluid_max_rate(const selm_fluid *f, double smax) {
       amax = fmax(amax, -md.lap);
   }
   return amax * f->mu / f->rho;
+}
+
+void selm_fluid_rotate(const selm_fluid *f, const int m[3], double sa, double sb,
+                       double complex v[3]) {
+  const double s1 = f->sym.s[0][m[0]], s2 = f->sym.s[1][m[1]], s3 = f->sym.s[2][m[2]];
+  const double c = s1 * s1 + s2 * s2;
+  if (c == 0 || sa == sb) return;
+  const double d3a = s3 - sa * s1, d3b = s3 - sb * s1;
+  const double na = sqrt(c + d3a * d3a), nb = sqrt(c + d3b * d3b);
+  const double g = (d3b / nb - d3a / na) * na / c;
+  const double complex v3 = v[2];
+  v[0] -= s1 * v3 * g;
+  v[1] -= s2 * v3 * g;
+  v[2] = v3 * na / nb;
+}
+
+double selm_fluid_decay_exponent(const selm_fluid *f, const int m[3], double dt,
+                                 double m1, double m2) {
+  const double c1 = f->sym.c[0][m[0]], c2 = f->sym.c[1][m[1]], c3 = f->sym.c[2][m[2]];
+  const double s1 = f->sym.s[0][m[0]], s3 = f->sym.s[2][m[2]];
+  return f->mu / f->rho * ((c1 + c2 + c3) * dt + c1 * m2 - 2 * s1 * s3 * m1);
 }

@@ -65,6 +65,11 @@ void selm_fluid_project(const selm_fluid *f, double s, double complex *w);
 void selm_fluid_remap(selm_fluid *f, double t, int new_branch, double complex *w,
                       double *removed);
 
+/* The same for another field w that lived on the branch delta below the current one
+ * (the fluid's branch is already the new one); returns the removed energy fraction. */
+double selm_fluid_remap_field(const selm_fluid *f, double t, int delta,
+                              double complex *w);
+
 /* Kinetic energy (rho/2) sum_q |w'|^2 dx^3 (4.10), by Parseval. */
 double selm_fluid_kinetic_energy(const selm_fluid *f, const double complex *w);
 
@@ -82,6 +87,20 @@ void selm_fluid_add_mode(const selm_fluid *f, double complex *w, const int m[3],
 
 /* Add -U(t) (the start-up problem: fluid at rest in the lab). */
 void selm_fluid_add_rest(const selm_fluid *f, double t, double complex *w);
+
+/* The exact motion of the constraint for one mode (storage indices m) between branch
+ * strains sa and sb: v is divergence-free at sa and becomes the norm-preserving
+ * solution of dv/dt = rate s1 v3 d/|d|^2 at sb. With d = (s1, s2, D3), D3 = s3 - s s1
+ * and c = s1^2 + s2^2 > 0:  v3 <- v3 |d_a|/|d_b|,
+ * v_j <- v_j - s_j v3 |d_a| (D3_b/|d_b| - D3_a/|d_a|)/c (j = 1, 2). It depends on the
+ * strain history only through sa and sb. */
+void selm_fluid_rotate(const selm_fluid *f, const int m[3], double sa, double sb,
+                       double complex v[3]);
+
+/* nu int (-l) dt for a mode over a step with branch-strain moments int dt = dt,
+ * int s dt = m1, int s^2 dt = m2: the exponent of its exact decay. */
+double selm_fluid_decay_exponent(const selm_fluid *f, const int m[3], double dt,
+                                 double m1, double m2);
 
 /* The largest decay rate a = -mu l / rho over the modes, for strains |s| <= smax. */
 double selm_fluid_max_rate(const selm_fluid *f, double smax);

@@ -17,7 +17,8 @@ static int from_snapshot(const selm_scene *sc, selm_fluid *f, selm_fft *fft, dou
   double strain = 0;
   int rc = selm_h5_read_last_frame(sc->initial.file, "/fields/velocity", 4, dims, frame,
                                    &index);
-  if (!rc) rc = selm_h5_read_element(sc->initial.file, "/fields/strain_lattice", index, &strain);
+  if (!rc)
+    rc = selm_h5_read_element(sc->initial.file, "/fields/strain_lattice", index, &strain);
   if (rc) {
     free(frame);
     return selm_scene_error(sc, "initial.file", "%s", selm_last_error());

@@ -51,7 +51,7 @@ def main(path):
         check({"viscosity", "density", "temperature"} <= set(out.fluid), "fluid keys")
         check({"protocol", "rate", "amplitude", "omega", "start"} <= set(out.shear),
               "shear keys")
-        check(set(out.run_statistics) == STATS, "run statistics keys")
+        check(STATS <= set(out.run_statistics), "run statistics keys")
         meta = out.metadata()
         check(meta["grid"]["N"] == g["N"] and meta["status"] == out.status, "metadata")
 

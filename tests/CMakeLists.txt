@@ -2,7 +2,7 @@
 # Long studies carry the label "long" and are excluded from the default run.
 add_library(selm_testref STATIC reference.c)
 target_include_directories(selm_testref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(selm_testref PUBLIC selm_integrators)
+target_link_libraries(selm_testref PUBLIC selm_analysis)
 
 # selm_test(NAME LABELS...): tests/unit/NAME.c built and registered with the labels.
 function(selm_test name)

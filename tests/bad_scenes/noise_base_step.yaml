@@ -1,6 +1,6 @@
-# expect: 12 temperature
-# expect-text: not implemented
-# not implemented: temperature > 0
+# expect: 22 noise.base_step
+# expect-text: whole multiple of base_step
+# inconsistent: the step is not a multiple of the Brownian path's base step
 name: bad
 units: paper
 grid:
@@ -17,6 +17,9 @@ shear:
 integrator:
   method: imex
   step: 0.01
+noise:
+  scheme: fdt
+  base_step: 0.003
 run:
   duration: 0.1
 output:

@@ -1,0 +1,70 @@
+/* The stochastic splitting layer (DESIGN.md §5): SUNDIALS advances the deterministic
+ * part over a fixed step h and this layer adds the thermal noise between steps, so
+ * that the equilibrium covariance C0 P_k of every mode is right at any a_k h.
+ *
+ *   fdt  the step maps a mode by R (the stability function of the table, with the
+ *        mode's rate at each stage time under shear); inject variance C0 (1 - R^2).
+ *        Stationary covariance exactly C0 P for every h; L-stable tables resample
+ *        unresolved modes from equilibrium.
+ *   em   Euler-Maruyama: inject 2 a h C0 after the step (the paper's baseline);
+ *        right only for a h << 1: the stationary variance is C0 2ah / (1 - R^2).
+ *   exp  the thermal part of w' is kept apart from the integrator's state and moved
+ *        exactly: decay exp(-int a dt), the exact constraint motion, and noise of
+ *        variance C0 (1 - exp(-2 int a dt)) in the new constraint plane.
+ *
+ * fdt and em inject in the integrator's post-process step function, so the injected
+ * noise is part of the integrator's state and costs no extra RHS evaluation (with the
+ * Lagrange interpolant). At a remap the layer restores the variance the re-projection
+ * removed (selm_thermal_restore_remap). */
+#ifndef SELM_SPLITTING_H
+#define SELM_SPLITTING_H
+
+#include <complex.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <arkode/arkode_butcher.h>
+
+#include "scene.h"
+#include "thermal.h"
+
+typedef struct selm_splitting {
+  selm_thermal th;
+  selm_noise_scheme scheme;
+  int substeps;             /* fine Brownian increments per step */
+  double h;                 /* the fixed step */
+  ARKodeButcherTable table; /* for fdt (not owned) */
+  double complex *thermal;  /* exp: the thermal part of w' (3 components); else NULL */
+  /* the step being completed (set by the simulation before each step) */
+  uint64_t step;
+  double t0;
+  /* per-step data for the amplitude functions */
+  const selm_fluid *fluid;
+  double stage_strain[32];
+  double m1, m2; /* exp: branch-strain moments over the step */
+} selm_splitting;
+
+/* Set up the scene's noise layer; the integrator's table is attached later with
+ * selm_splitting_attach (the stepper is built after the initial state). */
+int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_fluid *f);
+int selm_splitting_attach(selm_splitting *sp, const selm_scene *sc,
+                          ARKodeButcherTable table);
+void selm_splitting_free(selm_splitting *sp);
+
+/* fdt and em: inject into the integrator's state w at the end of the step (time t). */
+void selm_splitting_after_step(selm_splitting *sp, const selm_fluid *f, double t,
+                               double complex *w);
+
+/* exp: advance the thermal part exactly over [sp->t0, t]. */
+void selm_splitting_exp_step(selm_splitting *sp, const selm_fluid *f, double t);
+
+/* The field that carries the noise: the thermal part (exp) or the state. */
+static inline double complex *selm_splitting_field(selm_splitting *sp,
+                                                   double complex *state) {
+  return sp->thermal ? sp->thermal : state;
+}
+
+/* An equilibrium sample added to the noise-carrying field at strain s. */
+void selm_splitting_equilibrium(selm_splitting *sp, const selm_fluid *f, double s,
+                                double complex *state);
+
+#endif

@@ -1,0 +1,138 @@
+#include "thermal.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "rng.h"
+
+/* The stored index of the conjugate partner of a mode in a self-conjugate plane,
+ * or the mode's own index where there is no stored partner. */
+static size_t partner_index(const selm_lattice *lat, const selm_mode *md, bool *stored) {
+  const bool plane = md->m[1] == 0 || 2 * md->m[1] == lat->n[1];
+  *stored = plane;
+  if (!plane) return md->idx;
+  return selm_lattice_spec_index(lat, selm_lattice_wrap(-md->m[0], lat->n[0]), md->m[1],
+                                 selm_lattice_wrap(-md->m[2], lat->n[2]));
+}
+
+/* Unit normals for a mode: the (normalised) sum over the substeps. */
+static void mode_normals(const selm_thermal *th, uint32_t stream, uint64_t step, int r,
+                         size_t idx, double g[4]) {
+  g[0] = g[1] = g[2] = g[3] = 0;
+  for (int j = 0; j < r; j++) {
+    double x[4];
+    selm_rng_normals(th->seed, stream, step * (uint64_t)r + (uint64_t)j, idx, 4, x);
+    for (int k = 0; k < 4; k++) g[k] += x[k];
+  }
+  if (r > 1)
+    for (int k = 0; k < 4; k++) g[k] /= sqrt((double)r);
+}
+
+/* Orthonormal e1, e2 spanning the plane normal to d (|d| > 0). e1 is d x e_y
+ * normalised, which varies smoothly with the strain along a branch (d1 and d3 vanish
+ * together independently of the strain). */
+static void plane_basis(const double d[3], double e1[3], double e2[3]) {
+  const double r = sqrt(d[0] * d[0] + d[2] * d[2]);
+  if (r > 0) {
+    e1[0] = -d[2] / r;
+    e1[1] = 0;
+    e1[2] = d[0] / r;
+  } else {
+    e1[0] = 1;
+    e1[1] = e1[2] = 0;
+  }
+  const double n = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  e2[0] = (d[1] * e1[2] - d[2] * e1[1]) / n;
+  e2[1] = (d[2] * e1[0] - d[0] * e1[2]) / n;
+  e2[2] = (d[0] * e1[1] - d[1] * e1[0]) / n;
+}
+
+/* Add n at the mode and conj(n) at its stored partner. */
+static void add_hermitian(const selm_lattice *lat, double complex *w, size_t idx,
+                          size_t pidx, bool partner, const double complex n[3]) {
+  for (int c = 0; c < 3; c++) {
+    w[c * lat->nspec + idx] += n[c];
+    if (partner && pidx != idx) w[c * lat->nspec + pidx] += conj(n[c]);
+  }
+}
+
+void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
+                      uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
+                      double complex *w) {
+  const selm_lattice *lat = &f->lat;
+  selm_mode_iter it;
+  selm_mode md;
+  long drawn = 0;
+  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);) {
+    if (md.zero) continue;
+    bool plane;
+    const size_t pidx = partner_index(lat, &md, &plane);
+    if (plane && pidx < md.idx) continue; /* written with its partner */
+    const double a = amp(&md, ctx);
+    if (a == 0) continue;
+    double g[4];
+    mode_normals(th, stream, step, substeps, md.idx, g);
+    drawn += 4L * substeps;
+    double complex n[3];
+    if (md.dd == 0) { /* self-conjugate: a real mode, P = I */
+      for (int c = 0; c < 3; c++) n[c] = a * g[c];
+    } else {
+      double e1[3], e2[3];
+      plane_basis(md.d, e1, e2);
+      const double complex z1 = (g[0] + I * g[1]) * M_SQRT1_2,
+                           z2 = (g[2] + I * g[3]) * M_SQRT1_2;
+      for (int c = 0; c < 3; c++) n[c] = a * (e1[c] * z1 + e2[c] * z2);
+    }
+    add_hermitian(lat, w, md.idx, pidx, plane, n);
+  }
+  th->variates += drawn;
+}
+
+void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
+                                int delta, uint64_t step, double complex *w) {
+  const selm_lattice *lat = &f->lat;
+  const double s_old = s_new + delta, sc = sqrt(th->C0);
+  selm_mode_iter it;
+  selm_mode md;
+  long drawn = 0;
+  for (selm_mode_iter_init(&it, &f->sym, s_new); selm_mode_iter_next(&it, &md);) {
+    if (md.zero || md.dd == 0) continue; /* P_new = I = P_old: nothing removed */
+    bool plane;
+    const size_t pidx = partner_index(lat, &md, &plane);
+    if (plane && pidx < md.idx) continue;
+    /* the mode's label before the remap: m3_old = m3 + delta m1 */
+    selm_mode old;
+    selm_mode_at(&f->sym, s_old, md.m[0], md.m[1],
+                 selm_lattice_wrap(md.m[2] + delta * md.m[0], lat->n[2]), &old);
+    if (old.dd == 0) continue;
+    /* v = P_new dhat_old */
+    const double no = sqrt(old.dd);
+    double v[3], dot = 0;
+    for (int c = 0; c < 3; c++) dot += md.d[c] * old.d[c] / no;
+    for (int c = 0; c < 3; c++) v[c] = old.d[c] / no - dot * md.d[c] / md.dd;
+    double g[4];
+    mode_normals(th, SELM_STREAM_REMAP, step, 1, md.idx, g);
+    drawn += 4;
+    const double complex z = (g[0] + I * g[1]) * M_SQRT1_2;
+    double complex n[3];
+    for (int c = 0; c < 3; c++) n[c] = sc * v[c] * z;
+    add_hermitian(lat, w, md.idx, pidx, plane, n);
+  }
+  th->variates += drawn;
+}
+
+double selm_thermal_node_variance(const selm_thermal *th, const selm_fluid *f, double s) {
+  const selm_lattice *lat = &f->lat;
+  double sum = 0;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);) {
+    if (md.zero) continue;
+    sum += selm_mode_weight(lat, md.m[1]) * (md.dd > 0 ? 2.0 : 3.0);
+  }
+  return th->C0 * sum / (3.0 * (double)lat->nreal);
+}
+
+double selm_thermal_equilibrium_amplitude(const selm_mode *md, void *ctx) {
+  return sqrt(((const selm_thermal *)ctx)->C0);
+}

@@ -1,0 +1,48 @@
+/* Thermal fluctuations of the fluid: projected Gaussian noise per Fourier mode
+ * (DESIGN.md §5, paper (4.13)-(4.17)).
+ *
+ * At equilibrium every mode has covariance C0 P_k, C0 = k_B T / (rho dx^3) (unitary
+ * transforms), so the per-node variance of each component is C0 (1/3N) sum_k tr P_k.
+ * The noise of a mode lives in the range of P: two complex unit normals in an
+ * orthonormal basis of the plane normal to d (no projection needed), or three real
+ * ones at the self-conjugate modes where d = 0. Conjugate partners in the planes
+ * m2 = 0 and m2 = N2/2 get conjugate noise, so the field stays real. Variates are
+ * keyed by (seed, stream, step, mode) (core/rng.h). */
+#ifndef SELM_THERMAL_H
+#define SELM_THERMAL_H
+
+#include <complex.h>
+#include <stdint.h>
+
+#include "fluid.h"
+
+typedef struct {
+  uint64_t seed;
+  double C0;     /* k_B T / (rho dx^3) */
+  long variates; /* normals drawn so far */
+} selm_thermal;
+
+/* The standard deviation that multiplies a mode's unit projected noise. */
+typedef double (*selm_thermal_amplitude)(const selm_mode *md, void *ctx);
+
+/* w += amp(md) P(s) zeta_k for every mode. zeta_k is drawn from stream at step; with
+ * substeps r > 1 it is the sum of the r unit increments keyed step*r .. step*r+r-1,
+ * over sqrt(r): the Brownian increment of a coarse step is the sum of those of the
+ * fine steps it covers (same-path refinement). */
+void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
+                      uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
+                      double complex *w);
+
+/* Variance restoration after a remap to the fluid's current branch from the branch
+ * delta below it (DESIGN §3): the re-projection removed C0 P_new (I - P_old) P_new;
+ * add it back, sqrt(C0) (P_new dhat_old) zeta per mode (rank one). */
+void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
+                                int delta, uint64_t step, double complex *w);
+
+/* The exact equilibrium per-node variance C0 (1/3N) sum_k tr P_k at strain s. */
+double selm_thermal_node_variance(const selm_thermal *th, const selm_fluid *f, double s);
+
+/* Amplitude sqrt(C0) (an equilibrium sample); ctx is the selm_thermal. */
+double selm_thermal_equilibrium_amplitude(const selm_mode *md, void *ctx);
+
+#endif
