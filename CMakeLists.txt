@@ -13,6 +13,7 @@ endif()
 
 option(SELM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SELM_WERROR "Treat warnings as errors" OFF)
+option(SELM_OPENMP "Share per-mode loops and vector operations among OpenMP threads" ON)
 
 # Messages and paths are deliberately bounded; snprintf truncation is intended.
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter -Wno-format-truncation)
@@ -35,6 +36,13 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(GSL 2.6 REQUIRED)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 find_library(MATH_LIBRARY m REQUIRED)
+if(SELM_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS C)
+  add_compile_options(${OpenMP_C_FLAGS})
+  link_libraries(OpenMP::OpenMP_C)
+else()
+  add_compile_options(-Wno-unknown-pragmas)
+endif()
 
 # The version string is compiled in (selm --version, HDF5 attributes).
 execute_process(COMMAND git describe --always --dirty --tags

@@ -41,7 +41,7 @@ typedef struct {
   const selm_symbols *sym;
   double strain;
   int m1, m3, m2;
-  size_t idx;
+  int m1_end; /* iterate slabs m1 < m1_end */
 } selm_mode_iter;
 
 static inline void selm_mode_iter_init(selm_mode_iter *it, const selm_symbols *sym,
@@ -49,7 +49,14 @@ static inline void selm_mode_iter_init(selm_mode_iter *it, const selm_symbols *s
   it->sym = sym;
   it->strain = strain;
   it->m1 = it->m3 = it->m2 = 0;
-  it->idx = 0;
+  it->m1_end = sym->lat->n[0];
+}
+
+/* An iterator over the one slab m1 (all m3, m2). */
+static inline selm_mode_iter selm_mode_iter_slab(const selm_symbols *sym, double strain,
+                                                 int m1) {
+  selm_mode_iter it = {sym, strain, m1, 0, 0, m1 + 1};
+  return it;
 }
 
 /* The sheared Laplacian symbol l(k, s) of the mode with storage indices m. */
@@ -77,7 +84,7 @@ static inline void selm_mode_at(const selm_symbols *sym, double s, int m1, int m
 /* Advance to the next mode; returns false after the last one. */
 static inline bool selm_mode_iter_next(selm_mode_iter *it, selm_mode *md) {
   const selm_lattice *lat = it->sym->lat;
-  if (it->m1 >= lat->n[0]) return false;
+  if (it->m1 >= it->m1_end) return false;
   selm_mode_at(it->sym, it->strain, it->m1, it->m2, it->m3, md);
   if (++it->m2 == lat->n2h) {
     it->m2 = 0;
@@ -88,6 +95,19 @@ static inline bool selm_mode_iter_next(selm_mode_iter *it, selm_mode *md) {
   }
   return true;
 }
+
+/* for (each mode md of the half spectrum at strain s) body;
+ * the slabs m1 = const are shared out among OpenMP threads, so the body may write only
+ * data that belongs to its own mode (per-mode operations are then deterministic
+ * whatever the thread count). Reductions use selm_mode_iter sequentially instead. */
+// clang-format off
+#define SELM_FOR_MODES(sym, s, md)                                                  \
+  _Pragma("omp parallel for schedule(static)")                                      \
+  for (int selm_slab_ = 0; selm_slab_ < (sym)->lat->n[0]; selm_slab_++)             \
+    for (selm_mode_iter selm_it_ = selm_mode_iter_slab((sym), (s), selm_slab_),     \
+                        *selm_once_ = &selm_it_; selm_once_; selm_once_ = NULL)     \
+      for (selm_mode md; selm_mode_iter_next(&selm_it_, &md);)
+// clang-format on
 
 /* The stored multiplicity of a mode in a real field's half spectrum: 1 on the
  * self-conjugate planes m2 = 0 and m2 = N2/2 (even N2), else 2 (the mode and its

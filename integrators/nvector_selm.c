@@ -14,6 +14,13 @@ typedef struct {
 #define D(v) (C(v)->data)
 #define N(v) (C(v)->length)
 
+/* Vectors this long or longer share their loops among OpenMP threads. Elementwise
+ * operations give the same bits whatever the thread count; sums are formed over fixed
+ * blocks and added in order, so they do too (DESIGN.md §5: reproducible runs). */
+enum { PAR_MIN = 1 << 15, RBLOCK = 1 << 14 };
+#define PRAGMA(x) _Pragma(#x)
+#define PARALLEL_FOR(n) PRAGMA(omp parallel for schedule(static) if ((n) >= PAR_MIN))
+
 static N_Vector_ID get_id(N_Vector v) {
   return SUNDIALS_NVEC_CUSTOM;
 }
@@ -64,24 +71,28 @@ static void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
   const double *xd = D(x), *yd = D(y);
   double *zd = D(z);
   const sunindextype n = N(x);
+  PARALLEL_FOR(n)
   for (sunindextype i = 0; i < n; i++) zd[i] = a * xd[i] + b * yd[i];
 }
 
 static void vconst(double c, N_Vector z) {
   double *zd = D(z);
   const sunindextype n = N(z);
+  PARALLEL_FOR(n)
   for (sunindextype i = 0; i < n; i++) zd[i] = c;
 }
 
 static void prod(N_Vector x, N_Vector y, N_Vector z) {
   const double *xd = D(x), *yd = D(y);
   double *zd = D(z);
+  PARALLEL_FOR(N(x))
   for (sunindextype i = 0; i < N(x); i++) zd[i] = xd[i] * yd[i];
 }
 
 static void vdiv(N_Vector x, N_Vector y, N_Vector z) {
   const double *xd = D(x), *yd = D(y);
   double *zd = D(z);
+  PARALLEL_FOR(N(x))
   for (sunindextype i = 0; i < N(x); i++) zd[i] = xd[i] / yd[i];
 }
 
@@ -90,8 +101,10 @@ static void scale(double c, N_Vector x, N_Vector z) {
   double *zd = D(z);
   const sunindextype n = N(x);
   if (x == z) {
+    PARALLEL_FOR(n)
     for (sunindextype i = 0; i < n; i++) zd[i] *= c;
   } else {
+    PARALLEL_FOR(n)
     for (sunindextype i = 0; i < n; i++) zd[i] = c * xd[i];
   }
 }
@@ -99,54 +112,77 @@ static void scale(double c, N_Vector x, N_Vector z) {
 static void vabs(N_Vector x, N_Vector z) {
   const double *xd = D(x);
   double *zd = D(z);
+  PARALLEL_FOR(N(x))
   for (sunindextype i = 0; i < N(x); i++) zd[i] = fabs(xd[i]);
 }
 
 static void inv(N_Vector x, N_Vector z) {
   const double *xd = D(x);
   double *zd = D(z);
+  PARALLEL_FOR(N(x))
   for (sunindextype i = 0; i < N(x); i++) zd[i] = 1.0 / xd[i];
 }
 
 static void add_const(N_Vector x, double b, N_Vector z) {
   const double *xd = D(x);
   double *zd = D(z);
+  PARALLEL_FOR(N(x))
   for (sunindextype i = 0; i < N(x); i++) zd[i] = xd[i] + b;
 }
 
+typedef enum { SUM_DOT, SUM_WSQR, SUM_WSQR_MASK, SUM_L1 } sum_kind;
+
+/* sum_i of x_i y_i, (x_i y_i)^2, (x_i y_i)^2 [m_i > 0] or |x_i|, by fixed blocks. */
+static double blocked_sum(sum_kind kind, N_Vector x, N_Vector y, N_Vector m) {
+  const double *xd = D(x), *yd = y ? D(y) : NULL, *md = m ? D(m) : NULL;
+  const sunindextype n = N(x), nb = (n + RBLOCK - 1) / RBLOCK;
+  double stack[128], *part = nb <= 128 ? stack : malloc(sizeof *part * (size_t)nb);
+  if (!part) return NAN;
+#pragma omp parallel for schedule(static) if (n >= PAR_MIN)
+  for (sunindextype b = 0; b < nb; b++) {
+    const sunindextype lo = b * RBLOCK, hi = lo + RBLOCK < n ? lo + RBLOCK : n;
+    double acc = 0.0;
+    switch (kind) {
+    case SUM_DOT:
+      for (sunindextype i = lo; i < hi; i++) acc += xd[i] * yd[i];
+      break;
+    case SUM_WSQR:
+      for (sunindextype i = lo; i < hi; i++) acc += (xd[i] * yd[i]) * (xd[i] * yd[i]);
+      break;
+    case SUM_WSQR_MASK:
+      for (sunindextype i = lo; i < hi; i++)
+        if (md[i] > 0) acc += (xd[i] * yd[i]) * (xd[i] * yd[i]);
+      break;
+    case SUM_L1:
+      for (sunindextype i = lo; i < hi; i++) acc += fabs(xd[i]);
+      break;
+    }
+    part[b] = acc;
+  }
+  double sum = 0.0;
+  for (sunindextype b = 0; b < nb; b++) sum += part[b];
+  if (part != stack) free(part);
+  return sum;
+}
+
 static double dot_prod(N_Vector x, N_Vector y) {
-  const double *xd = D(x), *yd = D(y);
-  double s = 0.0;
-  for (sunindextype i = 0; i < N(x); i++) s += xd[i] * yd[i];
-  return s;
+  return blocked_sum(SUM_DOT, x, y, NULL);
 }
 
 static double max_norm(N_Vector x) {
   const double *xd = D(x);
   double m = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : m) if (N(x) >= PAR_MIN)
   for (sunindextype i = 0; i < N(x); i++) m = fmax(m, fabs(xd[i]));
   return m;
 }
 
 static double wsqr_sum(N_Vector x, N_Vector w) {
-  const double *xd = D(x), *wd = D(w);
-  double s = 0.0;
-  for (sunindextype i = 0; i < N(x); i++) {
-    const double p = xd[i] * wd[i];
-    s += p * p;
-  }
-  return s;
+  return blocked_sum(SUM_WSQR, x, w, NULL);
 }
 
 static double wsqr_sum_mask(N_Vector x, N_Vector w, N_Vector id) {
-  const double *xd = D(x), *wd = D(w), *md = D(id);
-  double s = 0.0;
-  for (sunindextype i = 0; i < N(x); i++)
-    if (md[i] > 0) {
-      const double p = xd[i] * wd[i];
-      s += p * p;
-    }
-  return s;
+  return blocked_sum(SUM_WSQR_MASK, x, w, id);
 }
 
 static double wrms_norm(N_Vector x, N_Vector w) {
@@ -169,15 +205,13 @@ static double wl2_norm(N_Vector x, N_Vector w) {
 }
 
 static double l1_norm(N_Vector x) {
-  const double *xd = D(x);
-  double s = 0.0;
-  for (sunindextype i = 0; i < N(x); i++) s += fabs(xd[i]);
-  return s;
+  return blocked_sum(SUM_L1, x, NULL, NULL);
 }
 
 static void compare(double c, N_Vector x, N_Vector z) {
   const double *xd = D(x);
   double *zd = D(z);
+  PARALLEL_FOR(N(x))
   for (sunindextype i = 0; i < N(x); i++) zd[i] = fabs(xd[i]) >= c ? 1.0 : 0.0;
 }
 
@@ -234,6 +268,7 @@ static int linear_combination(int nv, double *c, N_Vector *X, N_Vector z) {
   double *zd = D(z);
   const double *x0 = D(X[0]);
   const sunindextype n = N(z);
+#pragma omp parallel for schedule(static) if (n >= PAR_MIN)
   for (sunindextype b = 0; b < n; b += BLOCK) {
     const sunindextype m = b + BLOCK < n ? BLOCK : n - b;
     for (sunindextype j = b; j < b + m; j++) zd[j] = c[0] * x0[j];
@@ -248,6 +283,7 @@ static int scale_add_multi(int nv, double *a, N_Vector x, N_Vector *Y, N_Vector 
   for (int i = 0; i < nv; i++) {
     const double *yd = D(Y[i]);
     double *zd = D(Z[i]);
+    PARALLEL_FOR(n)
     for (sunindextype j = 0; j < n; j++) zd[j] = a[i] * xd[j] + yd[j];
   }
   return 0;

@@ -84,10 +84,8 @@ void selm_splitting_exp_step(selm_splitting *sp, const selm_fluid *f, double t) 
   const size_t ns = f->lat.nspec;
   const double sa = selm_fluid_strain(f, sp->t0), sb = selm_fluid_strain(f, t);
   selm_shear_branch_moments(&f->shear, sp->t0, t, f->branch, &sp->m1, &sp->m2);
-  selm_mode_iter it;
-  selm_mode md;
   double complex *w = sp->thermal;
-  for (selm_mode_iter_init(&it, &f->sym, sb); selm_mode_iter_next(&it, &md);) {
+  SELM_FOR_MODES(&f->sym, sb, md) {
     double complex v[3] = {w[md.idx], w[ns + md.idx], w[2 * ns + md.idx]};
     selm_fluid_rotate(f, md.m, sa, sb, v);
     const double decay =

@@ -56,12 +56,10 @@ double selm_fluid_strain(const selm_fluid *f, double t) {
 
 void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex *w,
                              double beta, double complex *out) {
+  const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
   const double nu = f->mu / f->rho;
-  selm_mode_iter it;
-  selm_mode md;
-  for (selm_mode_iter_init(&it, &f->sym, selm_fluid_strain(f, t));
-       selm_mode_iter_next(&it, &md);) {
+  SELM_FOR_MODES(&f->sym, strain, md) {
     const double a = nu * md.lap;
     for (int c = 0; c < 3; c++) {
       const size_t i = c * ns + md.idx;
@@ -72,15 +70,13 @@ void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex
 
 void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex *w,
                              double complex *out) {
+  const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
   const double rate = selm_shear_rate(&f->shear, t);
   if (rate == 0.0) {
     memset(out, 0, 3 * ns * sizeof *out);
   } else {
-    selm_mode_iter it;
-    selm_mode md;
-    for (selm_mode_iter_init(&it, &f->sym, selm_fluid_strain(f, t));
-         selm_mode_iter_next(&it, &md);) {
+    SELM_FOR_MODES(&f->sym, strain, md) {
       const double complex g =
           md.dd > 0 ? rate * md.d[0] * w[2 * ns + md.idx] / md.dd : 0.0;
       for (int c = 0; c < 3; c++) out[c * ns + md.idx] = g * md.d[c];
@@ -94,12 +90,10 @@ void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex
 
 void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
                       const double complex *b, double complex *x) {
+  const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
   const double gnu = gamma * f->mu / f->rho;
-  selm_mode_iter it;
-  selm_mode md;
-  for (selm_mode_iter_init(&it, &f->sym, selm_fluid_strain(f, t));
-       selm_mode_iter_next(&it, &md);) {
+  SELM_FOR_MODES(&f->sym, strain, md) {
     const double inv = 1.0 / (1.0 - gnu * md.lap);
     for (int c = 0; c < 3; c++) x[c * ns + md.idx] = inv * b[c * ns + md.idx];
   }
@@ -107,9 +101,7 @@ void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
 
 void selm_fluid_project(const selm_fluid *f, double s, double complex *w) {
   const size_t ns = f->lat.nspec;
-  selm_mode_iter it;
-  selm_mode md;
-  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);) {
+  SELM_FOR_MODES(&f->sym, s, md) {
     double complex *w0 = w + md.idx, *w1 = w0 + ns, *w2 = w1 + ns;
     if (md.zero) {
       *w0 = *w1 = *w2 = 0;
@@ -158,11 +150,9 @@ double selm_fluid_kinetic_energy(const selm_fluid *f, const double complex *w) {
 void selm_fluid_divergence(const selm_fluid *f, double s, const double complex *w,
                            double complex *out) {
   const size_t ns = f->lat.nspec;
-  selm_mode_iter it;
-  selm_mode md;
-  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);)
-    out[md.idx] = I * (md.d[0] * w[md.idx] + md.d[1] * w[ns + md.idx] +
-                       md.d[2] * w[2 * ns + md.idx]);
+  SELM_FOR_MODES(&f->sym, s, md)
+  out[md.idx] =
+      I * (md.d[0] * w[md.idx] + md.d[1] * w[ns + md.idx] + md.d[2] * w[2 * ns + md.idx]);
 }
 
 double selm_fluid_max_divergence(const selm_fluid *f, double s, const double complex *w,

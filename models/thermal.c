@@ -56,20 +56,21 @@ static void add_hermitian(const selm_lattice *lat, double complex *w, size_t idx
   }
 }
 
-void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
-                      uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
-                      double complex *w) {
+/* The noise of one slab m1; returns the variates drawn. Each stored entry is written
+ * by exactly one mode (a partner by its representative), so slabs run in parallel. */
+static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
+                     uint32_t stream, uint64_t step, int substeps,
+                     selm_thermal_amplitude amp, void *ctx, double complex *w, int m1) {
   const selm_lattice *lat = &f->lat;
-  selm_mode_iter it;
-  selm_mode md;
   long drawn = 0;
-  for (selm_mode_iter_init(&it, &f->sym, s); selm_mode_iter_next(&it, &md);) {
+  selm_mode_iter it = selm_mode_iter_slab(&f->sym, s, m1);
+  selm_mode md;
+  while (selm_mode_iter_next(&it, &md)) {
     if (md.zero) continue;
     bool plane;
     const size_t pidx = partner_index(lat, &md, &plane);
     if (plane && pidx < md.idx) continue; /* written with its partner */
     const double a = amp(&md, ctx);
-    if (a == 0) continue;
     double g[4];
     mode_normals(th, stream, step, substeps, md.idx, g);
     drawn += 4L * substeps;
@@ -85,17 +86,27 @@ void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
     }
     add_hermitian(lat, w, md.idx, pidx, plane, n);
   }
+  return drawn;
+}
+
+void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
+                      uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
+                      double complex *w) {
+  long drawn = 0;
+#pragma omp parallel for schedule(static) reduction(+ : drawn)
+  for (int m1 = 0; m1 < f->lat.n[0]; m1++)
+    drawn += add_slab(th, f, s, stream, step, substeps, amp, ctx, w, m1);
   th->variates += drawn;
 }
 
-void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
-                                int delta, uint64_t step, double complex *w) {
+static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_new,
+                         int delta, uint64_t step, double complex *w, int m1) {
   const selm_lattice *lat = &f->lat;
   const double s_old = s_new + delta, sc = sqrt(th->C0);
-  selm_mode_iter it;
-  selm_mode md;
   long drawn = 0;
-  for (selm_mode_iter_init(&it, &f->sym, s_new); selm_mode_iter_next(&it, &md);) {
+  selm_mode_iter it = selm_mode_iter_slab(&f->sym, s_new, m1);
+  selm_mode md;
+  while (selm_mode_iter_next(&it, &md)) {
     if (md.zero || md.dd == 0) continue; /* P_new = I = P_old: nothing removed */
     bool plane;
     const size_t pidx = partner_index(lat, &md, &plane);
@@ -118,6 +129,15 @@ void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_
     for (int c = 0; c < 3; c++) n[c] = sc * v[c] * z;
     add_hermitian(lat, w, md.idx, pidx, plane, n);
   }
+  return drawn;
+}
+
+void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
+                                int delta, uint64_t step, double complex *w) {
+  long drawn = 0;
+#pragma omp parallel for schedule(static) reduction(+ : drawn)
+  for (int m1 = 0; m1 < f->lat.n[0]; m1++)
+    drawn += restore_slab(th, f, s_new, delta, step, w, m1);
   th->variates += drawn;
 }
 
