@@ -1,0 +1,228 @@
+/* Reproducibility of the fluctuating runs (DESIGN.md §5):
+ *  - the same seed gives bit-identical output whatever the OpenMP thread count;
+ *  - a run resumed from a checkpoint at step n writes output bit-identical to the
+ *    uninterrupted run from step n on;
+ *  - same-path refinement: the noise of a coarse step is the sum of the fine steps'
+ *    increments it covers, so em converges strongly under refinement on one path;
+ *  - temperature 0 draws no random numbers. */
+#include <hdf5.h>
+#include <math.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include "h5io.h"
+#include "noise_common.h"
+#include "rng.h"
+#include "run.h"
+#include "testing.h"
+
+/* A whole dataset as doubles; *n gets its size. */
+static double *read_all(const char *path, const char *dset, size_t *n) {
+  hid_t f;
+  if (selm_h5_open_read(path, &f)) return NULL;
+  hid_t d = H5Dopen2(f, dset, H5P_DEFAULT);
+  double *v = NULL;
+  if (d >= 0) {
+    hid_t sp = H5Dget_space(d);
+    *n = (size_t)H5Sget_simple_extent_npoints(sp);
+    v = malloc(sizeof *v * (*n ? *n : 1));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+    H5Sclose(sp);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  return v;
+}
+
+static const char *const series[] = {"/timeseries/t",
+                                     "/timeseries/kinetic_energy",
+                                     "/timeseries/max_divergence",
+                                     "/timeseries/strain_lattice",
+                                     "/fields/velocity",
+                                     NULL};
+
+/* The rows (and frames) of b equal those of a at the same steps, bit for bit. */
+static int same_output(const char *a, const char *b) {
+  size_t na, nb, fa, fb;
+  double *sa = read_all(a, "/timeseries/step", &na),
+         *sb = read_all(b, "/timeseries/step", &nb);
+  double *qa = read_all(a, "/fields/step", &fa), *qb = read_all(b, "/fields/step", &fb);
+  int bad = !sa || !sb || !qa || !qb || nb == 0;
+  for (int k = 0; series[k] && !bad; k++) {
+    const bool frames = !strncmp(series[k], "/fields", 7);
+    size_t ma, mb;
+    double *va = read_all(a, series[k], &ma), *vb = read_all(b, series[k], &mb);
+    const size_t rows_a = frames ? fa : na, rows_b = frames ? fb : nb;
+    const size_t w = rows_b ? mb / rows_b : 0;
+    for (size_t j = 0; j < rows_b && !bad; j++) { /* find the row of a at b's step */
+      const double step = (frames ? qb : sb)[j];
+      size_t i = 0;
+      while (i < rows_a && (frames ? qa : sa)[i] != step) i++;
+      bad = i == rows_a || memcmp(va + i * w, vb + j * w, w * sizeof *va) != 0;
+      if (bad) fprintf(stderr, "  %s differs at step %g\n", series[k], step);
+    }
+    free(va);
+    free(vb);
+  }
+  free(sa);
+  free(sb);
+  free(qa);
+  free(qb);
+  return !bad;
+}
+
+static int run_to(const char *text, long steps, const char *out, const char *resume) {
+  selm_scene sc;
+  REQUIRE_OK(selm_scene_parse("repro", text, strlen(text), &sc));
+  sc.steps = steps;
+  sc.duration = steps * sc.integrator.step;
+  selm_run_options opt = {.output = out, .force = true, .resume = resume};
+  const int rc = selm_run(&sc, &opt, NULL);
+  if (rc) fprintf(stderr, "run: %s\n", selm_last_error());
+  selm_scene_free(&sc);
+  return rc;
+}
+
+static void check_threads_and_resume(const char *dir, const char *scheme) {
+  char text[1024], a[512], b[512], c[512], ck[512];
+  snprintf(
+      text, sizeof text,
+      "units: reduced\ngrid: {N: 32, dx: 1.0}\nfluid: {viscosity: 0.05, density: 1.0}\n"
+      "temperature: 1.0\nshear: {protocol: steady, rate: 0.07, start: rest}\n"
+      "integrator: {method: imex, step: 1.0}\nnoise: {scheme: %s, seed: 42}\n"
+      "run: {steps: 30}\noutput: {every: 2, snapshot_every: 10}\n"
+      "checkpoint: {every: 10, file: %s/ck.h5}\n"
+      "initial: {type: zero, thermal: true}\nfft: {planner: estimate}\n",
+      scheme, dir);
+  snprintf(a, sizeof a, "%s/a.h5", dir);
+  snprintf(b, sizeof b, "%s/b.h5", dir);
+  snprintf(c, sizeof c, "%s/c.h5", dir);
+  snprintf(ck, sizeof ck, "%s/ck.h5", dir);
+  omp_set_num_threads(1);
+  CHECK(run_to(text, 30, a, NULL) == 0, "run with 1 thread");
+  omp_set_num_threads(2);
+  CHECK(run_to(text, 30, b, NULL) == 0, "run with 2 threads");
+  const int threads_ok = same_output(a, b);
+  printf("%s: output with 1 and 2 threads bit-identical: %s\n", scheme,
+         threads_ok ? "yes" : "NO");
+  CHECK(threads_ok, "%s: the thread count changed the output", scheme);
+  /* interrupted at step 20 (its final checkpoint), then resumed */
+  CHECK(run_to(text, 20, b, NULL) == 0, "run to step 20");
+  CHECK(run_to(text, 30, c, ck) == 0, "resume from step 20");
+  const int resume_ok = same_output(a, c);
+  printf("%s: resumed at step 20, output bit-identical from there: %s\n", scheme,
+         resume_ok ? "yes" : "NO");
+  CHECK(resume_ok, "%s: the resumed run differs from the uninterrupted one", scheme);
+  unlink(a);
+  unlink(b);
+  unlink(c);
+  unlink(ck);
+}
+
+/* A coarse step's noise (substeps 4) equals the fine steps' (substeps 2 each)
+ * combined: (n1 + n2) / sqrt(2). */
+static void check_same_path_noise(void) {
+  const int n[3] = {8, 8, 8};
+  const selm_shear none = {.kind = SELM_SHEAR_NONE};
+  selm_fluid f;
+  selm_fluid_init(&f, n, 1.0, 1.0, 1.0, &none);
+  selm_thermal th = {.seed = 5, .C0 = 1.0};
+  const size_t len = 3 * f.lat.nspec;
+  double complex *coarse = calloc(len, sizeof *coarse), *f1 = calloc(len, sizeof *f1),
+                 *f2 = calloc(len, sizeof *f2);
+  selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 3, 4,
+                   selm_thermal_equilibrium_amplitude, &th, coarse);
+  selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 6, 2,
+                   selm_thermal_equilibrium_amplitude, &th, f1);
+  selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 7, 2,
+                   selm_thermal_equilibrium_amplitude, &th, f2);
+  double err = 0, mx = 0;
+  for (size_t i = 0; i < len; i++) {
+    err = fmax(err, cabs(coarse[i] - (f1[i] + f2[i]) * M_SQRT1_2));
+    mx = fmax(mx, cabs(coarse[i]));
+  }
+  printf("coarse-step noise vs the sum of its two fine steps: max difference %.1e (of "
+         "%.2f)\n",
+         err, mx);
+  CHECK(err < 1e-14 * mx, "the coarse increment is not the sum of the fine ones (%.3e)",
+        err);
+  free(coarse);
+  free(f1);
+  free(f2);
+  selm_fluid_free(&f);
+}
+
+/* em at h, h/2, h/4 on one Brownian path (base_step h/4): differences shrink with h
+ * (strong convergence); a different seed gives an O(1) difference. */
+static void check_same_path_convergence(void) {
+  const double h0 = 0.4;
+  double complex *w[4];
+  size_t len = 0;
+  for (int k = 0; k < 4; k++) {
+    const double h = k < 3 ? h0 / (1 << k) : h0 / 4;
+    char text[1024];
+    snprintf(
+        text, sizeof text,
+        "units: reduced\ngrid: {N: 8, dx: 1.0}\nfluid: {viscosity: 0.05, density: 1.0}\n"
+        "temperature: 1.0\nintegrator: {method: imex, step: %.17g}\n"
+        "noise: {scheme: em, seed: %d, base_step: %.17g}\nrun: {duration: 4.0}\n"
+        "fft: {planner: estimate}\n",
+        h, k < 3 ? 8 : 9, h0 / 4);
+    selm_scene sc;
+    selm_sim sim;
+    if (selm_scene_parse("path", text, strlen(text), &sc) ||
+        selm_sim_create(&sc, 0, &sim)) {
+      CHECK(0, "%s", selm_last_error());
+      return;
+    }
+    while (sim.step < sc.steps) selm_sim_step(&sim, INFINITY);
+    len = 3 * sim.fluid.lat.nspec;
+    w[k] = malloc(sizeof *w[k] * len);
+    memcpy(w[k], selm_sim_fluid_field(&sim), sizeof *w[k] * len);
+    selm_sim_free(&sim);
+    selm_scene_free(&sc);
+  }
+  double d[3] = {0, 0, 0}, scale = 0;
+  for (size_t i = 0; i < len; i++) {
+    d[0] = fmax(d[0], cabs(w[0][i] - w[2][i]));
+    d[1] = fmax(d[1], cabs(w[1][i] - w[2][i]));
+    d[2] = fmax(d[2], cabs(w[3][i] - w[2][i]));
+    scale = fmax(scale, cabs(w[2][i]));
+  }
+  printf("em on one path, |w(h) - w(h/4)| = %.3e, |w(h/2) - w(h/4)| = %.3e (ratio %.2f, "
+         "strong order 1 predicts 3); another seed: %.3e (field max %.2f)\n",
+         d[0], d[1], d[0] / d[1], d[2], scale);
+  CHECK(d[0] / d[1] > 2, "no strong convergence on one path: ratio %.2f", d[0] / d[1]);
+  CHECK(d[2] > 10 * d[0], "a different seed is as close as the refined path");
+  for (int k = 0; k < 4; k++) free(w[k]);
+}
+
+static void check_zero_temperature(void) {
+  const char *text =
+      "units: reduced\ngrid: {N: 8, dx: 1.0}\nfluid: {viscosity: 0.05, density: 1.0}\n"
+      "integrator: {method: imex, step: 1.0}\nrun: {steps: 5}\n"
+      "initial: {type: modes, modes: [{m: [1, 0, 0], amplitude: [0, 1, 0]}]}\n"
+      "fft: {planner: estimate}\n";
+  selm_scene sc;
+  selm_sim sim;
+  selm_scene_parse("cold", text, strlen(text), &sc);
+  selm_sim_create(&sc, 0, &sim);
+  while (sim.step < sc.steps) selm_sim_step(&sim, INFINITY);
+  printf("temperature 0: noise layer built: %s\n", sim.have_noise ? "yes" : "no");
+  CHECK(!sim.have_noise && sim.sys.noise == NULL,
+        "a zero-temperature run built the noise layer");
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+}
+
+int main(void) {
+  char dir[] = "/tmp/selm-repro-XXXXXX";
+  if (!mkdtemp(dir)) return 1;
+  check_threads_and_resume(dir, "fdt");
+  check_threads_and_resume(dir, "exp");
+  check_same_path_noise();
+  check_same_path_convergence();
+  check_zero_temperature();
+  rmdir(dir);
+  TEST_END();
+}
