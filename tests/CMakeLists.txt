@@ -28,6 +28,11 @@ foreach(scheme fdt exp)
   add_test(NAME test_noise_equilibrium_${scheme} COMMAND test_noise_equilibrium ${scheme})
   set_tests_properties(test_noise_equilibrium_${scheme} PROPERTIES LABELS noise)
 endforeach()
+# The statistical tests run small lattices: one thread each, so ctest -j2 does not
+# oversubscribe the cores (the repro test sets its own thread counts).
+set_tests_properties(test_noise_equilibrium_fdt test_noise_equilibrium_exp PROPERTIES
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 selm_test(test_noise_em noise)
 selm_test(test_noise_spectrum noise)
 selm_test(test_noise_repro noise)
+set_tests_properties(test_noise_em test_noise_spectrum PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
