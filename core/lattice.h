@@ -45,6 +45,19 @@ static inline int selm_lattice_wrap(int m, int n) {
   return r < 0 ? r + n : r;
 }
 
+/* The sheared minimum image of a displacement r in the Lees-Edwards cell at branch
+ * strain s (DESIGN.md §4): crossing z = L shifts x by s L3 (mod L1, with N1 = N3),
+ * then x and y are periodic. Every structure's bonds use it, so forces do not depend
+ * on where the structure sits or which image its particles are in. */
+static inline void selm_lattice_min_image(const selm_lattice *lat, double s,
+                                          double r[3]) {
+  const double n3 = __builtin_round(r[2] / lat->len[2]);
+  r[2] -= n3 * lat->len[2];
+  r[0] -= n3 * s * lat->len[2];
+  r[0] -= lat->len[0] * __builtin_round(r[0] / lat->len[0]);
+  r[1] -= lat->len[1] * __builtin_round(r[1] / lat->len[1]);
+}
+
 /* Copy ncomp real fields between the internal layout [c][i1][i3][i2] and the
  * natural layout [c][i1][i2][i3] (x, y, z; z fastest) used in output files. */
 void selm_lattice_to_xyz(const selm_lattice *lat, const double *internal, double *xyz,

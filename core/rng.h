@@ -16,11 +16,16 @@ enum {
   SELM_STREAM_EXP = 2,     /* exp scheme: part of the OU integral beyond the path */
   SELM_STREAM_REMAP = 3,   /* variance restoration at remaps */
   SELM_STREAM_INITIAL = 4, /* equilibrium initial sample */
+  SELM_STREAM_BUILD = 5,   /* structure construction (placements, bond lengths) */
   SELM_STREAM_TEST = 255
 };
 
 /* out[0..n), n even and <= 8: standard normals for (seed, stream, step, index). */
 void selm_rng_normals(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index,
                       int n, double *out);
+
+/* out[0..n), n even and <= 8: uniforms in (0, 1) for (seed, stream, step, index). */
+void selm_rng_uniforms(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index,
+                       int n, double *out);
 
 #endif

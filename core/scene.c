@@ -431,6 +431,214 @@ static int parse_initial(const selm_ynode *root, selm_scene *s) {
   return SELM_OK;
 }
 
+/* A list of three numbers at map[key]. */
+static int vec3(const selm_ynode *map, const char *key, double out[3]) {
+  selm_ynode seq;
+  int rc = selm_yaml_child(map, key, YAML_SEQUENCE_NODE, &seq);
+  if (rc) return rc;
+  if (selm_yaml_seq_len(&seq) != 3)
+    return selm_yaml_error(map, key, "must be a list of three numbers");
+  for (size_t j = 0; j < 3; j++) {
+    selm_ynode it;
+    selm_yaml_seq_item(&seq, j, &it);
+    TRY(selm_yaml_item_double(&it, &out[j]));
+  }
+  return SELM_OK;
+}
+
+/* Required positive number. */
+static int need_positive(const selm_ynode *map, const char *key, double *out) {
+  NEED(map, key, selm_yaml_double(map, key, out));
+  return positive(map, key, *out);
+}
+
+static int parse_bond(const selm_ynode *st, selm_scene_bond *b) {
+  static const char *const keys[] = {"type", "K", "r0", "rest", NULL};
+  static const char *const types[] = {"harmonic", "fene", NULL};
+  selm_ynode bn;
+  NEED(st, "bond", section(st, "bond", keys, &bn));
+  int t = 0;
+  NEED(&bn, "type", selm_yaml_enum(&bn, "type", types, &t));
+  b->fene = t;
+  TRY(need_positive(&bn, "K", &b->K));
+  if (b->fene) {
+    if (selm_yaml_has(&bn, "rest"))
+      return selm_yaml_error(&bn, "rest", "a FENE bond has no rest length (give r0)");
+    TRY(need_positive(&bn, "r0", &b->r0));
+  } else {
+    if (selm_yaml_has(&bn, "r0"))
+      return selm_yaml_error(&bn, "r0", "is for FENE bonds only");
+    b->rest = 0;
+    TRY(selm_yaml_double(&bn, "rest", &b->rest));
+    if (b->rest < 0) return selm_yaml_error(&bn, "rest", "must be >= 0");
+  }
+  return SELM_OK;
+}
+
+static int parse_particles(const selm_ynode *st, selm_scene_structure *x) {
+  selm_ynode seq;
+  NEED(st, "positions", selm_yaml_child(st, "positions", YAML_SEQUENCE_NODE, &seq));
+  const size_t n = selm_yaml_seq_len(&seq);
+  if (n == 0) return selm_yaml_error(st, "positions", "must list at least one position");
+  x->positions = malloc(sizeof *x->positions * 3 * n);
+  if (!x->positions) return selm_fail(SELM_ENOMEM, "out of memory");
+  x->npositions = (int)n;
+  for (size_t i = 0; i < n; i++) {
+    selm_ynode it, row;
+    selm_yaml_seq_item(&seq, i, &it);
+    if (it.node->type != YAML_SEQUENCE_NODE || selm_yaml_seq_len(&it) != 3)
+      return selm_yaml_error(&it, NULL, "a position is a list of three numbers");
+    for (size_t j = 0; j < 3; j++) {
+      selm_yaml_seq_item(&it, j, &row);
+      TRY(selm_yaml_item_double(&row, &x->positions[3 * i + j]));
+    }
+  }
+  TRY(vec3(st, "force", x->force));
+  return SELM_OK;
+}
+
+static int parse_dimers(const selm_ynode *st, selm_scene_structure *x) {
+  long count;
+  NEED(st, "count", selm_yaml_long(st, "count", 1, 10000000, &count));
+  x->count = (int)count;
+  TRY(parse_bond(st, &x->bond));
+  x->length = -1; /* equilibrium */
+  selm_ynode len;
+  if (selm_yaml_child(st, "length", 0, &len) == SELM_OK) {
+    const char *txt = len.node->type == YAML_SCALAR_NODE
+                          ? (const char *)len.node->data.scalar.value
+                          : "";
+    if (strcmp(txt, "equilibrium")) {
+      TRY(selm_yaml_double(st, "length", &x->length));
+      TRY(positive(st, "length", x->length));
+      if (x->bond.fene && x->length >= x->bond.r0)
+        return selm_yaml_error(st, "length", "%g is not below the FENE r0 = %g",
+                               x->length, x->bond.r0);
+    }
+  }
+  return SELM_OK;
+}
+
+static int parse_vesicle(const selm_ynode *st, selm_scene_structure *x) {
+  TRY(need_positive(st, "diameter", &x->diameter));
+  long level = 2;
+  TRY(selm_yaml_long(st, "level", 0, 6, &level));
+  x->level = (int)level;
+  TRY(need_positive(st, "K_stretch", &x->K_stretch));
+  TRY(need_positive(st, "K_bend", &x->K_bend));
+  return SELM_OK;
+}
+
+static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
+  static const char *const chain_keys[] = {"K", "rest", "bend", NULL};
+  static const char *const link_keys[] = {"K", "rest", "sigma", "break", NULL};
+  static const char *const angle_keys[] = {"K", "theta0", NULL};
+  long chains, points = 5, links = 1;
+  NEED(st, "chains", selm_yaml_long(st, "chains", 1, 1000000, &chains));
+  TRY(selm_yaml_long(st, "points", 4, 64, &points));
+  TRY(selm_yaml_long(st, "links_per_site", 1, 8, &links));
+  x->chains = (int)chains;
+  x->points = (int)points;
+  x->links_per_site = (int)links;
+  selm_ynode c, l, a;
+  NEED(st, "chain", section(st, "chain", chain_keys, &c));
+  TRY(need_positive(&c, "K", &x->chain_K));
+  TRY(need_positive(&c, "rest", &x->chain_rest));
+  TRY(need_positive(&c, "bend", &x->chain_bend));
+  NEED(st, "link", section(st, "link", link_keys, &l));
+  TRY(need_positive(&l, "K", &x->link_K));
+  TRY(need_positive(&l, "rest", &x->link_rest));
+  TRY(need_positive(&l, "sigma", &x->link_sigma));
+  x->link_break = 3.0;
+  TRY(selm_yaml_double(&l, "break", &x->link_break));
+  TRY(positive(&l, "break", x->link_break));
+  NEED(st, "angle", section(st, "angle", angle_keys, &a));
+  TRY(need_positive(&a, "K", &x->angle_K));
+  double deg = 70.0;
+  TRY(selm_yaml_double(&a, "theta0", &deg));
+  if (!(deg > 0 && deg < 180))
+    return selm_yaml_error(&a, "theta0", "must lie in (0, 180) degrees (got %g)", deg);
+  x->angle_theta0 = deg * M_PI / 180.0;
+  return SELM_OK;
+}
+
+static int parse_structures(const selm_ynode *root, selm_scene *s) {
+  static const char *const types[] = {"particles", "dimers", "vesicle",
+                                      "gel",       "file",   NULL};
+  static const char *const keys[][12] = {
+      {"type", "positions", "force", NULL},
+      {"type", "count", "bond", "length", "seed", NULL},
+      {"type", "diameter", "level", "K_stretch", "K_bend", "center", NULL},
+      {"type", "chains", "points", "links_per_site", "chain", "link", "angle", "center",
+       "seed", NULL},
+      {"type", "path", NULL}};
+  selm_ynode seq;
+  int rc = selm_yaml_child(root, "structures", YAML_SEQUENCE_NODE, &seq);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  const size_t n = selm_yaml_seq_len(&seq);
+  if (n == 0) return selm_yaml_error(root, "structures", "is an empty list");
+  s->structures = calloc(n, sizeof *s->structures);
+  if (!s->structures) return selm_fail(SELM_ENOMEM, "out of memory");
+  s->nstructures = (int)n;
+  for (size_t i = 0; i < n; i++) {
+    selm_scene_structure *x = &s->structures[i];
+    selm_ynode st;
+    selm_yaml_seq_item(&seq, i, &st);
+    snprintf(x->key, sizeof x->key, "structures[%zu]", i);
+    if (st.node->type != YAML_MAPPING_NODE)
+      return selm_yaml_error(&st, NULL, "a structure is a mapping with a type");
+    int type = 0;
+    NEED(&st, "type", selm_yaml_enum(&st, "type", types, &type));
+    x->type = (selm_struct_type)type;
+    TRY(selm_yaml_keys(&st, keys[type]));
+    rc = vec3(&st, "center", x->center);
+    if (rc && rc != SELM_YAML_ABSENT) return rc;
+    x->has_center = rc == SELM_OK;
+    long seed = 1;
+    TRY(selm_yaml_long(&st, "seed", 0, 9223372036854775807L, &seed));
+    x->seed = (unsigned long long)seed;
+    switch (x->type) {
+    case SELM_STRUCT_PARTICLES:
+      TRY(parse_particles(&st, x));
+      break;
+    case SELM_STRUCT_DIMERS:
+      TRY(parse_dimers(&st, x));
+      break;
+    case SELM_STRUCT_VESICLE:
+      TRY(parse_vesicle(&st, x));
+      break;
+    case SELM_STRUCT_GEL:
+      TRY(parse_gel(&st, x));
+      break;
+    case SELM_STRUCT_FILE: {
+      char *p = NULL;
+      NEED(&st, "path", selm_yaml_string(&st, "path", &p));
+      x->path = resolve(s->file, p);
+      free(p);
+      if (!x->path) return selm_fail(SELM_ENOMEM, "out of memory");
+      if (access(x->path, R_OK))
+        return selm_yaml_error(&st, "path", "cannot read %s", x->path);
+      break;
+    }
+    }
+  }
+  return SELM_OK;
+}
+
+static int parse_coupling(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"kernel_width", NULL};
+  selm_ynode c;
+  s->kernel_width = 1;
+  int rc = section(root, "coupling", keys, &c);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  long w = 1;
+  TRY(selm_yaml_long(&c, "kernel_width", 1, 4, &w));
+  s->kernel_width = (int)w;
+  return SELM_OK;
+}
+
 static int parse_fft(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {"planner", NULL};
   static const char *const planners[] = {"estimate", "measure", "patient", NULL};
@@ -447,8 +655,9 @@ static int parse_fft(const selm_ynode *root, selm_scene *s) {
 
 static int parse_document(selm_yaml *y, selm_scene *s) {
   static const char *const keys[] = {
-      "name",  "units", "grid",   "fluid",   "temperature", "shear", "integrator",
-      "noise", "run",   "output", "initial", "checkpoint",  "fft",   NULL};
+      "name",       "units",    "grid", "fluid",  "temperature", "shear",
+      "integrator", "noise",    "run",  "output", "initial",     "checkpoint",
+      "structures", "coupling", "fft",  NULL};
   selm_ynode root;
   TRY(selm_yaml_root(y, &root));
   TRY(selm_yaml_keys(&root, keys));
@@ -464,6 +673,8 @@ static int parse_document(selm_yaml *y, selm_scene *s) {
   TRY(parse_output(&root, s));
   TRY(parse_initial(&root, s));
   TRY(parse_checkpoint(&root, s));
+  TRY(parse_structures(&root, s));
+  TRY(parse_coupling(&root, s));
   TRY(parse_fft(&root, s));
   return SELM_OK;
 }
@@ -532,6 +743,11 @@ void selm_scene_free(selm_scene *s) {
   free(s->initial.modes);
   free(s->initial.file);
   free(s->checkpoint.file);
+  for (int i = 0; i < s->nstructures; i++) {
+    free(s->structures[i].positions);
+    free(s->structures[i].path);
+  }
+  free(s->structures);
   free(s->lines);
   memset(s, 0, sizeof *s);
 }

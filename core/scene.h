@@ -27,6 +27,46 @@ typedef struct {
   double phase;        /* radians: w' += amplitude cos(k.q + phase), then projected */
 } selm_scene_mode;
 
+/* Structures a scene places in the fluid (docs/scene-format.md, "structures"). */
+typedef enum {
+  SELM_STRUCT_PARTICLES, /* free particles (tracers), optionally with a constant force */
+  SELM_STRUCT_DIMERS,
+  SELM_STRUCT_VESICLE,
+  SELM_STRUCT_GEL,
+  SELM_STRUCT_FILE
+} selm_struct_type;
+
+typedef struct {
+  int fene; /* 1: FENE (K, r0); 0: harmonic (K, rest) */
+  double K, rest, r0;
+} selm_scene_bond;
+
+typedef struct {
+  selm_struct_type type;
+  char key[32];            /* "structures[i]", for messages */
+  unsigned long long seed; /* for random placements (default 1) */
+  /* particles */
+  double *positions;
+  int npositions;
+  double force[3];
+  /* dimers */
+  int count;
+  selm_scene_bond bond;
+  double length; /* < 0: drawn from the equilibrium bond distribution */
+  /* vesicle */
+  double center[3];
+  bool has_center;
+  double diameter;
+  int level;
+  double K_stretch, K_bend;
+  /* gel */
+  int chains, points, links_per_site;
+  double chain_K, chain_rest, chain_bend, link_K, link_rest, link_sigma, link_break,
+      angle_K, angle_theta0; /* theta0 in radians */
+  /* file */
+  char *path;
+} selm_scene_structure;
+
 typedef struct {
   char path[64];
   int line;
@@ -82,6 +122,10 @@ typedef struct {
     double every; /* 0: none */
     char *file;
   } checkpoint;
+
+  selm_scene_structure *structures;
+  int nstructures;
+  int kernel_width; /* the Peskin kernel's width a = kernel_width dx */
 
   selm_fft_planner fft_planner;
 

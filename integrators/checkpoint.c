@@ -14,45 +14,89 @@
     if (rc_) return rc_;                                                                 \
   } while (0)
 
-/* The scene parameters a continuation must share with the checkpoint. */
-static void fingerprint(const selm_sim *sim, double fp[12]) {
+/* What a continuation must share with the run that wrote the checkpoint: each value
+ * is stored under its scene key and compared one by one. */
+typedef struct {
+  const char *key;
+  double value;
+} fp_entry;
+
+enum { FP_ENTRIES = 20 };
+
+static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
   const selm_scene *sc = sim->scene;
-  const double v[12] = {sc->n[0],
-                        sc->n[1],
-                        sc->n[2],
-                        sc->dx,
-                        sc->viscosity,
-                        sc->density,
-                        sc->temperature,
-                        sc->shear.kind,
-                        sc->shear.rate + sc->shear.amplitude + sc->shear.omega,
-                        sc->integrator.step,
-                        (double)sc->noise.scheme,
-                        (double)sc->noise.seed + sc->noise.substeps};
+  const fp_entry v[FP_ENTRIES] = {
+      {"grid.N1", sc->n[0]},
+      {"grid.N2", sc->n[1]},
+      {"grid.N3", sc->n[2]},
+      {"grid.dx", sc->dx},
+      {"fluid.viscosity", sc->viscosity},
+      {"fluid.density", sc->density},
+      {"temperature", sc->temperature},
+      {"shear.protocol", sc->shear.kind},
+      {"shear.rate", sc->shear.rate},
+      {"shear.amplitude", sc->shear.amplitude},
+      {"shear.omega", sc->shear.omega},
+      {"shear.start", sc->start_at_rest},
+      {"integrator.method", sc->integrator.method},
+      {"integrator.step", sc->integrator.step},
+      {"noise.scheme", sc->noise.scheme},
+      {"noise.seed.low", (double)(sc->noise.seed & 0xffffffffu)},
+      {"noise.seed.high", (double)(sc->noise.seed >> 32)},
+      {"noise.base_step", sc->noise.base_step},
+      {"structures", (double)sim->structures.np},
+      {"coupling.kernel_width", sc->kernel_width},
+  };
   memcpy(fp, v, sizeof v);
+}
+
+/* The intact flags of the breakable interactions, as doubles. */
+static int write_alive(selm_h5 *h, const selm_ix_list *l) {
+  if (l->n == 0) return SELM_OK;
+  double *a = malloc(sizeof *a * l->n);
+  if (!a) return selm_fail(SELM_ENOMEM, "out of memory");
+  for (size_t i = 0; i < l->n; i++) a[i] = l->alive[i];
+  char path[96];
+  snprintf(path, sizeof path, "/checkpoint/alive/%s", selm_ix_name(l->kind));
+  const int rc = selm_h5_dataset_doubles(h, path, a, l->n);
+  free(a);
+  return rc;
 }
 
 static int write_all(const selm_sim *sim, selm_h5 *h) {
   const char *g = "/checkpoint";
-  double fp[12];
+  fp_entry fp[FP_ENTRIES];
   fingerprint(sim, fp);
   TRY(selm_h5_group(h, g));
+  TRY(selm_h5_group(h, "/checkpoint/fingerprint"));
+  for (int i = 0; i < FP_ENTRIES; i++)
+    TRY(selm_h5_attr_double(h, "/checkpoint/fingerprint", fp[i].key, fp[i].value));
+  TRY(selm_h5_attr_string(h, "/checkpoint/fingerprint", "integrator.table",
+                          sim->scene->integrator.table ? sim->scene->integrator.table
+                                                       : ""));
   TRY(selm_h5_attr_string(h, "/", "selm_version", SELM_VERSION));
   TRY(selm_h5_dataset_string(h, "/scene", sim->scene->text));
   TRY(selm_h5_attr_double(h, g, "t", sim->t));
+  TRY(selm_h5_attr_double(h, g, "t_integrator", sim->t_integrator));
   TRY(selm_h5_attr_long(h, g, "step", sim->step));
   TRY(selm_h5_attr_long(h, g, "branch", sim->fluid.branch));
   TRY(selm_h5_attr_long(h, g, "remaps", sim->remaps));
+  TRY(selm_h5_attr_long(h, g, "bond_breaks", sim->breaks_total));
   TRY(selm_h5_attr_double(h, g, "removed_energy_max", sim->removed_energy_max));
   TRY(selm_h5_attr_double(h, g, "removed_energy_sum", sim->removed_energy_sum));
   TRY(selm_h5_attr_long(h, g, "variates", sim->have_noise ? sim->noise.th.variates : 0));
-  TRY(selm_h5_attr_doubles(h, g, "fingerprint", fp, 12));
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
   TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
                               (const double *)selm_state_fluid(sim->y), n));
   if (sim->have_noise && sim->noise.thermal)
     TRY(selm_h5_dataset_doubles(h, "/checkpoint/thermal",
                                 (const double *)sim->noise.thermal, n));
+  if (sim->have_structures) {
+    TRY(selm_h5_dataset_doubles(h, "/checkpoint/positions", selm_state_particles(sim->y),
+                                3 * sim->structures.np));
+    TRY(write_alive(h, &sim->structures.ix[SELM_IX_WELL]));
+    TRY(write_alive(h, &sim->structures.ix[SELM_IX_ANGLE]));
+  }
   return SELM_OK;
 }
 
@@ -64,34 +108,60 @@ int selm_checkpoint_write(const selm_sim *sim, const char *path) {
   return rc ? rc : rc2;
 }
 
+static int read_alive(hid_t f, selm_ix_list *l) {
+  if (l->n == 0) return SELM_OK;
+  double *a = malloc(sizeof *a * l->n);
+  if (!a) return selm_fail(SELM_ENOMEM, "out of memory");
+  char path[96];
+  snprintf(path, sizeof path, "/checkpoint/alive/%s", selm_ix_name(l->kind));
+  const int rc = selm_h5_read_doubles(f, path, a, l->n);
+  for (size_t i = 0; i < l->n && !rc; i++) l->alive[i] = a[i] != 0;
+  free(a);
+  return rc;
+}
+
 static int read_all(selm_sim *sim, hid_t f, const char *path) {
   const char *g = "/checkpoint";
-  double fp[12], have[12];
+  fp_entry fp[FP_ENTRIES];
   fingerprint(sim, fp);
-  hid_t a = H5Aopen_by_name(f, g, "fingerprint", H5P_DEFAULT, H5P_DEFAULT);
-  if (a < 0) return selm_fail(SELM_EINVAL, "%s: not a selm checkpoint", path);
-  const herr_t e = H5Aread(a, H5T_NATIVE_DOUBLE, have);
-  H5Aclose(a);
-  if (e < 0) return selm_fail(SELM_EINVAL, "%s: unreadable checkpoint", path);
-  static const char *const what[12] = {
-      "grid.N",          "grid.N",          "grid.N",       "grid.dx",
-      "fluid.viscosity", "fluid.density",   "temperature",  "shear.protocol",
-      "shear",           "integrator.step", "noise.scheme", "noise.seed"};
-  for (int i = 0; i < 12; i++)
-    if (fp[i] != have[i])
-      return selm_scene_error(sim->scene, what[i],
-                              "differs from the run that wrote the checkpoint %s", path);
-  long step, branch, remaps, variates;
-  TRY(selm_h5_read_attr_double(f, g, "t", &sim->t));
+  for (int i = 0; i < FP_ENTRIES; i++) {
+    double have;
+    if (selm_h5_read_attr_double(f, "/checkpoint/fingerprint", fp[i].key, &have))
+      return selm_fail(SELM_EINVAL, "%s: not a selm checkpoint (no %s)", path, fp[i].key);
+    if (have != fp[i].value)
+      return selm_scene_error(
+          sim->scene, fp[i].key,
+          "is %.17g here but %.17g in the run that wrote the checkpoint %s", fp[i].value,
+          have, path);
+  }
+  char *table = NULL;
+  TRY(selm_h5_read_attr_string(f, "/checkpoint/fingerprint", "integrator.table", &table));
+  const char *mine = sim->scene->integrator.table ? sim->scene->integrator.table : "";
+  const int same = !strcmp(table, mine);
+  free(table);
+  if (!same)
+    return selm_scene_error(sim->scene, "integrator.table",
+                            "differs from the run that wrote the checkpoint %s", path);
+  long step, branch, remaps, variates, breaks;
+  double t;
+  TRY(selm_h5_read_attr_double(f, g, "t", &t));
+  if (t > sim->scene->duration * (1 + 1e-12))
+    return selm_scene_error(
+        sim->scene, "run", "the checkpoint %s is at t = %.9g, beyond this run's end %.9g",
+        path, t, sim->scene->duration);
+  sim->t = t;
+  TRY(selm_h5_read_attr_double(f, g, "t_integrator", &sim->t_integrator));
   TRY(selm_h5_read_attr_long(f, g, "step", &step));
   TRY(selm_h5_read_attr_long(f, g, "branch", &branch));
   TRY(selm_h5_read_attr_long(f, g, "remaps", &remaps));
+  TRY(selm_h5_read_attr_long(f, g, "bond_breaks", &breaks));
   TRY(selm_h5_read_attr_long(f, g, "variates", &variates));
   TRY(selm_h5_read_attr_double(f, g, "removed_energy_max", &sim->removed_energy_max));
   TRY(selm_h5_read_attr_double(f, g, "removed_energy_sum", &sim->removed_energy_sum));
   sim->step = step;
   sim->fluid.branch = (int)branch;
   sim->remaps = remaps;
+  sim->breaks_total = breaks;
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
   TRY(selm_h5_read_doubles(f, "/checkpoint/state", (double *)selm_state_fluid(sim->y),
                            n));
@@ -100,6 +170,12 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
     if (sim->noise.thermal)
       TRY(selm_h5_read_doubles(f, "/checkpoint/thermal", (double *)sim->noise.thermal,
                                n));
+  }
+  if (sim->have_structures) {
+    TRY(selm_h5_read_doubles(f, "/checkpoint/positions", selm_state_particles(sim->y),
+                             3 * sim->structures.np));
+    TRY(read_alive(f, &sim->structures.ix[SELM_IX_WELL]));
+    TRY(read_alive(f, &sim->structures.ix[SELM_IX_ANGLE]));
   }
   return SELM_OK;
 }

@@ -13,6 +13,11 @@ void selm_sim_free(selm_sim *o) {
   selm_state_destroy(o->y);
   if (o->good) N_VDestroy(o->good);
   if (o->have_noise) selm_splitting_free(&o->noise);
+  if (o->have_structures) {
+    selm_coupling_free(&o->coupling);
+    selm_structures_free(&o->structures);
+  }
+  free(o->breaks);
   free(o->total);
   if (o->have_fft) selm_fft_free(&o->fft);
   if (o->have_fluid) selm_fluid_free(&o->fluid);
@@ -32,12 +37,22 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
   if ((rc = selm_fft_init(&o->fft, &o->fluid.lat, sc->fft_planner))) return rc;
   o->have_fft = true;
   o->sys.fluid = &o->fluid;
+  if (sc->nstructures > 0) { /* no structures: no coupling, no particle state */
+    selm_structures_init(&o->structures);
+    o->have_structures = true;
+    const double kT = sc->units.kB * sc->temperature;
+    if ((rc = selm_build_structures(sc, &o->fluid.lat, kT, &o->structures))) return rc;
+    if ((rc =
+             selm_coupling_init(&o->coupling, &o->structures, sc->kernel_width, &o->fft)))
+      return rc;
+    o->sys.coupling = &o->coupling;
+  }
   if ((rc = selm_state_create(o->ctx, &o->sys, &o->y))) return rc;
   if (!(o->good = N_VClone(o->y))) return selm_fail(SELM_ENOMEM, "out of memory");
   double complex *w = selm_state_fluid(o->y);
   if ((rc = selm_initial_fluid(sc, &o->fluid, &o->fft, t0, w))) return rc;
   if (sc->temperature > 0) { /* T = 0 builds no noise layer and draws no numbers */
-    if ((rc = selm_splitting_init(&o->noise, sc, &o->fluid))) return rc;
+    if ((rc = selm_splitting_init(&o->noise, sc, &o->fluid, o->structures.np))) return rc;
     o->have_noise = true;
     if (o->noise.thermal &&
         !(o->total = malloc(sizeof *o->total * 3 * o->fluid.lat.nspec)))
@@ -65,29 +80,92 @@ double complex *selm_sim_fluid_field(selm_sim *sim) {
 int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim) {
   memset(sim, 0, sizeof *sim);
   sim->scene = sc;
-  sim->t = t0;
+  sim->t = sim->t_integrator = t0;
   const int rc = build(sc, t0, sim);
   if (rc) selm_sim_free(sim);
   return rc;
 }
 
-int selm_sim_reset(selm_sim *sim) {
-  return selm_stepper_reset(sim->stepper, sim->t, sim->y);
-}
-
 /* Go back to the state before the failed step; returns code. */
-static int restore(selm_sim *sim, double t_good, int code) {
+static int restore(selm_sim *sim, double t_good, double ti_good, int code) {
   N_VScale(1.0, sim->good, sim->y);
   sim->t = t_good;
+  sim->t_integrator = ti_good;
   sim->step--;
   return code;
+}
+
+int selm_sim_reset(selm_sim *sim) {
+  return selm_stepper_reset(sim->stepper, sim->t_integrator, sim->y);
+}
+
+static void record_break(int i, int j, double r, void *ctx) {
+  selm_sim *sim = ctx;
+  if (sim->nbreaks == sim->cap_breaks) {
+    const size_t cap = sim->cap_breaks ? 2 * sim->cap_breaks : 16;
+    selm_break_event *b = realloc(sim->breaks, sizeof *b * cap);
+    if (!b) return; /* the event is still counted */
+    sim->breaks = b;
+    sim->cap_breaks = cap;
+  }
+  sim->breaks[sim->nbreaks++] = (selm_break_event){sim->t, sim->step, i, j, r};
+}
+
+static int fene_message(const selm_sim *sim, const selm_ix_violation *v,
+                        const char *where) {
+  return selm_fail(
+      SELM_ENUMERIC,
+      "FENE bond (%d, %d) stretched to r = %.6g >= r0 = %.6g %s in step %ld at "
+      "t = %.9g; the last good state is kept (use a smaller integrator.step)",
+      v->i, v->j, v->r, v->r0, where, sim->step, sim->t);
+}
+
+/* One integrator step from the current state; on failure the state is restored. */
+static int attempt(selm_sim *sim, double tstop) {
+  const selm_scene *sc = sim->scene;
+  const bool fixed = sc->integrator.step > 0;
+  const double t_good = sim->t, ti_good = sim->t_integrator;
+  if (sim->have_noise) { /* the step the noise layer completes */
+    sim->noise.step = (uint64_t)sim->step;
+    sim->noise.t0 = sim->t;
+  }
+  if (sim->have_structures) sim->coupling.violation.hit = false;
+  sim->step++;
+  double t;
+  if (selm_stepper_step(sim->stepper, tstop, sim->y, &t)) {
+    if (sim->have_structures && sim->coupling.violation.hit)
+      return restore(sim, t_good, ti_good,
+                     fene_message(sim, &sim->coupling.violation, "at a stage"));
+    return restore(sim, t_good, ti_good,
+                   selm_fail_context(SELM_ESOLVER,
+                                     "the integrator failed in step %ld after t = %.9g: ",
+                                     sim->step, t_good));
+  }
+  sim->t_integrator = t;
+  /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
+  sim->t = fixed ? sim->step * sc->integrator.step : t;
+  if (!isfinite(N_VDotProd(sim->y, sim->y)))
+    return restore(
+        sim, t_good, ti_good,
+        selm_fail(SELM_ENUMERIC,
+                  "numerical failure in step %ld at t = %.9g: the state (fluid "
+                  "velocity or particle positions) is not finite (NaN or Inf); "
+                  "the last good state is at t = %.9g",
+                  sim->step, sim->t, t_good));
+  if (sim->have_structures) {
+    selm_ix_violation v = {0};
+    if (selm_structures_check(&sim->structures, &sim->fluid.lat,
+                              selm_fluid_strain(&sim->fluid, sim->t),
+                              selm_sim_positions(sim), &v))
+      return restore(sim, t_good, ti_good,
+                     fene_message(sim, &v, "at the end of the step"));
+  }
+  return SELM_OK;
 }
 
 int selm_sim_step(selm_sim *sim, double tstop) {
   const selm_scene *sc = sim->scene;
   N_VScale(1.0, sim->y, sim->good);
-  const double t_good = sim->t;
-  double t;
   /* Adaptive runs stop at the remap so they remap exactly at s = +-1/2; fixed-step
    * runs remap at the end of the step that crossed. */
   const bool fixed = sc->integrator.step > 0;
@@ -97,27 +175,26 @@ int selm_sim_step(selm_sim *sim, double tstop) {
             : selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
   /* A remap within roundoff of the caller's stop is taken there, not a step later. */
   if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
-  if (sim->have_noise) { /* the step the noise layer completes */
-    sim->noise.step = (uint64_t)sim->step;
-    sim->noise.t0 = sim->t;
+  int rc = attempt(sim, tstop);
+  /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
+   * with a smaller step (the integrator retries by itself when a stage does). */
+  for (int retry = 0; rc == SELM_ENUMERIC && !fixed && sim->have_structures && retry < 30;
+       retry++) {
+    const double h = selm_stepper_last_step(sim->stepper);
+    if (selm_sim_reset(sim) || selm_stepper_set_max_step(sim->stepper, 0.5 * h)) break;
+    sim->fene_retries++;
+    rc = attempt(sim, tstop);
+    if (!rc) rc = selm_stepper_set_max_step(sim->stepper, 0.0);
   }
-  sim->step++;
-  if (selm_stepper_step(sim->stepper, tstop, sim->y, &t))
-    return restore(sim, t_good,
-                   selm_fail_context(SELM_ESOLVER,
-                                     "the integrator failed in step %ld after t = %.9g: ",
-                                     sim->step, t_good));
-  /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
-  sim->t = fixed ? sim->step * sc->integrator.step : t;
-  if (!isfinite(N_VDotProd(sim->y, sim->y)))
-    return restore(
-        sim, t_good,
-        selm_fail(SELM_ENUMERIC,
-                  "numerical failure in step %ld at t = %.9g: the fluid velocity "
-                  "is not finite (NaN or Inf); the last good state is at t = %.9g",
-                  sim->step, sim->t, t_good));
-  if (sim->have_noise && sim->noise.thermal)
-    selm_splitting_exp_step(&sim->noise, &sim->fluid, sim->t);
+  if (rc) return rc;
+  bool reset = false;
+  if (sim->have_structures && sim->structures.ix[SELM_IX_WELL].n > 0) {
+    const int n = selm_structures_break(&sim->structures, &sim->fluid.lat,
+                                        selm_fluid_strain(&sim->fluid, sim->t),
+                                        selm_sim_positions(sim), record_break, sim);
+    sim->breaks_total += n;
+    reset |= n > 0; /* the forces changed discontinuously */
+  }
   const int branch =
       sim->t >= t_remap ? next_branch
                         : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
@@ -138,7 +215,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
     sim->remaps++;
     sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
     sim->removed_energy_sum += removed;
-    return selm_sim_reset(sim);
+    reset = true;
   }
-  return SELM_OK;
+  return reset ? selm_sim_reset(sim) : SELM_OK;
 }

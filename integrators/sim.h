@@ -11,10 +11,21 @@
 
 #include "fft.h"
 #include "fluid.h"
+#include "builders.h"
+#include "coupling.h"
 #include "scene.h"
 #include "splitting.h"
+#include "structures.h"
 #include "stepper.h"
 #include "system.h"
+
+/* A bond that broke (gaussian_well past its break distance). */
+typedef struct {
+  double t;
+  long step;
+  int i, j;
+  double r;
+} selm_break_event;
 
 typedef struct {
   const selm_scene *scene;
@@ -28,12 +39,24 @@ typedef struct {
   double t;
   long step;
   long remaps;
-  double removed_energy_max; /* largest fraction a remap's re-projection removed */
-  double removed_energy_sum; /* summed over the remaps */
-  selm_splitting noise;      /* T > 0 only (sys.noise points to it) */
-  double complex *total;     /* exp: state + thermal part, for output */
-  bool have_fluid, have_fft, have_noise;
+  double removed_energy_max;  /* largest fraction a remap's re-projection removed */
+  double removed_energy_sum;  /* summed over the remaps */
+  selm_splitting noise;       /* T > 0 only (sys.noise points to it) */
+  double complex *total;      /* exp: state + thermal part, for output */
+  selm_structures structures; /* scenes with structures only (sys.coupling) */
+  selm_coupling coupling;
+  selm_break_event *breaks; /* bond breaks not yet written out */
+  size_t nbreaks, cap_breaks;
+  long breaks_total;
+  long fene_retries;   /* adaptive steps retried for a FENE bond past r0 */
+  double t_integrator; /* the integrator's own time (fixed steps: its running sum) */
+  bool have_fluid, have_fft, have_noise, have_structures;
 } selm_sim;
+
+/* The particle positions (unwrapped lab coordinates), NULL without structures. */
+static inline double *selm_sim_positions(selm_sim *sim) {
+  return selm_state_particles(sim->y);
+}
 
 /* Build the scene's simulation at t0 with its initial state. */
 int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim);

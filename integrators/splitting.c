@@ -8,7 +8,8 @@
 #include "butcher.h"
 #include "rng.h"
 
-int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_fluid *f) {
+int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_fluid *f,
+                        size_t particles) {
   memset(sp, 0, sizeof *sp);
   sp->th.seed = sc->noise.seed;
   sp->th.C0 = sc->units.kB * sc->temperature / (sc->density * sc->dx * sc->dx * sc->dx);
@@ -18,6 +19,11 @@ int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_flu
   if (sp->scheme == SELM_NOISE_EXP) {
     sp->thermal = calloc(3 * f->lat.nspec, sizeof *sp->thermal);
     if (!sp->thermal) return selm_fail(SELM_ENOMEM, "out of memory");
+    if (particles > 0) {
+      sp->W = malloc(sizeof *sp->W * 3 * f->lat.nspec);
+      sp->displacement = malloc(sizeof *sp->displacement * 3 * particles);
+      if (!sp->W || !sp->displacement) return selm_fail(SELM_ENOMEM, "out of memory");
+    }
   }
   return SELM_OK;
 }
@@ -33,7 +39,10 @@ int selm_splitting_attach(selm_splitting *sp, const selm_scene *sc,
 
 void selm_splitting_free(selm_splitting *sp) {
   free(sp->thermal);
-  sp->thermal = NULL;
+  free(sp->W);
+  free(sp->displacement);
+  sp->thermal = sp->W = NULL;
+  sp->displacement = NULL;
 }
 
 /* fdt: sqrt(C0 (1 - R^2)), R the step's stability function with the mode's rate at
@@ -63,38 +72,76 @@ static double exp_amplitude(const selm_mode *md, void *ctx) {
   return sqrt(sp->th.C0 * -expm1(-2.0 * A));
 }
 
-void selm_splitting_after_step(selm_splitting *sp, const selm_fluid *f, double t,
-                               double complex *w) {
+/* exp with particles: the thermal velocity and its integral W over the step from the
+ * path increment dB and an extra draw, with a = A/h the step's mean rate:
+ *   I1 = int e^{-a(h-u)} dB,  w gains sqrt(2 a C0) I1,  W gains sqrt(2 a C0) (dB - I1)/a,
+ * Var dB = h, Var I1 = (1 - e^{-2A})/2a, Cov = (1 - e^{-A})/a (long double: the
+ * conditional variance of I1 given dB cancels to O(A^2 h)). */
+static void exp_pair_amplitudes(const selm_mode *md, void *ctx, double out[4]) {
+  const selm_splitting *sp = ctx;
+  const long double h = sp->h;
+  const long double A =
+      selm_fluid_decay_exponent(sp->fluid, md->m, sp->h, sp->m1, sp->m2);
+  const long double a = A / h, sigma = sqrtl(2 * a * sp->th.C0);
+  const long double var_i = -expm1l(-2 * A) / (2 * a), cov = -expm1l(-A) / a;
+  const long double c1 = cov / h, c2 = sqrtl(fmaxl(0, var_i - c1 * c1 * h)),
+                    sh = sqrtl(h);
+  out[0] = (double)(sigma * c1 * sh);
+  out[1] = (double)(sigma * c2);
+  out[2] = (double)(sigma / a * (sh - c1 * sh));
+  out[3] = (double)(-sigma / a * c2);
+}
+
+static void exp_step(selm_splitting *sp, const selm_fluid *f, double t, selm_coupling *c,
+                     double *X) {
+  const size_t ns = f->lat.nspec;
+  const double sa = selm_fluid_strain(f, sp->t0), sb = selm_fluid_strain(f, t);
+  const double h = t - sp->t0;
+  selm_shear_branch_moments(&f->shear, sp->t0, t, f->branch, &sp->m1, &sp->m2);
+  double complex *w = sp->thermal, *W = X ? sp->W : NULL;
+  SELM_FOR_MODES(&f->sym, sb, md) {
+    double complex v[3] = {w[md.idx], w[ns + md.idx], w[2 * ns + md.idx]};
+    selm_fluid_rotate(f, md.m, sa, sb, v);
+    const double A = selm_fluid_decay_exponent(f, md.m, h, sp->m1, sp->m2);
+    const double decay = exp(-A);
+    for (int k = 0; k < 3; k++) {
+      /* W's mean: (1 - e^{-A})/a times the average of the start and rotated directions */
+      if (W)
+        W[k * ns + md.idx] =
+            A > 0 ? -expm1(-A) * h / A * 0.5 * (w[k * ns + md.idx] + v[k]) : 0;
+      w[k * ns + md.idx] = decay * v[k];
+    }
+  }
+  sp->fluid = f;
+  if (!W) {
+    selm_thermal_add(&sp->th, f, sb, SELM_STREAM_NOISE, sp->step, sp->substeps,
+                     exp_amplitude, sp, w);
+    return;
+  }
+  selm_thermal_add_pair(&sp->th, f, sb, sp->step, sp->substeps, exp_pair_amplitudes, sp,
+                        w, W);
+  selm_coupling_interpolate(c, f, sb, W, X, sp->displacement);
+  for (size_t i = 0; i < 3 * c->st->np; i++) X[i] += sp->displacement[i];
+}
+
+void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,
+                               N_Vector y) {
+  const selm_fluid *f = sys->fluid;
   selm_thermal_amplitude amp;
+  if (sp->scheme == SELM_NOISE_EXP) {
+    exp_step(sp, f, t, sys->coupling, selm_state_particles(y));
+    return;
+  }
   if (sp->scheme == SELM_NOISE_FDT) {
     for (int i = 0; i < sp->table->stages; i++)
       sp->stage_strain[i] = selm_fluid_strain(f, sp->t0 + sp->table->c[i] * sp->h);
     amp = fdt_amplitude;
-  } else if (sp->scheme == SELM_NOISE_EM) {
-    amp = em_amplitude;
   } else {
-    return; /* exp moves its own thermal part */
+    amp = em_amplitude;
   }
   sp->fluid = f;
   selm_thermal_add(&sp->th, f, selm_fluid_strain(f, t), SELM_STREAM_NOISE, sp->step,
-                   sp->substeps, amp, sp, w);
-}
-
-void selm_splitting_exp_step(selm_splitting *sp, const selm_fluid *f, double t) {
-  const size_t ns = f->lat.nspec;
-  const double sa = selm_fluid_strain(f, sp->t0), sb = selm_fluid_strain(f, t);
-  selm_shear_branch_moments(&f->shear, sp->t0, t, f->branch, &sp->m1, &sp->m2);
-  double complex *w = sp->thermal;
-  SELM_FOR_MODES(&f->sym, sb, md) {
-    double complex v[3] = {w[md.idx], w[ns + md.idx], w[2 * ns + md.idx]};
-    selm_fluid_rotate(f, md.m, sa, sb, v);
-    const double decay =
-        exp(-selm_fluid_decay_exponent(f, md.m, t - sp->t0, sp->m1, sp->m2));
-    for (int c = 0; c < 3; c++) w[c * ns + md.idx] = decay * v[c];
-  }
-  sp->fluid = f;
-  selm_thermal_add(&sp->th, f, sb, SELM_STREAM_NOISE, sp->step, sp->substeps,
-                   exp_amplitude, sp, w);
+                   sp->substeps, amp, sp, selm_state_fluid(y));
 }
 
 void selm_splitting_equilibrium(selm_splitting *sp, const selm_fluid *f, double s,

@@ -25,6 +25,7 @@
 #include <arkode/arkode_butcher.h>
 
 #include "scene.h"
+#include "system.h"
 #include "thermal.h"
 
 typedef struct selm_splitting {
@@ -34,6 +35,8 @@ typedef struct selm_splitting {
   double h;                 /* the fixed step */
   ARKodeButcherTable table; /* for fdt (not owned) */
   double complex *thermal;  /* exp: the thermal part of w' (3 components); else NULL */
+  double complex *W;        /* exp with particles: its time integral over the step */
+  double *displacement;     /* exp with particles: Gamma W, 3 per particle */
   /* the step being completed (set by the simulation before each step) */
   uint64_t step;
   double t0;
@@ -45,17 +48,19 @@ typedef struct selm_splitting {
 
 /* Set up the scene's noise layer; the integrator's table is attached later with
  * selm_splitting_attach (the stepper is built after the initial state). */
-int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_fluid *f);
+int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_fluid *f,
+                        size_t particles);
 int selm_splitting_attach(selm_splitting *sp, const selm_scene *sc,
                           ARKodeButcherTable table);
 void selm_splitting_free(selm_splitting *sp);
 
-/* fdt and em: inject into the integrator's state w at the end of the step (time t). */
-void selm_splitting_after_step(selm_splitting *sp, const selm_fluid *f, double t,
-                               double complex *w);
-
-/* exp: advance the thermal part exactly over [sp->t0, t]. */
-void selm_splitting_exp_step(selm_splitting *sp, const selm_fluid *f, double t);
+/* At the end of a step (time t, the integrator's post-process function): fdt and em
+ * inject into the fluid state; exp advances its thermal part exactly over
+ * [sp->t0, t] and moves the particles by Gamma W, W the thermal velocity's integral
+ * over the step (jointly Gaussian with it; rates and constraint frozen at their step
+ * averages for W). */
+void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,
+                               N_Vector y);
 
 /* The field that carries the noise: the thermal part (exp) or the state. */
 static inline double complex *selm_splitting_field(selm_splitting *sp,

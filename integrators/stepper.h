@@ -32,6 +32,8 @@ typedef struct {
   /* Restart from (t, y) after the state changed discontinuously (a remap). */
   int (*reset)(selm_stepper st, double t, N_Vector y);
   int (*stats)(selm_stepper st, selm_stepper_stats *out);
+  /* Bound the step size of an adaptive integrator (0: no bound). */
+  int (*set_max_step)(selm_stepper st, double hmax);
   void (*destroy)(selm_stepper st);
 } selm_stepper_ops;
 
@@ -56,6 +58,14 @@ static inline int selm_stepper_step(selm_stepper st, double tstop, N_Vector y,
 }
 static inline int selm_stepper_reset(selm_stepper st, double t, N_Vector y) {
   return st->ops->reset(st, t, y);
+}
+static inline int selm_stepper_set_max_step(selm_stepper st, double hmax) {
+  return st->ops->set_max_step(st, hmax);
+}
+/* The size of the last step taken. */
+static inline double selm_stepper_last_step(selm_stepper st) {
+  selm_stepper_stats s;
+  return st->ops->stats(st, &s) ? 0.0 : s.last_step;
 }
 static inline int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out) {
   return st->ops->stats(st, out);

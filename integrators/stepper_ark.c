@@ -60,6 +60,12 @@ static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
+static int ark_set_max_step(selm_stepper st, double hmax) {
+  ark_content *c = st->content;
+  ARK(ARKStepSetMaxStep(c->mem, hmax));
+  return SELM_OK;
+}
+
 static void ark_destroy(selm_stepper st) {
   ark_content *c = st->content;
   if (st->table) ARKodeButcherTable_Free(st->table);
@@ -72,8 +78,8 @@ static void ark_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops ark_ops = {"arkstep", ark_step, ark_reset, ark_stats,
-                                         ark_destroy};
+static const selm_stepper_ops ark_ops = {"arkstep", ark_step,         ark_reset,
+                                         ark_stats, ark_set_max_step, ark_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                      ark_content *c, selm_stepper st) {

@@ -61,6 +61,12 @@ static int cv_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
+static int cv_set_max_step(selm_stepper st, double hmax) {
+  cv_content *c = st->content;
+  CV(CVodeSetMaxStep(c->mem, hmax));
+  return SELM_OK;
+}
+
 static void cv_destroy(selm_stepper st) {
   cv_content *c = st->content;
   if (c) {
@@ -71,7 +77,8 @@ static void cv_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops cv_ops = {"cvode", cv_step, cv_reset, cv_stats, cv_destroy};
+static const selm_stepper_ops cv_ops = {"cvode",  cv_step,         cv_reset,
+                                        cv_stats, cv_set_max_step, cv_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                      cv_content *c, double t0, N_Vector y0) {

@@ -48,6 +48,12 @@ static int erk_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
+static int erk_set_max_step(selm_stepper st, double hmax) {
+  erk_content *c = st->content;
+  ERK(ERKStepSetMaxStep(c->mem, hmax));
+  return SELM_OK;
+}
+
 static void erk_destroy(selm_stepper st) {
   erk_content *c = st->content;
   if (st->table) ARKodeButcherTable_Free(st->table);
@@ -59,8 +65,8 @@ static void erk_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops erk_ops = {"erkstep", erk_step, erk_reset, erk_stats,
-                                         erk_destroy};
+static const selm_stepper_ops erk_ops = {"erkstep", erk_step,         erk_reset,
+                                         erk_stats, erk_set_max_step, erk_destroy};
 
 /* Refuse a fixed step whose largest viscous rate lies outside the stability region. */
 static int check_stability(const selm_scene *sc, const selm_system *sys,

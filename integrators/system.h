@@ -1,9 +1,9 @@
 /* The semi-discrete system dy/dt = f_E(t, y) + f_I(t, y) that every integrator in
  * selm advances, over the state N_Vector (DESIGN.md §2, §10).
  *
- * The state is a ManyVector whose subvector 0 is the fluid's half spectrum (serial,
- * complex values stored as pairs of doubles). Structures will add subvector 1 with
- * particle positions only when a scene has particles: SUNDIALS 6.4.1 cannot take a
+ * The state is a ManyVector whose subvector 0 is the fluid's half spectrum (complex
+ * values stored as pairs of doubles) and, only when the scene has particles,
+ * subvector 1 their unwrapped lab positions: SUNDIALS 6.4.1 cannot take a
  * zero-length subvector (N_VMin crashes, N_VWrmsNorm returns NaN). */
 #ifndef SELM_SYSTEM_H
 #define SELM_SYSTEM_H
@@ -12,6 +12,7 @@
 #include <nvector/nvector_manyvector.h>
 #include <sundials/sundials_context.h>
 
+#include "coupling.h"
 #include "fluid.h"
 
 struct selm_splitting;
@@ -19,6 +20,7 @@ struct selm_splitting;
 typedef struct {
   selm_fluid *fluid;
   struct selm_splitting *noise; /* the stochastic splitting layer; NULL at T = 0 */
+  selm_coupling *coupling;      /* structures; NULL when the scene has none */
   long n_explicit;              /* f_E evaluations */
   long n_implicit;              /* f_I evaluations */
   long n_solves;                /* per-mode solves of (I - gamma J_I) x = b */
@@ -33,6 +35,9 @@ void selm_state_destroy(N_Vector y);
 
 /* The fluid half spectrum inside y. */
 double complex *selm_state_fluid(N_Vector y);
+
+/* The particle positions inside y (3 per particle), or NULL without structures. */
+double *selm_state_particles(N_Vector y);
 
 /* SUNDIALS right-hand sides (user_data is the selm_system). */
 int selm_system_rhs_explicit(double t, N_Vector y, N_Vector ydot, void *sys);

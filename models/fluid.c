@@ -226,3 +226,16 @@ double selm_fluid_decay_exponent(const selm_fluid *f, const int m[3], double dt,
   const double s1 = f->sym.s[0][m[0]], s3 = f->sym.s[2][m[2]];
   return f->mu / f->rho * ((c1 + c2 + c3) * dt + c1 * m2 - 2 * s1 * s3 * m1);
 }
+
+void selm_fluid_add_projected(const selm_fluid *f, double s, const double complex *src,
+                              double scale, double complex *dst) {
+  const size_t ns = f->lat.nspec;
+  SELM_FOR_MODES(&f->sym, s, md) {
+    if (md.zero) continue; /* zero total momentum: no back-flow mode */
+    const double complex *a = src + md.idx;
+    const double complex p =
+        md.dd > 0 ? (md.d[0] * a[0] + md.d[1] * a[ns] + md.d[2] * a[2 * ns]) / md.dd
+                  : 0.0;
+    for (int c = 0; c < 3; c++) dst[c * ns + md.idx] += scale * (a[c * ns] - p * md.d[c]);
+  }
+}

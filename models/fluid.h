@@ -59,6 +59,10 @@ void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
 /* w <- P(s) w. */
 void selm_fluid_project(const selm_fluid *f, double s, double complex *w);
 
+/* dst += scale P(s) src (the projected force density of structures, scale = 1/rho). */
+void selm_fluid_add_projected(const selm_fluid *f, double s, const double complex *src,
+                              double scale, double complex *dst);
+
 /* Remap from the current branch to new_branch at time t: permute, then re-project on
  * the new branch's divergence-free space (DESIGN §3). If removed is not NULL it gets
  * the fraction of the kinetic energy the re-projection removed. */

@@ -56,11 +56,31 @@ static void add_hermitian(const selm_lattice *lat, double complex *w, size_t idx
   }
 }
 
+/* What to add: one field from a scalar amplitude, or a correlated pair. */
+typedef struct {
+  selm_thermal_amplitude amp;        /* w += P amp zeta_path */
+  selm_thermal_pair_amplitudes pair; /* w, W from zeta_path and zeta_extra */
+  void *ctx;
+} noise_spec;
+
+/* The unit projected noise of a mode from four normals g (its range of P). */
+static void unit_noise(const selm_mode *md, const double g[4], double complex u[3]) {
+  if (md->dd == 0) { /* self-conjugate: a real mode, P = I */
+    for (int c = 0; c < 3; c++) u[c] = g[c];
+    return;
+  }
+  double e1[3], e2[3];
+  plane_basis(md->d, e1, e2);
+  const double complex z1 = (g[0] + I * g[1]) * M_SQRT1_2,
+                       z2 = (g[2] + I * g[3]) * M_SQRT1_2;
+  for (int c = 0; c < 3; c++) u[c] = e1[c] * z1 + e2[c] * z2;
+}
+
 /* The noise of one slab m1; returns the variates drawn. Each stored entry is written
  * by exactly one mode (a partner by its representative), so slabs run in parallel. */
 static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
-                     uint32_t stream, uint64_t step, int substeps,
-                     selm_thermal_amplitude amp, void *ctx, double complex *w, int m1) {
+                     uint32_t stream, uint64_t step, int substeps, const noise_spec *spec,
+                     double complex *w, double complex *W, int m1) {
   const selm_lattice *lat = &f->lat;
   long drawn = 0;
   selm_mode_iter it = selm_mode_iter_slab(&f->sym, s, m1);
@@ -70,33 +90,53 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
     bool plane;
     const size_t pidx = partner_index(lat, &md, &plane);
     if (plane && pidx < md.idx) continue; /* written with its partner */
-    const double a = amp(&md, ctx);
+    double a[4] = {0, 0, 0, 0};
+    if (spec->pair)
+      spec->pair(&md, spec->ctx, a);
+    else
+      a[0] = spec->amp(&md, spec->ctx);
     double g[4];
+    double complex up[3], ue[3] = {0, 0, 0}, n[3];
     mode_normals(th, stream, step, substeps, md.idx, g);
     drawn += 4L * substeps;
-    double complex n[3];
-    if (md.dd == 0) { /* self-conjugate: a real mode, P = I */
-      for (int c = 0; c < 3; c++) n[c] = a * g[c];
-    } else {
-      double e1[3], e2[3];
-      plane_basis(md.d, e1, e2);
-      const double complex z1 = (g[0] + I * g[1]) * M_SQRT1_2,
-                           z2 = (g[2] + I * g[3]) * M_SQRT1_2;
-      for (int c = 0; c < 3; c++) n[c] = a * (e1[c] * z1 + e2[c] * z2);
+    unit_noise(&md, g, up);
+    if (a[1] != 0 || a[3] != 0) {
+      mode_normals(th, SELM_STREAM_EXP, step, 1, md.idx, g);
+      drawn += 4;
+      unit_noise(&md, g, ue);
     }
+    for (int c = 0; c < 3; c++) n[c] = a[0] * up[c] + a[1] * ue[c];
     add_hermitian(lat, w, md.idx, pidx, plane, n);
+    if (W) {
+      for (int c = 0; c < 3; c++) n[c] = a[2] * up[c] + a[3] * ue[c];
+      add_hermitian(lat, W, md.idx, pidx, plane, n);
+    }
   }
   return drawn;
+}
+
+static void add_field(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
+                      uint64_t step, int substeps, const noise_spec *spec,
+                      double complex *w, double complex *W) {
+  long drawn = 0;
+#pragma omp parallel for schedule(static) reduction(+ : drawn)
+  for (int m1 = 0; m1 < f->lat.n[0]; m1++)
+    drawn += add_slab(th, f, s, stream, step, substeps, spec, w, W, m1);
+  th->variates += drawn;
 }
 
 void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w) {
-  long drawn = 0;
-#pragma omp parallel for schedule(static) reduction(+ : drawn)
-  for (int m1 = 0; m1 < f->lat.n[0]; m1++)
-    drawn += add_slab(th, f, s, stream, step, substeps, amp, ctx, w, m1);
-  th->variates += drawn;
+  const noise_spec spec = {amp, NULL, ctx};
+  add_field(th, f, s, stream, step, substeps, &spec, w, NULL);
+}
+
+void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint64_t step,
+                           int substeps, selm_thermal_pair_amplitudes amps, void *ctx,
+                           double complex *w, double complex *W) {
+  const noise_spec spec = {NULL, amps, ctx};
+  add_field(th, f, s, SELM_STREAM_NOISE, step, substeps, &spec, w, W);
 }
 
 static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_new,

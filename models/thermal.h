@@ -33,6 +33,16 @@ void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w);
 
+/* Amplitudes of a correlated pair of noise fields made of the path increment zeta_p
+ * (stream SELM_STREAM_NOISE with substeps) and an extra independent draw zeta_e
+ * (SELM_STREAM_EXP): w += P (a[0] zeta_p + a[1] zeta_e), W += P (a[2] zeta_p + a[3]
+ * zeta_e). The exp scheme uses it for the velocity and its time integral over a step. */
+typedef void (*selm_thermal_pair_amplitudes)(const selm_mode *md, void *ctx, double a[4]);
+
+void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint64_t step,
+                           int substeps, selm_thermal_pair_amplitudes amps, void *ctx,
+                           double complex *w, double complex *W);
+
 /* Variance restoration after a remap to the fluid's current branch from the branch
  * delta below it (DESIGN §3): the re-projection removed C0 P_new (I - P_old) P_new;
  * add it back, sqrt(C0) (P_new dhat_old) zeta per mode (rank one). */

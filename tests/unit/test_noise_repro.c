@@ -88,10 +88,10 @@ static void check_threads_and_resume(const char *dir, const char *scheme) {
   snprintf(
       text, sizeof text,
       "units: reduced\ngrid: {N: 32, dx: 1.0}\nfluid: {viscosity: 0.05, density: 1.0}\n"
-      "temperature: 1.0\nshear: {protocol: steady, rate: 0.07, start: rest}\n"
-      "integrator: {method: imex, step: 1.0}\nnoise: {scheme: %s, seed: 42}\n"
-      "run: {steps: 30}\noutput: {every: 2, snapshot_every: 10}\n"
-      "checkpoint: {every: 10, file: %s/ck.h5}\n"
+      "temperature: 1.0\nshear: {protocol: steady, rate: 0.7, start: rest}\n"
+      "integrator: {method: imex, step: 0.1}\nnoise: {scheme: %s, seed: 42}\n"
+      "run: {steps: 30}\noutput: {every: 0.2, snapshot_every: 1.0}\n"
+      "checkpoint: {every: 1.0, file: %s/ck.h5}\n"
       "initial: {type: zero, thermal: true}\nfft: {planner: estimate}\n",
       scheme, dir);
   snprintf(a, sizeof a, "%s/a.h5", dir);
@@ -106,7 +106,8 @@ static void check_threads_and_resume(const char *dir, const char *scheme) {
   printf("%s: output with 1 and 2 threads bit-identical: %s\n", scheme,
          threads_ok ? "yes" : "NO");
   CHECK(threads_ok, "%s: the thread count changed the output", scheme);
-  /* interrupted at step 20 (its final checkpoint), then resumed */
+  /* interrupted at step 20 (its final checkpoint), then resumed; the step 0.1 is not
+   * exact in binary, so the integrator's own running time must be restored too */
   CHECK(run_to(text, 20, b, NULL) == 0, "run to step 20");
   CHECK(run_to(text, 30, c, ck) == 0, "resume from step 20");
   const int resume_ok = same_output(a, c);

@@ -1,0 +1,78 @@
+#include "coupling.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
+                       selm_fft *fft) {
+  memset(c, 0, sizeof *c);
+  c->st = st;
+  c->fft = fft;
+  int rc = selm_kernel_init(&c->kernel, kernel_width);
+  if (rc) return rc;
+  c->forces_on = selm_structures_interactions(st) > 0;
+  for (size_t i = 0; i < 3 * st->np; i++) c->forces_on |= st->fext[i] != 0;
+  c->forces = calloc(3 * st->np, sizeof *c->forces);
+  c->stencil = malloc(sizeof *c->stencil * st->np);
+  if (!c->forces || !c->stencil) {
+    selm_coupling_free(c);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  return SELM_OK;
+}
+
+void selm_coupling_free(selm_coupling *c) {
+  free(c->forces);
+  free(c->stencil);
+  c->forces = NULL;
+  c->stencil = NULL;
+}
+
+/* The field (3 components of a half spectrum) on the nodes, then at the particles. */
+static void interpolate(selm_coupling *c, const selm_fluid *f, double s,
+                        const double complex *field, const double *X, double *V) {
+  selm_fft_backward(c->fft, field, 3);
+  const size_t np = c->st->np;
+#pragma omp parallel for schedule(static) if (np > 256)
+  for (size_t j = 0; j < np; j++) {
+    double Q[3];
+    selm_kernel_qcoords(&f->lat, s, X + 3 * j, Q);
+    selm_kernel_stencil_at(&c->kernel, &f->lat, Q, &c->stencil[j]);
+    selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
+                            V + 3 * j);
+  }
+}
+
+void selm_coupling_interpolate(selm_coupling *c, const selm_fluid *f, double s,
+                               const double complex *field, const double *X, double *V) {
+  interpolate(c, f, s, field, X, V);
+}
+
+int selm_coupling_forces(selm_coupling *c, const selm_fluid *f, double s,
+                         const double *X) {
+  c->violation.hit = false;
+  return selm_structures_forces(c->st, &f->lat, s, X, c->forces, c->energy, c->virial,
+                                &c->violation);
+}
+
+int selm_coupling_rhs(selm_coupling *c, const selm_fluid *f, double t,
+                      const double complex *w, const double *X, double *Xdot,
+                      double complex *wdot) {
+  const double s = selm_fluid_strain(f, t), rate = selm_shear_rate(&f->shear, t);
+  const size_t np = c->st->np;
+  interpolate(c, f, s, w, X, Xdot);
+  for (size_t j = 0; j < np; j++) Xdot[3 * j] += rate * (X[3 * j + 2] - f->zbar);
+  if (!c->forces_on) return SELM_OK;
+  const int rc = selm_coupling_forces(c, f, s, X);
+  if (rc) return rc;
+  /* Lambda F on the nodes (serial: particles share nodes), then P f / rho */
+  memset(c->fft->real, 0, sizeof *c->fft->real * 3 * f->lat.nreal);
+  for (size_t j = 0; j < np; j++)
+    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], c->forces + 3 * j, 3,
+                       c->fft->real);
+  selm_fft_forward(c->fft, 3);
+  selm_fluid_add_projected(f, s, c->fft->spec, 1.0 / f->rho, wdot);
+  return SELM_OK;
+}

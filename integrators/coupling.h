@@ -1,0 +1,48 @@
+/* Fluid-structure coupling in the fluctuating regime (DESIGN.md §2, §4):
+ *   dX/dt = Gamma w' + U(X),  rho dw'/dt += P Lambda F(X)
+ * with the Peskin kernel in sheared coordinates. One explicit right-hand side costs
+ * three inverse FFTs (w' to the nodes) and, when the structures exert forces, three
+ * forward ones (the spread force density). */
+#ifndef SELM_COUPLING_H
+#define SELM_COUPLING_H
+
+#include <complex.h>
+#include <stdbool.h>
+
+#include "fft.h"
+#include "fluid.h"
+#include "kernel.h"
+#include "structures.h"
+
+typedef struct {
+  selm_structures *st;
+  selm_kernel kernel;
+  selm_fft *fft;
+  bool forces_on;               /* interactions or external forces exist */
+  double *forces;               /* 3 per particle, at the last evaluation */
+  selm_kernel_stencil *stencil; /* per particle, at the last evaluation */
+  double energy[SELM_IX_KINDS];
+  double virial[9];
+  selm_ix_violation violation; /* the first interaction that could not be evaluated */
+} selm_coupling;
+
+int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
+                       selm_fft *fft);
+void selm_coupling_free(selm_coupling *c);
+
+/* Xdot = Gamma w + U(X) and wdot += P Lambda F / rho at time t. Returns
+ * SELM_ENUMERIC (with c->violation) where the forces cannot be evaluated. */
+int selm_coupling_rhs(selm_coupling *c, const selm_fluid *f, double t,
+                      const double complex *w, const double *X, double *Xdot,
+                      double complex *wdot);
+
+/* V = Gamma field at positions X (field a half spectrum of 3 components), at branch
+ * strain s; no background flow. */
+void selm_coupling_interpolate(selm_coupling *c, const selm_fluid *f, double s,
+                               const double complex *field, const double *X, double *V);
+
+/* Forces, energies and virial at X (branch strain s) without the fluid. */
+int selm_coupling_forces(selm_coupling *c, const selm_fluid *f, double s,
+                         const double *X);
+
+#endif

@@ -1,0 +1,290 @@
+/* Builders of free particles, dimers and structures read from a file. */
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builders.h"
+#include "error.h"
+#include "rng.h"
+#include "yamldoc.h"
+
+int selm_build_structures(const selm_scene *sc, const selm_lattice *lat, double kT,
+                          selm_structures *s) {
+  for (int i = 0; i < sc->nstructures; i++) {
+    const selm_scene_structure *x = &sc->structures[i];
+    int rc = SELM_OK;
+    switch (x->type) {
+    case SELM_STRUCT_PARTICLES:
+      rc = selm_build_particles(sc, x, i, s);
+      break;
+    case SELM_STRUCT_DIMERS:
+      rc = selm_build_dimers(sc, x, i, lat, kT, s);
+      break;
+    case SELM_STRUCT_VESICLE:
+      rc = selm_build_vesicle(sc, x, i, lat, s);
+      break;
+    case SELM_STRUCT_GEL:
+      rc = selm_build_gel(sc, x, i, lat, s);
+      break;
+    case SELM_STRUCT_FILE:
+      rc = selm_build_file(sc, x, i, lat, s);
+      break;
+    }
+    if (rc) return rc;
+  }
+  return SELM_OK;
+}
+
+int selm_build_particles(const selm_scene *sc, const selm_scene_structure *x, int owner,
+                         selm_structures *s) {
+  for (int i = 0; i < x->npositions; i++) {
+    const long p = selm_structures_add(s, x->positions + 3 * i, owner);
+    if (p < 0) return selm_fail(SELM_ENOMEM, "out of memory");
+    memcpy(s->fext + 3 * p, x->force, 3 * sizeof *x->force);
+  }
+  return SELM_OK;
+}
+
+/* Energy of a bond at r (FENE: +inf at r >= r0). */
+static double bond_energy(const selm_scene_bond *b, double r) {
+  if (b->fene) {
+    const double q = 1 - (r / b->r0) * (r / b->r0);
+    return q > 0 ? -0.5 * b->K * b->r0 * b->r0 * log(q) : INFINITY;
+  }
+  return 0.5 * b->K * (r - b->rest) * (r - b->rest);
+}
+
+enum { CDF_TABLE = 4096 };
+
+/* The CDF of r^2 exp(-phi(r)/kT) on a uniform grid over [0, rmax] (trapezoidal). */
+static double bond_cdf(const selm_scene_bond *b, double kT, double cdf[CDF_TABLE + 1]) {
+  const double rmax = b->fene ? b->r0 : b->rest + 12.0 * sqrt(kT / b->K);
+  double emin = INFINITY, prev = 0;
+  for (int i = 0; i <= CDF_TABLE; i++)
+    emin = fmin(emin, bond_energy(b, rmax * i / CDF_TABLE));
+  cdf[0] = 0;
+  for (int i = 1; i <= CDF_TABLE; i++) {
+    const double r = rmax * i / CDF_TABLE;
+    double p = r * r * exp(-(bond_energy(b, r) - emin) / kT);
+    if (!isfinite(p)) p = 0;
+    cdf[i] = cdf[i - 1] + 0.5 * (prev + p);
+    prev = p;
+  }
+  return rmax;
+}
+
+/* Invert the table at u in (0, 1), linearly between grid points. */
+static double cdf_invert(const double cdf[CDF_TABLE + 1], double rmax, double u) {
+  const double target = u * cdf[CDF_TABLE];
+  int lo = 0, hi = CDF_TABLE;
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    if (cdf[mid] < target)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  const double f = cdf[hi] > cdf[lo] ? (target - cdf[lo]) / (cdf[hi] - cdf[lo]) : 0.5;
+  return rmax * (lo + f) / CDF_TABLE;
+}
+
+double selm_bond_length_sample(const selm_scene_bond *b, double kT, double u) {
+  if (kT <= 0) return b->fene ? 0.0 : b->rest;
+  double *cdf = malloc(sizeof *cdf * (CDF_TABLE + 1));
+  if (!cdf) return NAN;
+  const double r = cdf_invert(cdf, bond_cdf(b, kT, cdf), u);
+  free(cdf);
+  return r;
+}
+
+int selm_build_dimers(const selm_scene *sc, const selm_scene_structure *x, int owner,
+                      const selm_lattice *lat, double kT, selm_structures *s) {
+  const double par[2] = {x->bond.K, x->bond.fene ? x->bond.r0 : x->bond.rest};
+  selm_ix_list *list = &s->ix[x->bond.fene ? SELM_IX_FENE : SELM_IX_HARMONIC];
+  double *cdf = malloc(sizeof *cdf * (CDF_TABLE + 1)), rmax = 0;
+  if (!cdf) return selm_fail(SELM_ENOMEM, "out of memory");
+  const bool sample = x->length < 0 && kT > 0;
+  if (sample) rmax = bond_cdf(&x->bond, kT, cdf);
+  for (int d = 0; d < x->count; d++) {
+    double u[4], g[4];
+    selm_rng_uniforms(x->seed, SELM_STREAM_BUILD, (uint64_t)owner, (uint64_t)d, 4, u);
+    selm_rng_normals(x->seed, SELM_STREAM_BUILD, (uint64_t)owner, (uint64_t)d, 4, g);
+    const double r = x->length >= 0 ? x->length
+                     : sample       ? cdf_invert(cdf, rmax, u[3])
+                                    : selm_bond_length_sample(&x->bond, 0.0, u[3]);
+    const double gn = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    double a[3], b[3];
+    for (int c = 0; c < 3; c++) {
+      const double centre = u[c] * lat->len[c], e = gn > 0 ? g[c] / gn : (c == 0);
+      a[c] = centre - 0.5 * r * e;
+      b[c] = centre + 0.5 * r * e;
+    }
+    const long i = selm_structures_add(s, a, owner), j = selm_structures_add(s, b, owner);
+    const int m[2] = {(int)i, (int)j};
+    if (i < 0 || j < 0 || selm_ix_list_add(list, m, par)) {
+      free(cdf);
+      return selm_fail(SELM_ENOMEM, "out of memory");
+    }
+  }
+  free(cdf);
+  return SELM_OK;
+}
+
+/* --- structures from a file (docs/scene-format.md, "structure files") --- */
+
+#define TRY(expr)                                                                        \
+  do {                                                                                   \
+    int rc_ = (expr);                                                                    \
+    if (rc_ != SELM_OK && rc_ != SELM_YAML_ABSENT) return rc_;                           \
+  } while (0)
+
+static int read_file_text(const char *path, char **text, size_t *len) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return selm_fail(SELM_EINVAL, "%s: cannot open", path);
+  fseek(fp, 0, SEEK_END);
+  const long n = ftell(fp);
+  fseek(fp, 0, SEEK_SET);
+  *text = malloc((size_t)(n > 0 ? n : 0) + 1);
+  if (!*text) {
+    fclose(fp);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  *len = fread(*text, 1, (size_t)(n > 0 ? n : 0), fp);
+  (*text)[*len] = '\0';
+  fclose(fp);
+  return SELM_OK;
+}
+
+static int file_interaction(const selm_ynode *it, long first, long np,
+                            selm_structures *s) {
+  static const char *const types[] = {"harmonic",      "fene",  "bending",
+                                      "gaussian_well", "angle", NULL};
+  static const char *const keys[] = {"type",  "K",      "rest",    "r0", "sigma",
+                                     "break", "theta0", "members", NULL};
+  if (it->node->type != YAML_MAPPING_NODE)
+    return selm_yaml_error(it, NULL, "an interaction is a mapping with a type");
+  TRY(selm_yaml_keys(it, keys));
+  int type = 0;
+  TRY(selm_yaml_needed(it, "type", selm_yaml_enum(it, "type", types, &type)));
+  const selm_ix_kind kind = (selm_ix_kind)type;
+  double p[4] = {0, 0, 0, 3};
+  TRY(selm_yaml_needed(it, "K", selm_yaml_double(it, "K", &p[0])));
+  if (!(p[0] > 0)) return selm_yaml_error(it, "K", "must be positive");
+  switch (kind) {
+  case SELM_IX_HARMONIC:
+    TRY(selm_yaml_double(it, "rest", &p[1]));
+    break;
+  case SELM_IX_FENE:
+  case SELM_IX_WELL:
+    TRY(selm_yaml_needed(it, "r0", selm_yaml_double(it, "r0", &p[1])));
+    if (!(p[1] > 0)) return selm_yaml_error(it, "r0", "must be positive");
+    if (kind == SELM_IX_WELL) {
+      TRY(selm_yaml_needed(it, "sigma", selm_yaml_double(it, "sigma", &p[2])));
+      TRY(selm_yaml_double(it, "break", &p[3]));
+      if (!(p[2] > 0) || !(p[3] > 0))
+        return selm_yaml_error(it, "sigma", "sigma and break must be positive");
+      p[3] *= p[2]; /* break_at in length units */
+    }
+    break;
+  case SELM_IX_ANGLE: {
+    double deg = 0;
+    TRY(selm_yaml_needed(it, "theta0", selm_yaml_double(it, "theta0", &deg)));
+    p[1] = deg * M_PI / 180;
+    break;
+  }
+  default:
+    break;
+  }
+  selm_ynode mem;
+  TRY(selm_yaml_needed(it, "members",
+                       selm_yaml_child(it, "members", YAML_SEQUENCE_NODE, &mem)));
+  const int arity = selm_ix_arity(kind);
+  for (size_t i = 0; i < selm_yaml_seq_len(&mem); i++) {
+    selm_ynode t;
+    selm_yaml_seq_item(&mem, i, &t);
+    if (t.node->type != YAML_SEQUENCE_NODE || (int)selm_yaml_seq_len(&t) != arity)
+      return selm_yaml_error(&t, NULL, "a %s interaction lists %d particle indices",
+                             selm_ix_name(kind), arity);
+    int m[3];
+    for (int k = 0; k < arity; k++) {
+      selm_ynode v;
+      long idx;
+      selm_yaml_seq_item(&t, (size_t)k, &v);
+      TRY(selm_yaml_item_long(&v, 0, np - 1, &idx));
+      m[k] = (int)(first + idx);
+    }
+    if (selm_ix_list_add(&s->ix[kind], m, p))
+      return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  return SELM_OK;
+}
+
+static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat,
+                                selm_structures *s) {
+  static const char *const keys[] = {"particles", "interactions", NULL};
+  selm_ynode root, parts, ix;
+  TRY(selm_yaml_root(y, &root));
+  TRY(selm_yaml_keys(&root, keys));
+  TRY(selm_yaml_needed(&root, "particles",
+                       selm_yaml_child(&root, "particles", YAML_SEQUENCE_NODE, &parts)));
+  const long first = (long)s->np, np = (long)selm_yaml_seq_len(&parts);
+  if (np == 0) return selm_yaml_error(&root, "particles", "lists no particle");
+  for (long i = 0; i < np; i++) {
+    selm_ynode p, v;
+    selm_yaml_seq_item(&parts, (size_t)i, &p);
+    if (p.node->type != YAML_SEQUENCE_NODE || selm_yaml_seq_len(&p) != 3)
+      return selm_yaml_error(&p, NULL, "a particle is a position [x, y, z]");
+    double x[3];
+    for (int c = 0; c < 3; c++) {
+      selm_yaml_seq_item(&p, (size_t)c, &v);
+      TRY(selm_yaml_item_double(&v, &x[c]));
+    }
+    if (selm_structures_add(s, x, owner) < 0)
+      return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  if (selm_yaml_child(&root, "interactions", YAML_SEQUENCE_NODE, &ix) == SELM_OK)
+    for (size_t i = 0; i < selm_yaml_seq_len(&ix); i++) {
+      selm_ynode it;
+      selm_yaml_seq_item(&ix, i, &it);
+      TRY(file_interaction(&it, first, np, s));
+    }
+  /* Make the structure contiguous: particles given in different periodic images are
+   * moved next to the particles they are bonded to (minimum images at zero strain). */
+  for (int pass = 0; pass < 64; pass++) {
+    int moved = 0;
+    for (int k = 0; k < SELM_IX_KINDS; k++) {
+      const selm_ix_list *l = &s->ix[k];
+      const int a = selm_ix_arity(l->kind);
+      for (size_t n = 0; n < l->n; n++)
+        for (int q = 1; q < a; q++) {
+          const int i = l->idx[n * a], j = l->idx[n * a + q];
+          if (i < first || j < first) continue;
+          double d[3], e[3];
+          for (int c = 0; c < 3; c++) d[c] = e[c] = s->x0[3 * j + c] - s->x0[3 * i + c];
+          selm_lattice_min_image(lat, 0.0, d);
+          for (int c = 0; c < 3; c++)
+            if (d[c] != e[c]) {
+              s->x0[3 * j + c] = s->x0[3 * i + c] + d[c];
+              moved = 1;
+            }
+        }
+    }
+    if (!moved) break;
+  }
+  return SELM_OK;
+}
+
+int selm_build_file(const selm_scene *sc, const selm_scene_structure *x, int owner,
+                    const selm_lattice *lat, selm_structures *s) {
+  char *text = NULL;
+  size_t len = 0;
+  int rc = read_file_text(x->path, &text, &len);
+  if (rc) return rc;
+  selm_yaml y;
+  rc = selm_yaml_open(&y, x->path, text, len);
+  if (!rc) rc = parse_structure_file(&y, owner, lat, s);
+  selm_yaml_close(&y);
+  free(text);
+  return rc == SELM_YAML_ABSENT ? SELM_OK : rc;
+}

@@ -1,0 +1,87 @@
+#include "kernel.h"
+
+#include <math.h>
+
+#include "error.h"
+
+int selm_kernel_init(selm_kernel *k, int width) {
+  if (width < 1 || 4 * width > SELM_KERNEL_MAX_SUPPORT)
+    return selm_fail(SELM_EINVAL, "kernel: width %d must lie in 1..4 (times dx)", width);
+  k->width = width;
+  k->support = 4 * width;
+  return SELM_OK;
+}
+
+double selm_kernel_phi(double r) {
+  const double x = fabs(r);
+  if (x >= 2.0) return 0.0;
+  if (x >= 1.0)
+    return 0.125 * (5.0 - 2.0 * x - sqrt(fmax(0.0, -7.0 + 12.0 * x - 4.0 * x * x)));
+  return 0.125 * (3.0 - 2.0 * x + sqrt(fmax(0.0, 1.0 + 4.0 * x - 4.0 * x * x)));
+}
+
+static double wrap(double x, double L) {
+  const double y = fmod(x, L);
+  return y < 0 ? y + L : y;
+}
+
+void selm_kernel_qcoords(const selm_lattice *lat, double s, const double X[3],
+                         double Q[3]) {
+  Q[0] = wrap(X[0] - s * X[2], lat->len[0]);
+  Q[1] = wrap(X[1], lat->len[1]);
+  Q[2] = wrap(X[2], lat->len[2]);
+}
+
+void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
+                            const double Q[3], selm_kernel_stencil *st) {
+  const double dx = lat->dx, a = k->width;
+  for (int j = 0; j < 3; j++) {
+    /* nodes i with |Q/dx - i| < 2a: i from floor(Q/dx) - 2a + 1 */
+    const double u = Q[j] / dx;
+    const int first = (int)floor(u) - 2 * k->width + 1;
+    st->first[j] = first;
+    for (int i = 0; i < k->support; i++)
+      st->w[j][i] = selm_kernel_phi((u - (first + i)) / a) / (a * dx);
+  }
+}
+
+/* One loop serves both directions: the stencil's nodes and product weights. */
+static void apply(const selm_kernel *k, const selm_lattice *lat,
+                  const selm_kernel_stencil *st, double *field, int ncomp, double *vec,
+                  int spread) {
+  const int S = k->support, n1 = lat->n[0], n2 = lat->n[1], n3 = lat->n[2];
+  const double vol = lat->dx * lat->dx * lat->dx;
+  double acc[3] = {0, 0, 0};
+  for (int a = 0; a < S; a++) {
+    const int i1 = selm_lattice_wrap(st->first[0] + a, n1);
+    for (int c3 = 0; c3 < S; c3++) {
+      const int i3 = selm_lattice_wrap(st->first[2] + c3, n3);
+      const double w13 = st->w[0][a] * st->w[2][c3];
+      for (int b = 0; b < S; b++) {
+        const int i2 = selm_lattice_wrap(st->first[1] + b, n2);
+        const double wt = w13 * st->w[1][b];
+        const size_t idx = selm_lattice_real_index(lat, i1, i2, i3);
+        for (int c = 0; c < ncomp; c++) {
+          if (spread)
+            field[(size_t)c * lat->nreal + idx] += wt * vec[c];
+          else
+            acc[c] += wt * field[(size_t)c * lat->nreal + idx];
+        }
+      }
+    }
+  }
+  if (!spread)
+    for (int c = 0; c < ncomp; c++) vec[c] = acc[c] * vol;
+}
+
+void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
+                             const selm_kernel_stencil *st, const double *w, int ncomp,
+                             double *v) {
+  apply(k, lat, st, (double *)w, ncomp, v, 0);
+}
+
+void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
+                        const selm_kernel_stencil *st, const double *F, int ncomp,
+                        double *f) {
+  apply(k, lat, st, f, ncomp, (double *)F, 1);
+}

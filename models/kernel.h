@@ -1,0 +1,52 @@
+/* The Peskin 4-point kernel and the coupling operators Gamma (interpolate) and
+ * Lambda (spread) in sheared coordinates (DESIGN.md §4, paper (4.25), (4.26), (B.1)).
+ *
+ * delta_a(r) = a^-3 phi(r1/a) phi(r2/a) phi(r3/a) with a = n dx, evaluated in the
+ * q-coordinates of the lattice: a particle at lab X sits at
+ * Q = (X1 - s X3, X2, X3) (mod L), s the branch strain, which is the same for all of
+ * its Lees-Edwards images (N1 = N3). The map has Jacobian 1, so
+ *   (Gamma w)_j = sum_m delta_a(q_m - Q_j) w_m dx^3,  (Lambda F)_m = sum_j F_j
+ * delta_a(q_m - Q_j) are adjoint exactly: <Gamma w, F> = <w, Lambda F> dx^3. Both use the
+ * same weights. */
+#ifndef SELM_KERNEL_H
+#define SELM_KERNEL_H
+
+#include "lattice.h"
+
+enum { SELM_KERNEL_MAX_SUPPORT = 4 * 4 }; /* nodes per direction for width <= 4 dx */
+
+typedef struct {
+  int width;   /* a = width dx, width >= 1 */
+  int support; /* nodes per direction: 4 width */
+} selm_kernel;
+
+int selm_kernel_init(selm_kernel *k, int width);
+
+/* Peskin's 4-point function phi(r) (B.1), support |r| < 2. */
+double selm_kernel_phi(double r);
+
+/* The q-coordinates of lab position X at branch strain s, wrapped into [0, L). */
+void selm_kernel_qcoords(const selm_lattice *lat, double s, const double X[3],
+                         double Q[3]);
+
+/* The nodes and weights of a particle at Q: first[j] is the first node index along
+ * direction j (unwrapped), w[j][i] the 1-D weight phi/(a) of node first[j] + i. */
+typedef struct {
+  int first[3];
+  double w[3][SELM_KERNEL_MAX_SUPPORT];
+} selm_kernel_stencil;
+
+void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
+                            const double Q[3], selm_kernel_stencil *st);
+
+/* v = Gamma w at the stencil: w has ncomp real components in the internal layout. */
+void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
+                             const selm_kernel_stencil *st, const double *w, int ncomp,
+                             double *v);
+
+/* f += Lambda F at the stencil (force density, ncomp components). */
+void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
+                        const selm_kernel_stencil *st, const double *F, int ncomp,
+                        double *f);
+
+#endif

@@ -1,0 +1,105 @@
+#include "structures.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+void selm_structures_init(selm_structures *s) {
+  memset(s, 0, sizeof *s);
+  for (int k = 0; k < SELM_IX_KINDS; k++) selm_ix_list_init(&s->ix[k], (selm_ix_kind)k);
+}
+
+void selm_structures_free(selm_structures *s) {
+  free(s->x0);
+  free(s->fext);
+  free(s->owner);
+  for (int k = 0; k < SELM_IX_KINDS; k++) selm_ix_list_free(&s->ix[k]);
+  selm_structures_init(s);
+}
+
+long selm_structures_add(selm_structures *s, const double x[3], int owner) {
+  if (s->np == s->cap) {
+    const size_t cap = s->cap ? 2 * s->cap : 64;
+    double *x0 = realloc(s->x0, sizeof *x0 * 3 * cap);
+    if (x0) s->x0 = x0;
+    double *fe = realloc(s->fext, sizeof *fe * 3 * cap);
+    if (fe) s->fext = fe;
+    int *ow = realloc(s->owner, sizeof *ow * cap);
+    if (ow) s->owner = ow;
+    if (!x0 || !fe || !ow) return -1;
+    s->cap = cap;
+  }
+  memcpy(s->x0 + 3 * s->np, x, 3 * sizeof *x);
+  memset(s->fext + 3 * s->np, 0, 3 * sizeof *s->fext);
+  s->owner[s->np] = owner;
+  if (owner >= s->nstruct) s->nstruct = owner + 1;
+  return (long)s->np++;
+}
+
+size_t selm_structures_interactions(const selm_structures *s) {
+  size_t n = 0;
+  for (int k = 0; k < SELM_IX_KINDS; k++)
+    for (size_t i = 0; i < s->ix[k].n; i++) n += s->ix[k].alive[i];
+  return n;
+}
+
+int selm_structures_forces(const selm_structures *s, const selm_lattice *lat,
+                           double strain, const double *X, double *F,
+                           double energy[SELM_IX_KINDS], double W[9],
+                           selm_ix_violation *viol) {
+  memcpy(F, s->fext, sizeof *F * 3 * s->np);
+  memset(W, 0, 9 * sizeof *W);
+  int rc = SELM_OK;
+  for (int k = 0; k < SELM_IX_KINDS; k++) {
+    energy[k] = 0.0;
+    const int r = selm_ix_forces(&s->ix[k], lat, strain, X, F, &energy[k], W, viol);
+    if (r) rc = r;
+  }
+  return rc;
+}
+
+int selm_structures_check(const selm_structures *s, const selm_lattice *lat,
+                          double strain, const double *X, selm_ix_violation *viol) {
+  const selm_ix_list *l = &s->ix[SELM_IX_FENE];
+  for (size_t n = 0; n < l->n; n++) {
+    const int i = l->idx[2 * n], j = l->idx[2 * n + 1];
+    double r[3];
+    for (int c = 0; c < 3; c++) r[c] = X[3 * j + c] - X[3 * i + c];
+    selm_lattice_min_image(lat, strain, r);
+    const double rr = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    if (rr >= l->par[2 * n + 1]) {
+      *viol = (selm_ix_violation){true, i, j, rr, l->par[2 * n + 1]};
+      return SELM_ENUMERIC;
+    }
+  }
+  return SELM_OK;
+}
+
+typedef struct {
+  selm_structures *s;
+  void (*on_break)(int, int, double, void *);
+  void *ctx;
+} break_ctx;
+
+/* A broken bond takes its angle terms with it: those whose members include both. */
+static void broke(int i, int j, double r, void *p) {
+  break_ctx *b = p;
+  selm_ix_list *a = &b->s->ix[SELM_IX_ANGLE];
+  for (size_t n = 0; n < a->n; n++) {
+    const int *m = a->idx + 3 * n;
+    int hits = 0;
+    for (int q = 0; q < 3; q++) hits += (m[q] == i) + (m[q] == j);
+    if (hits >= 2) a->alive[n] = 0;
+  }
+  if (b->on_break) b->on_break(i, j, r, b->ctx);
+}
+
+int selm_structures_break(selm_structures *s, const selm_lattice *lat, double strain,
+                          const double *X,
+                          void (*on_break)(int i, int j, double r, void *ctx),
+                          void *ctx) {
+  break_ctx b = {s, on_break, ctx};
+  return selm_ix_break(&s->ix[SELM_IX_WELL], lat, strain, X, broke, &b);
+}
