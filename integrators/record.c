@@ -15,8 +15,10 @@
     if (rc_) return rc_;                                                                 \
   } while (0)
 
-static int write_metadata(selm_record *r, const selm_scene *sc, const selm_fluid *f,
-                          const char *method) {
+static int write_metadata(selm_record *r, const selm_sim *sim) {
+  const selm_scene *sc = sim->scene;
+  const selm_fluid *f = &sim->fluid;
+  const char *method = sim->stepper->method;
   selm_h5 *h = &r->h5;
   char now[64];
   const time_t t = time(NULL);
@@ -75,28 +77,70 @@ static int write_metadata(selm_record *r, const selm_scene *sc, const selm_fluid
   TRY(selm_h5_attr_double(h, "/integrator", "step", sc->integrator.step));
   TRY(selm_h5_attr_double(h, "/integrator", "rtol", sc->integrator.rtol));
   TRY(selm_h5_attr_double(h, "/integrator", "atol", sc->integrator.atol));
+  if (sim->have_structures) {
+    const selm_structures *st = &sim->structures;
+    TRY(selm_h5_group(h, "/particles"));
+    TRY(selm_h5_attr_long(h, "/particles", "count", (long)st->np));
+    TRY(selm_h5_attr_long(h, "/particles", "kernel_width", sim->coupling.kernel.width));
+    double *owner = malloc(sizeof *owner * st->np);
+    if (!owner) return selm_fail(SELM_ENOMEM, "out of memory");
+    for (size_t i = 0; i < st->np; i++) owner[i] = st->owner[i];
+    const int rc = selm_h5_dataset_doubles(h, "/particles/structure", owner, st->np);
+    free(owner);
+    TRY(rc);
+    for (int k = 0; k < SELM_IX_KINDS; k++) {
+      char name[64];
+      snprintf(name, sizeof name, "interactions_%s", selm_ix_name((selm_ix_kind)k));
+      TRY(selm_h5_attr_long(h, "/particles", name, (long)st->ix[k].n));
+    }
+  }
   return SELM_OK;
 }
 
-int selm_record_open(selm_record *r, const char *path, bool force, const selm_scene *sc,
-                     const selm_fluid *f, const char *method) {
+enum { BASE_COLS = 7, MAX_COLS = BASE_COLS + SELM_IX_KINDS + 1 + 6 + 1 };
+
+int selm_record_open(selm_record *r, const char *path, bool force, selm_sim *sim) {
   memset(r, 0, sizeof *r);
+  const selm_scene *sc = sim->scene;
+  const selm_fluid *f = &sim->fluid;
   const selm_units *u = &sc->units;
-  snprintf(r->time_unit, sizeof r->time_unit, "%s", u->time);
   r->xyz = malloc(sizeof *r->xyz * 3 * f->lat.nreal);
   if (!r->xyz) return selm_fail(SELM_ENOMEM, "out of memory");
   TRY(selm_h5_create(&r->h5, path, force));
-  int rc = write_metadata(r, sc, f, method);
+  int rc = write_metadata(r, sim);
 
-  char energy[64], rate[32], vel[48];
+  char energy[64], rate[32], vel[48], stress[64], len[16];
   snprintf(energy, sizeof energy, "%s %s^2 %s^-2", u->mass, u->length, u->time);
   snprintf(rate, sizeof rate, "%s^-1", u->time);
   snprintf(vel, sizeof vel, "%s %s^-1", u->length, u->time);
-  static const char *const cols[] = {"step",           "t",          "strain",
-                                     "strain_lattice", "shear_rate", "kinetic_energy",
-                                     "max_divergence"};
-  const char *const units[] = {"1", u->time, "1", "1", rate, energy, rate};
-  if (!rc) rc = selm_h5_series_open(&r->h5, "/timeseries", 7, cols, units, &r->series);
+  snprintf(stress, sizeof stress, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
+  snprintf(len, sizeof len, "%s", u->length);
+  /* the columns: the fluid's, then with structures energies per kind, the polymer
+   * stress -W/V and the count of broken bonds */
+  const char *cols[MAX_COLS] = {"step",           "t",          "strain",
+                                "strain_lattice", "shear_rate", "kinetic_energy",
+                                "max_divergence"};
+  const char *units[MAX_COLS] = {"1", u->time, "1", "1", rate, energy, rate};
+  static const char *const tau[6] = {"stress_xx", "stress_yy", "stress_zz",
+                                     "stress_xy", "stress_xz", "stress_yz"};
+  static char names[SELM_IX_KINDS][48];
+  r->ncol = BASE_COLS;
+  if (sim->have_structures) {
+    for (int k = 0; k < SELM_IX_KINDS; k++) {
+      snprintf(names[k], sizeof names[k], "energy_%s", selm_ix_name((selm_ix_kind)k));
+      cols[r->ncol] = names[k];
+      units[r->ncol++] = energy;
+    }
+    cols[r->ncol] = "potential_energy";
+    units[r->ncol++] = energy;
+    for (int k = 0; k < 6; k++) {
+      cols[r->ncol] = tau[k];
+      units[r->ncol++] = stress;
+    }
+    cols[r->ncol] = "bond_breaks";
+    units[r->ncol++] = "1";
+  }
+  if (!rc) rc = selm_h5_series_open(&r->h5, "/timeseries", r->ncol, cols, units, &r->series);
   static const char *const snap_cols[] = {"step", "t", "strain", "strain_lattice"};
   const char *const snap_units[] = {"1", u->time, "1", "1"};
   if (!rc)
@@ -109,6 +153,18 @@ int selm_record_open(selm_record *r, const char *path, bool force, const selm_sc
     rc = selm_h5_attr_string(&r->h5, "/fields/velocity", "layout",
                              "(snapshot, component, i, j, k): w = velocity - U at node "
                              "(i, j, k) of the sheared lattice");
+  if (!rc && sim->have_structures) {
+    const hsize_t pd[2] = {sim->structures.np, 3};
+    rc = selm_h5_frames_open(&r->h5, "/particles/positions", 2, pd, &r->positions);
+    if (!rc) rc = selm_h5_attr_string(&r->h5, "/particles/positions", "units", len);
+    if (!rc)
+      rc = selm_h5_attr_string(&r->h5, "/particles/positions", "layout",
+                               "(row of /timeseries, particle, xyz): unwrapped lab "
+                               "positions (continuous across Lees-Edwards boundaries)");
+    static const char *const bcols[] = {"t", "step", "i", "j", "r"};
+    const char *const bunits[] = {u->time, "1", "1", "1", len};
+    if (!rc) rc = selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, bcols, bunits, &r->breaks);
+  }
   if (!rc) rc = selm_h5_flush(&r->h5);
   if (rc) {
     selm_record_close(r, NULL, NULL, false);
@@ -117,29 +173,51 @@ int selm_record_open(selm_record *r, const char *path, bool force, const selm_sc
   return SELM_OK;
 }
 
-int selm_record_row(selm_record *r, const selm_fluid *f, selm_fft *fft, long step,
-                    double t, const double complex *w) {
-  const long before = fft->count;
-  const double s = selm_fluid_strain(f, t);
-  const double row[7] = {(double)step,
-                         t,
-                         selm_shear_strain(&f->shear, t),
-                         s,
-                         selm_shear_rate(&f->shear, t),
-                         selm_fluid_kinetic_energy(f, w),
-                         selm_fluid_max_divergence(f, s, w, fft)};
-  r->ffts += fft->count - before;
+int selm_record_row(selm_record *r, selm_sim *sim) {
+  const selm_fluid *f = &sim->fluid;
+  const long before = sim->fft.count;
+  const double t = sim->t, s = selm_fluid_strain(f, t);
+  const double complex *w = selm_sim_fluid_field(sim);
+  double row[MAX_COLS] = {(double)sim->step,
+                          t,
+                          selm_shear_strain(&f->shear, t),
+                          s,
+                          selm_shear_rate(&f->shear, t),
+                          selm_fluid_kinetic_energy(f, w),
+                          selm_fluid_max_divergence(f, s, w, &sim->fft)};
+  r->ffts += sim->fft.count - before;
+  if (sim->have_structures) {
+    const double *X = selm_sim_positions(sim);
+    selm_coupling *c = &sim->coupling;
+    selm_coupling_forces(c, f, s, X); /* energies and virial at this state */
+    int k = BASE_COLS;
+    double total = 0;
+    for (int q = 0; q < SELM_IX_KINDS; q++) total += (row[k++] = c->energy[q]);
+    row[k++] = total;
+    const double V = f->lat.len[0] * f->lat.len[1] * f->lat.len[2];
+    static const int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+    for (int q = 0; q < 6; q++) /* tension positive: -W/V, symmetrised */
+      row[k++] = -0.5 * (c->virial[3 * ij[q][0] + ij[q][1]] + c->virial[3 * ij[q][1] + ij[q][0]]) / V;
+    row[k++] = (double)sim->breaks_total;
+    TRY(selm_h5_frames_append(&r->positions, X));
+    for (size_t b = 0; b < sim->nbreaks; b++) {
+      const selm_break_event *e = &sim->breaks[b];
+      const double ev[5] = {e->t, (double)e->step, e->i, e->j, e->r};
+      TRY(selm_h5_series_append(&r->breaks, ev));
+    }
+    sim->nbreaks = 0;
+  }
   TRY(selm_h5_series_append(&r->series, row));
   return selm_h5_flush(&r->h5);
 }
 
-int selm_record_snapshot(selm_record *r, const selm_fluid *f, selm_fft *fft, long step,
-                         double t, const double complex *w) {
-  selm_fft_backward(fft, w, 3);
+int selm_record_snapshot(selm_record *r, selm_sim *sim) {
+  const selm_fluid *f = &sim->fluid;
+  selm_fft_backward(&sim->fft, selm_sim_fluid_field(sim), 3);
   r->ffts += 3;
-  selm_lattice_to_xyz(&f->lat, fft->real, r->xyz, 3);
-  const double meta[4] = {(double)step, t, selm_shear_strain(&f->shear, t),
-                          selm_fluid_strain(f, t)};
+  selm_lattice_to_xyz(&f->lat, sim->fft.real, r->xyz, 3);
+  const double meta[4] = {(double)sim->step, sim->t, selm_shear_strain(&f->shear, sim->t),
+                          selm_fluid_strain(f, sim->t)};
   TRY(selm_h5_frames_append(&r->velocity, r->xyz));
   TRY(selm_h5_series_append(&r->snap_meta, meta));
   return selm_h5_flush(&r->h5);
@@ -162,6 +240,9 @@ static int write_stats(selm_record *r, const selm_run_stats *st) {
   TRY(selm_h5_attr_long(h, g, "normal_variates", st->variates));
   TRY(selm_h5_attr_long(h, g, "checkpoints", st->checkpoints));
   TRY(selm_h5_attr_long(h, g, "first_step", st->step0));
+  TRY(selm_h5_attr_long(h, g, "particles", st->particles));
+  TRY(selm_h5_attr_long(h, g, "bond_breaks", st->bond_breaks));
+  TRY(selm_h5_attr_long(h, g, "fene_retries", st->fene_retries));
   TRY(selm_h5_attr_long(h, g, "ffts_step", st->ffts_step));
   TRY(selm_h5_attr_long(h, g, "ffts_output", st->ffts_output));
   TRY(selm_h5_attr_double(h, g, "wall_seconds", st->wall_seconds));
@@ -176,7 +257,9 @@ int selm_record_close(selm_record *r, const selm_run_stats *st, const char *stat
   if (keep && status && !rc) rc = selm_h5_attr_string(&r->h5, "/", "status", status);
   selm_h5_series_close(&r->series);
   selm_h5_series_close(&r->snap_meta);
+  selm_h5_series_close(&r->breaks);
   selm_h5_frames_close(&r->velocity);
+  selm_h5_frames_close(&r->positions);
   const int rc2 = r->h5.path ? selm_h5_close(&r->h5, keep && !rc) : SELM_OK;
   free(r->xyz);
   r->xyz = NULL;

@@ -6,27 +6,26 @@
 
 #include <complex.h>
 
-#include "fluid.h"
 #include "h5io.h"
 #include "run.h"
-#include "scene.h"
+#include "sim.h"
 
 typedef struct {
   selm_h5 h5;
   selm_h5_series series;    /* /timeseries */
   selm_h5_series snap_meta; /* /fields: t, strain, ... per snapshot */
   selm_h5_frames velocity;  /* /fields/velocity */
+  selm_h5_frames positions; /* /particles/positions, with each row (structures) */
+  selm_h5_series breaks;    /* /events/bond_breaks */
   double *xyz;              /* one snapshot in output layout */
-  char time_unit[16];
-  long ffts; /* FFTs spent on output */
+  int ncol;                 /* time-series columns */
+  long ffts;                /* FFTs spent on output */
 } selm_record;
 
-int selm_record_open(selm_record *r, const char *path, bool force, const selm_scene *sc,
-                     const selm_fluid *f, const char *method);
-int selm_record_row(selm_record *r, const selm_fluid *f, selm_fft *fft, long step,
-                    double t, const double complex *w);
-int selm_record_snapshot(selm_record *r, const selm_fluid *f, selm_fft *fft, long step,
-                         double t, const double complex *w);
+int selm_record_open(selm_record *r, const char *path, bool force, selm_sim *sim);
+/* A time-series row (and particle positions, and any new bond breaks). */
+int selm_record_row(selm_record *r, selm_sim *sim);
+int selm_record_snapshot(selm_record *r, selm_sim *sim);
 /* Write statistics and status ("completed" or the failure), close; keep the file
  * unless keep is false (then it is deleted). */
 int selm_record_close(selm_record *r, const selm_run_stats *st, const char *status,

@@ -17,6 +17,9 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   st->removed_energy_max = sim->removed_energy_max;
   st->removed_energy_mean = sim->remaps ? sim->removed_energy_sum / sim->remaps : 0.0;
   st->variates = sim->have_noise ? sim->noise.th.variates : 0;
+  st->particles = (long)sim->structures.np;
+  st->bond_breaks = sim->breaks_total;
+  st->fene_retries = sim->fene_retries;
   st->rhs_explicit = sim->sys.n_explicit;
   st->rhs_implicit = sim->sys.n_implicit;
   st->linear_solves = sim->sys.n_solves;
@@ -74,8 +77,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   snprintf(ckpt, sizeof ckpt, "%s", sc->checkpoint.file ? sc->checkpoint.file : "");
   if (!ckpt[0]) snprintf(ckpt, sizeof ckpt, "%s.ckpt", path);
   selm_record rec;
-  if ((rc = selm_record_open(&rec, path, opt->force, sc, &sim.fluid,
-                             sim.stepper->method))) {
+  if ((rc = selm_record_open(&rec, path, opt->force, &sim))) {
     selm_sim_free(&sim);
     return rc;
   }
@@ -89,11 +91,9 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   cadence ckpts = cadence_from(t0, sc->checkpoint.every, t_start);
   long snap_step = -1, checkpoints = 0;
   bool numerical = false;
-  rc = selm_record_row(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                       selm_sim_fluid_field(&sim));
+  rc = selm_record_row(&rec, &sim);
   if (!rc && sc->output.snapshot_every > 0) {
-    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                              selm_sim_fluid_field(&sim));
+    rc = selm_record_snapshot(&rec, &sim);
     snap_step = sim.step;
   }
   while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end)) {
@@ -106,11 +106,9 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
       break;
     }
     if (due(sc, sim.step, sim.t, &rows))
-      rc = selm_record_row(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                           selm_sim_fluid_field(&sim));
+      rc = selm_record_row(&rec, &sim);
     if (!rc && due(sc, sim.step, sim.t, &snaps)) {
-      rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                                selm_sim_fluid_field(&sim));
+      rc = selm_record_snapshot(&rec, &sim);
       snap_step = sim.step;
     }
     if (!rc && due(sc, sim.step, sim.t, &ckpts) &&
@@ -124,11 +122,9 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   if (numerical) {
     /* Keep the last good state; the failure message is the run's status. */
     snprintf(status, sizeof status, "failed: %s", selm_last_error());
-    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                              selm_sim_fluid_field(&sim));
+    rc = selm_record_snapshot(&rec, &sim);
   } else if (!rc && snap_step != sim.step) {
-    rc = selm_record_snapshot(&rec, &sim.fluid, &sim.fft, sim.step, sim.t,
-                              selm_sim_fluid_field(&sim));
+    rc = selm_record_snapshot(&rec, &sim);
   }
   /* A finished run that checkpoints leaves its final state to be continued. */
   if (!rc && !numerical && sc->checkpoint.every > 0 && ckpts.last != sim.step &&

@@ -32,6 +32,7 @@ typedef struct {
   long variates;                                  /* normal variates drawn */
   long checkpoints;                               /* checkpoint files written */
   long step0;                                     /* the step the run started from */
+  long particles, bond_breaks, fene_retries;      /* structures */
   double wall_seconds;
   double t_final;
   char method[96];

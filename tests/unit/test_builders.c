@@ -1,0 +1,172 @@
+/* Structure builders (DESIGN.md §7): icosphere vertex counts 12, 42, 162, 642 and
+ * Euler characteristic 2; the vesicle's interaction lists; the gel network connected
+ * with zero initial forces; dimers drawn reproducibly; a generic structure read from
+ * a file and reassembled across the boundary. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "builders.h"
+#include "error.h"
+#include "testing.h"
+
+static int find(int *parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+static int parse(selm_scene *sc, const char *structures) {
+  char text[4096];
+  snprintf(text, sizeof text,
+           "units: paper\ngrid: {N: 72, dx: 11.25}\n"
+           "fluid: {viscosity: 6.0221e5, density: 6.0221e2}\n"
+           "integrator: {method: imex, step: 1.0}\nrun: {steps: 1}\n"
+           "structures:\n%s",
+           structures);
+  return selm_scene_parse(SELM_SOURCE_DIR "/tests/data/builders.yaml", text, strlen(text),
+                          sc);
+}
+
+static void check_icosphere(void) {
+  const int expect[4] = {12, 42, 162, 642};
+  for (int level = 0; level < 4; level++) {
+    double *v;
+    int *f, nv, nf;
+    if (selm_icosphere(level, 2.0, &v, &nv, &f, &nf)) {
+      CHECK(0, "icosphere level %d: %s", level, selm_last_error());
+      return;
+    }
+    /* edges: each face contributes three, each edge is shared by two faces */
+    const int ne = 3 * nf / 2;
+    double rerr = 0;
+    for (int i = 0; i < nv; i++)
+      rerr = fmax(rerr, fabs(sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] +
+                                  v[3 * i + 2] * v[3 * i + 2]) -
+                             2.0));
+    printf("icosphere level %d: V = %d, E = %d, F = %d, V - E + F = %d, |r - R| %.1e\n",
+           level, nv, ne, nf, nv - ne + nf, rerr);
+    CHECK(nv == expect[level], "level %d has %d vertices, expected %d", level, nv,
+          expect[level]);
+    CHECK(nv - ne + nf == 2, "Euler characteristic %d", nv - ne + nf);
+    CHECK(rerr < 1e-12, "vertices off the sphere by %.3e", rerr);
+    free(v);
+    free(f);
+  }
+}
+
+static int check_vesicle(void) {
+  selm_scene sc;
+  REQUIRE_OK(parse(&sc,
+                   "  - {type: vesicle, diameter: 50, level: 2, K_stretch: 2.2449e7, "
+                   "K_bend: 8.9796e7}\n"));
+  selm_lattice lat;
+  selm_structures s;
+  REQUIRE_OK(selm_lattice_init(&lat, sc.n, sc.dx));
+  selm_structures_init(&s);
+  REQUIRE_OK(selm_build_structures(&sc, &lat, 0.0, &s));
+  /* 162 vertices: 480 edges; 150 vertices of degree 6 (3 pairs), 12 of degree 5 (5) */
+  printf("vesicle level 2: %zu particles, %zu bonds, %zu bending triples\n", s.np,
+         s.ix[SELM_IX_HARMONIC].n, s.ix[SELM_IX_BENDING].n);
+  CHECK(s.np == 162 && s.ix[SELM_IX_HARMONIC].n == 480, "vesicle counts");
+  CHECK(s.ix[SELM_IX_BENDING].n == 150 * 3 + 12 * 5, "bending triples %zu",
+        s.ix[SELM_IX_BENDING].n);
+  /* every bond at its rest length on the reference sphere: no stretching force */
+  double *F = calloc(3 * s.np, sizeof *F), E[SELM_IX_KINDS], W[9];
+  selm_ix_violation v = {0};
+  REQUIRE_OK(selm_structures_forces(&s, &lat, 0.0, s.x0, F, E, W, &v));
+  printf("vesicle: stretching energy %.2e, bending energy %.3e (the prestress of the "
+         "paper's energy on a sphere)\n",
+         E[SELM_IX_HARMONIC], E[SELM_IX_BENDING]);
+  CHECK(E[SELM_IX_HARMONIC] < 1e-12 * E[SELM_IX_BENDING], "bonds not at rest");
+  free(F);
+  selm_structures_free(&s);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+static int check_gel(void) {
+  selm_scene sc;
+  REQUIRE_OK(parse(&sc, "  - type: gel\n    chains: 110\n    seed: 7\n"
+                        "    chain: {K: 2.9932e5, rest: 30, bend: 2.9932e8}\n"
+                        "    link: {K: 2.9932e5, rest: 30, sigma: 5}\n"
+                        "    angle: {K: 2.9932e8, theta0: 70}\n"));
+  selm_lattice lat;
+  selm_structures s, s2;
+  REQUIRE_OK(selm_lattice_init(&lat, sc.n, sc.dx));
+  selm_structures_init(&s);
+  selm_structures_init(&s2);
+  REQUIRE_OK(selm_build_structures(&sc, &lat, 0.0, &s));
+  REQUIRE_OK(selm_build_structures(&sc, &lat, 0.0, &s2));
+  CHECK(s.np == 550 && !memcmp(s.x0, s2.x0, sizeof *s.x0 * 3 * s.np),
+        "the gel is not reproducible from its seed");
+  /* connected through chain bonds and links */
+  int *parent = malloc(sizeof *parent * s.np);
+  for (size_t i = 0; i < s.np; i++) parent[i] = (int)i;
+  const selm_ix_kind kinds[2] = {SELM_IX_HARMONIC, SELM_IX_WELL};
+  for (int k = 0; k < 2; k++)
+    for (size_t n = 0; n < s.ix[kinds[k]].n; n++) {
+      const int a = find(parent, s.ix[kinds[k]].idx[2 * n]),
+                b = find(parent, s.ix[kinds[k]].idx[2 * n + 1]);
+      parent[a] = b;
+    }
+  int components = 0;
+  for (size_t i = 0; i < s.np; i++) components += find(parent, (int)i) == (int)i;
+  double *F = calloc(3 * s.np, sizeof *F), E[SELM_IX_KINDS], W[9], fmax_ = 0;
+  selm_ix_violation v = {0};
+  REQUIRE_OK(selm_structures_forces(&s, &lat, 0.0, s.x0, F, E, W, &v));
+  for (size_t i = 0; i < 3 * s.np; i++) fmax_ = fmax(fmax_, fabs(F[i]));
+  /* force scale: a chain bond stretched by 1% */
+  const double scale = 2.9932e5 * 0.3;
+  printf("gel: %zu particles, %zu links, %zu angle terms, %d connected component(s), "
+         "max |F| %.1e (%.1e of a 1%% chain stretch)\n",
+         s.np, s.ix[SELM_IX_WELL].n, s.ix[SELM_IX_ANGLE].n, components, fmax_,
+         fmax_ / scale);
+  CHECK(components == 1, "the gel has %d components", components);
+  CHECK(s.ix[SELM_IX_WELL].n == 109 && s.ix[SELM_IX_ANGLE].n == 218, "gel link counts");
+  CHECK(fmax_ < 1e-6 * scale, "the gel's initial forces do not vanish: %.3e", fmax_);
+  free(parent);
+  free(F);
+  selm_structures_free(&s);
+  selm_structures_free(&s2);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+static int check_dimers_and_file(void) {
+  selm_scene sc;
+  REQUIRE_OK(parse(
+      &sc, "  - {type: dimers, count: 50, bond: {type: fene, K: 8.9796e3, r0: 200}}\n"
+           "  - {type: dimers, count: 5, length: 12.5, bond: {type: harmonic, K: 1, "
+           "rest: 10}}\n"
+           "  - {type: file, path: triangle.yaml}\n"));
+  selm_lattice lat;
+  selm_structures s;
+  REQUIRE_OK(selm_lattice_init(&lat, sc.n, sc.dx));
+  selm_structures_init(&s);
+  REQUIRE_OK(selm_build_structures(&sc, &lat, 8.31447e3 * 300, &s));
+  CHECK(s.np == 113 && s.ix[SELM_IX_FENE].n == 51 && s.ix[SELM_IX_HARMONIC].n == 7,
+        "counts: %zu particles, %zu fene, %zu harmonic", s.np, s.ix[SELM_IX_FENE].n,
+        s.ix[SELM_IX_HARMONIC].n);
+  double lmax = 0, l12 = 0;
+  for (int d = 0; d < 50; d++) {
+    double r = 0;
+    for (int c = 0; c < 3; c++) r += pow(s.x0[6 * d + 3 + c] - s.x0[6 * d + c], 2);
+    lmax = fmax(lmax, sqrt(r));
+  }
+  for (int c = 0; c < 3; c++) l12 += pow(s.x0[6 * 50 + 3 + c] - s.x0[6 * 50 + c], 2);
+  CHECK(lmax < 200 && lmax > 20, "FENE dimer lengths up to %.1f", lmax);
+  CHECK(fabs(sqrt(l12) - 12.5) < 1e-12, "a given dimer length is %.6f", sqrt(l12));
+  /* the file's triangle reassembled across x = 0: particle 1 is 0.15 from particle 0 */
+  const double *t = s.x0 + 3 * 110;
+  CHECK(fabs(t[3] - (t[0] - 0.15)) < 1e-12,
+        "the file structure was not reassembled (x %.3f)", t[3]);
+  selm_structures_free(&s);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+int main(void) {
+  check_icosphere();
+  if (check_vesicle() || check_gel() || check_dimers_and_file()) return 1;
+  TEST_END();
+}

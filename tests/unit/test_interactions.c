@@ -1,0 +1,138 @@
+/* The interaction library (DESIGN.md §7): for every kind, the forces equal minus the
+ * central finite-difference gradient of the energy and sum to zero, the virial is
+ * sum r (x) f, and a structure's forces do not depend on where it sits: translated,
+ * straddling the periodic and Lees-Edwards boundaries, with particles in other
+ * images, at any strain. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "interactions.h"
+#include "testing.h"
+
+static double urand(void) {
+  return (double)rand() / RAND_MAX;
+}
+
+static double energy_of(const selm_ix_list *l, const selm_lattice *lat, double s,
+                        const double *X, int np) {
+  double *F = calloc(3 * (size_t)np, sizeof *F), E = 0, W[9] = {0};
+  selm_ix_forces(l, lat, s, X, F, &E, W, NULL);
+  free(F);
+  return E;
+}
+
+static void check_kind(selm_ix_kind kind, const selm_lattice *lat) {
+  selm_ix_list l;
+  selm_ix_list_init(&l, kind);
+  const int a = selm_ix_arity(kind), np = 3;
+  const double params[5][4] = {{2.0, 0.8, 0, 0},
+                               {1.5, 2.0, 0, 0},
+                               {0.7, 0, 0, 0},
+                               {1.2, 0.9, 0.3, 0.9},
+                               {0.9, 1.2, 0, 0}};
+  const int m[3] = {0, 1, 2};
+  selm_ix_list_add(&l, m, params[kind]);
+  double worst_fd = 0, worst_sum = 0, worst_move = 0, worst_vir = 0;
+  for (int trial = 0; trial < 20; trial++) {
+    const double s = urand() - 0.5;
+    double X[9];
+    for (int c = 0; c < 3; c++) X[c] = urand() * lat->len[c];
+    for (int p = 1; p < np; p++)
+      for (int c = 0; c < 3; c++)
+        X[3 * p + c] = X[3 * (p - 1) + c] + 0.9 * (urand() - 0.4);
+    double F[9] = {0}, E = 0, W[9] = {0};
+    selm_ix_forces(&l, lat, s, X, F, &E, W, NULL);
+    /* minus the gradient, by central differences */
+    const double h = 1e-6;
+    double fmax_ = 1e-300;
+    for (int i = 0; i < 9; i++) fmax_ = fmax(fmax_, fabs(F[i]));
+    for (int i = 0; i < 3 * a; i++) {
+      double Xp[9], Xm[9];
+      memcpy(Xp, X, sizeof X);
+      memcpy(Xm, X, sizeof X);
+      Xp[i] += h;
+      Xm[i] -= h;
+      const double g =
+          (energy_of(&l, lat, s, Xp, np) - energy_of(&l, lat, s, Xm, np)) / (2 * h);
+      worst_fd = fmax(worst_fd, fabs(F[i] + g) / fmax_);
+    }
+    for (int c = 0; c < 3; c++)
+      worst_sum = fmax(worst_sum, fabs(F[c] + F[3 + c] + F[6 + c]) / fmax_);
+    /* virial: sum of (x_m - x_0) (x) f_m with image-consistent positions */
+    double Wr[9] = {0};
+    for (int p = 1; p < a; p++)
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) Wr[3 * i + j] += (X[3 * p + i] - X[i]) * F[3 * p + j];
+    for (int i = 0; i < 9; i++)
+      worst_vir = fmax(worst_vir, fabs(W[i] - Wr[i]) / (fmax_ + fabs(Wr[i])));
+    /* move: a random translation, a particle into another (sheared) image */
+    double Y[9];
+    const double shift[3] = {urand() * 5, -urand() * 5, urand() * 5};
+    for (int i = 0; i < 9; i++) Y[i] = X[i] + shift[i % 3];
+    const int p = trial % np, k1 = 1 + trial % 2, k3 = trial % 3 - 1;
+    Y[3 * p + 0] += k1 * lat->len[0] + k3 * s * lat->len[2];
+    Y[3 * p + 1] -= lat->len[1];
+    Y[3 * p + 2] += k3 * lat->len[2];
+    double G[9] = {0}, E2 = 0, W2[9] = {0};
+    selm_ix_forces(&l, lat, s, Y, G, &E2, W2, NULL);
+    for (int i = 0; i < 9; i++) worst_move = fmax(worst_move, fabs(G[i] - F[i]) / fmax_);
+    worst_move = fmax(worst_move, fabs(E2 - E) / (fabs(E) + 1e-300));
+  }
+  printf("%-14s |F + grad E| %.1e, |sum F| %.1e, |W - sum r f| %.1e, moved/imaged %.1e\n",
+         selm_ix_name(kind), worst_fd, worst_sum, worst_vir, worst_move);
+  CHECK(worst_fd < 1e-7, "%s: forces differ from -grad E by %.3e", selm_ix_name(kind),
+        worst_fd);
+  CHECK(worst_sum < 1e-12, "%s: forces do not sum to zero (%.3e)", selm_ix_name(kind),
+        worst_sum);
+  CHECK(worst_vir < 1e-12, "%s: virial is not sum r f (%.3e)", selm_ix_name(kind),
+        worst_vir);
+  CHECK(worst_move < 1e-9, "%s: forces depend on where the structure sits (%.3e)",
+        selm_ix_name(kind), worst_move);
+  selm_ix_list_free(&l);
+}
+
+static void check_fene_limit(const selm_lattice *lat) {
+  selm_ix_list l;
+  selm_ix_list_init(&l, SELM_IX_FENE);
+  const int m[2] = {0, 1};
+  const double p[2] = {1.0, 1.0};
+  selm_ix_list_add(&l, m, p);
+  double X[6] = {1, 1, 1, 2.01, 1, 1}, F[6] = {0}, E = 0, W[9];
+  selm_ix_violation v = {0};
+  const int rc = selm_ix_forces(&l, lat, 0.0, X, F, &E, W, &v);
+  CHECK(rc == SELM_ENUMERIC && v.hit && v.i == 0 && v.j == 1 && fabs(v.r - 1.01) < 1e-12,
+        "a FENE bond past r0 is not reported (rc %d)", rc);
+  selm_ix_list_free(&l);
+}
+
+static void check_breaking(const selm_lattice *lat) {
+  selm_ix_list l;
+  selm_ix_list_init(&l, SELM_IX_WELL);
+  const int m[2] = {0, 1};
+  const double p[4] = {1.0, 1.0, 0.2, 0.6};
+  selm_ix_list_add(&l, m, p);
+  double X[6] = {0, 0, 0, 1.5, 0, 0};
+  CHECK(selm_ix_break(&l, lat, 0.0, X, NULL, NULL) == 0 && l.alive[0],
+        "broke below 3 sigma");
+  X[3] = 1.61;
+  CHECK(selm_ix_break(&l, lat, 0.0, X, NULL, NULL) == 1 && !l.alive[0],
+        "did not break past 3 sigma");
+  X[3] = 1.0;
+  double F[6] = {0}, E = 0, W[9] = {0};
+  selm_ix_forces(&l, lat, 0.0, X, F, &E, W, NULL);
+  CHECK(E == 0 && F[0] == 0, "a broken bond still acts");
+  selm_ix_list_free(&l);
+}
+
+int main(void) {
+  srand(5);
+  const int n[3] = {8, 6, 8};
+  selm_lattice lat;
+  REQUIRE_OK(selm_lattice_init(&lat, n, 0.5));
+  for (int k = 0; k < SELM_IX_KINDS; k++) check_kind((selm_ix_kind)k, &lat);
+  check_fene_limit(&lat);
+  check_breaking(&lat);
+  TEST_END();
+}

@@ -1,0 +1,122 @@
+/* The Peskin 4-point kernel and the coupling operators (DESIGN.md §4, Appendix B):
+ * the moment conditions of phi, Gamma = Lambda^T to roundoff at random positions and
+ * strains (also for kernels straddling the periodic and Lees-Edwards boundaries, and
+ * wider kernels), and a constant field interpolated exactly. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "kernel.h"
+#include "testing.h"
+
+static double urand(void) {
+  return (double)rand() / RAND_MAX;
+}
+
+static void check_moments(void) {
+  double worst[5] = {0};
+  for (int k = 0; k < 1000; k++) {
+    const double r = urand();
+    double s0 = 0, s1 = 0, even = 0, odd = 0, sq = 0;
+    for (int j = -3; j <= 3; j++) {
+      const double p = selm_kernel_phi(r - j);
+      s0 += p;
+      s1 += (r - j) * p;
+      sq += p * p;
+      if (j % 2 == 0)
+        even += p;
+      else
+        odd += p;
+    }
+    worst[0] = fmax(worst[0], fabs(s0 - 1));
+    worst[1] = fmax(worst[1], fabs(s1));
+    worst[2] = fmax(worst[2], fabs(even - 0.5));
+    worst[3] = fmax(worst[3], fabs(odd - 0.5));
+    worst[4] = fmax(worst[4], fabs(sq - 3.0 / 8));
+  }
+  printf("phi moments: |sum - 1| %.1e, |sum r phi| %.1e, |even - 1/2| %.1e, |odd - 1/2| "
+         "%.1e, "
+         "|sum phi^2 - 3/8| %.1e\n",
+         worst[0], worst[1], worst[2], worst[3], worst[4]);
+  for (int i = 0; i < 5; i++)
+    CHECK(worst[i] < 1e-14, "moment condition %d fails by %.3e", i, worst[i]);
+  CHECK(selm_kernel_phi(2.0) == 0 && selm_kernel_phi(-2.5) == 0,
+        "phi has support |r| < 2");
+}
+
+/* <Gamma w, F> = <w, Lambda F> dx^3, and a constant field interpolates exactly. */
+static int check_adjoint(int width) {
+  const int n[3] = {12, 10, 12};
+  selm_lattice lat;
+  selm_kernel k;
+  REQUIRE_OK(selm_lattice_init(&lat, n, 0.7));
+  REQUIRE_OK(selm_kernel_init(&k, width));
+  double *w = malloc(sizeof *w * 3 * lat.nreal), *f = calloc(3 * lat.nreal, sizeof *f);
+  for (size_t i = 0; i < 3 * lat.nreal; i++) w[i] = 2 * urand() - 1;
+  const int np = 40;
+  double X[3 * 40], F[3 * 40], V[3 * 40];
+  const double s = urand() - 0.5;
+  for (int j = 0; j < np; j++)
+    for (int c = 0; c < 3; c++) {
+      /* some particles straddle the boundaries, some sit outside the primary cell */
+      const double u = urand();
+      X[3 * j + c] = j % 3 == 0 ? (u - 0.5) * 2 * lat.dx : (3 * u - 1) * lat.len[c];
+      F[3 * j + c] = 2 * urand() - 1;
+    }
+  double lhs = 0, rhs = 0, cst = 0, scale = 0;
+  const double one[3] = {1.0, -2.0, 0.5};
+  double *ones = malloc(sizeof *ones * 3 * lat.nreal);
+  for (int c = 0; c < 3; c++)
+    for (size_t i = 0; i < lat.nreal; i++) ones[c * lat.nreal + i] = one[c];
+  for (int j = 0; j < np; j++) {
+    double Q[3], c1[3];
+    selm_kernel_stencil st;
+    selm_kernel_qcoords(&lat, s, X + 3 * j, Q);
+    selm_kernel_stencil_at(&k, &lat, Q, &st);
+    selm_kernel_interpolate(&k, &lat, &st, w, 3, V + 3 * j);
+    selm_kernel_spread(&k, &lat, &st, F + 3 * j, 3, f);
+    selm_kernel_interpolate(&k, &lat, &st, ones, 3, c1);
+    for (int c = 0; c < 3; c++) {
+      lhs += V[3 * j + c] * F[3 * j + c];
+      cst = fmax(cst, fabs(c1[c] - one[c]));
+    }
+  }
+  for (size_t i = 0; i < 3 * lat.nreal; i++) {
+    rhs += w[i] * f[i];
+    scale += fabs(w[i] * f[i]);
+  }
+  rhs *= lat.dx * lat.dx * lat.dx;
+  scale *= lat.dx * lat.dx * lat.dx;
+  printf(
+      "width %d dx, strain %+.3f: |<Gamma w,F> - <w,Lambda F>| / scale = %.1e; constant "
+      "field error %.1e\n",
+      width, s, fabs(lhs - rhs) / scale, cst);
+  CHECK(fabs(lhs - rhs) <= 1e-14 * scale, "Gamma is not the adjoint of Lambda: %.3e",
+        fabs(lhs - rhs) / scale);
+  CHECK(cst < 1e-14, "a constant field interpolates with error %.3e", cst);
+  /* Lees-Edwards images share q-coordinates: X and (X1 + sL + L1, X2 - L2, X3 + L3) */
+  double Qa[3], Qb[3],
+      Xb[3] = {X[0] + s * lat.len[2] + lat.len[0], X[1] - lat.len[1], X[2] + lat.len[2]};
+  selm_kernel_qcoords(&lat, s, X, Qa);
+  selm_kernel_qcoords(&lat, s, Xb, Qb);
+  double dq = 0;
+  for (int c = 0; c < 3; c++) {
+    double d = fabs(Qa[c] - Qb[c]);
+    dq = fmax(dq, fmin(d, lat.len[c] - d));
+  }
+  CHECK(dq < 1e-12, "a Lees-Edwards image has other q-coordinates (%.3e)", dq);
+  free(w);
+  free(f);
+  free(ones);
+  return 0;
+}
+
+int main(void) {
+  srand(11);
+  check_moments();
+  for (int width = 1; width <= 2; width++)
+    for (int rep = 0; rep < 3; rep++)
+      if (check_adjoint(width)) return 1;
+  TEST_END();
+}
