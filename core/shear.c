@@ -106,21 +106,30 @@ double selm_shear_next_remap(const selm_shear *sh, double t, int n, int *next) {
 void selm_shear_branch_moments(const selm_shear *sh, double t0, double t1, int n,
                                double *m1, double *m2) {
   const double dt = t1 - t0;
-  double i1 = 0, i2 = 0; /* int S dt, int S^2 dt */
   switch (sh->kind) {
   case SELM_SHEAR_NONE:
-    break;
-  case SELM_SHEAR_STEADY:
-    i1 = sh->rate * (t1 * t1 - t0 * t0) / 2;
-    i2 = sh->rate * sh->rate * (t1 * t1 * t1 - t0 * t0 * t0) / 3;
-    break;
+    *m1 = -n * dt;
+    *m2 = (double)n * n * dt;
+    return;
+  case SELM_SHEAR_STEADY: {
+    /* s is linear in t: exact from the branch strains at the ends, which stay O(1)
+     * (the forms in t cancel catastrophically after many steps) */
+    const double sa = sh->rate * t0 - n, sb = sh->rate * t1 - n;
+    *m1 = 0.5 * dt * (sa + sb);
+    *m2 = dt * (sa * sa + sa * sb + sb * sb) / 3.0;
+    return;
+  }
   case SELM_SHEAR_OSCILLATORY: {
-    const double g = sh->amplitude, w = sh->omega;
-    i1 = g * (cos(w * t0) - cos(w * t1)) / w;
-    i2 = g * g * (dt / 2 - (sin(2 * w * t1) - sin(2 * w * t0)) / (4 * w));
-    break;
+    /* S = g sin(w t): int S = (g/w)(cos w t0 - cos w t1) = (2g/w) sin(w tm) sin(w dt/2),
+     * int S^2 = g^2 (dt/2 - cos(2 w tm) sin(w dt) / (2 w)), tm the midpoint; in these
+     * product forms nothing cancels for small steps at late times. */
+    const double g = sh->amplitude, w = sh->omega, tm = 0.5 * (t0 + t1);
+    const double i1 = 2.0 * g / w * sin(w * tm) * sin(0.5 * w * dt);
+    const double i2 = g * g * (0.5 * dt - cos(2.0 * w * tm) * sin(w * dt) / (2.0 * w));
+    *m1 = i1 - n * dt;
+    *m2 = i2 - 2.0 * n * i1 + (double)n * n * dt;
+    return;
   }
   }
-  *m1 = i1 - n * dt;
-  *m2 = i2 - 2.0 * n * i1 + (double)n * n * dt;
+  *m1 = *m2 = 0;
 }

@@ -140,7 +140,8 @@ int selm_record_open(selm_record *r, const char *path, bool force, selm_sim *sim
     cols[r->ncol] = "bond_breaks";
     units[r->ncol++] = "1";
   }
-  if (!rc) rc = selm_h5_series_open(&r->h5, "/timeseries", r->ncol, cols, units, &r->series);
+  if (!rc)
+    rc = selm_h5_series_open(&r->h5, "/timeseries", r->ncol, cols, units, &r->series);
   static const char *const snap_cols[] = {"step", "t", "strain", "strain_lattice"};
   const char *const snap_units[] = {"1", u->time, "1", "1"};
   if (!rc)
@@ -163,7 +164,9 @@ int selm_record_open(selm_record *r, const char *path, bool force, selm_sim *sim
                                "positions (continuous across Lees-Edwards boundaries)");
     static const char *const bcols[] = {"t", "step", "i", "j", "r"};
     const char *const bunits[] = {u->time, "1", "1", "1", len};
-    if (!rc) rc = selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, bcols, bunits, &r->breaks);
+    if (!rc)
+      rc = selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, bcols, bunits,
+                               &r->breaks);
   }
   if (!rc) rc = selm_h5_flush(&r->h5);
   if (rc) {
@@ -197,7 +200,9 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
     const double V = f->lat.len[0] * f->lat.len[1] * f->lat.len[2];
     static const int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
     for (int q = 0; q < 6; q++) /* tension positive: -W/V, symmetrised */
-      row[k++] = -0.5 * (c->virial[3 * ij[q][0] + ij[q][1]] + c->virial[3 * ij[q][1] + ij[q][0]]) / V;
+      row[k++] =
+          -0.5 *
+          (c->virial[3 * ij[q][0] + ij[q][1]] + c->virial[3 * ij[q][1] + ij[q][0]]) / V;
     row[k++] = (double)sim->breaks_total;
     TRY(selm_h5_frames_append(&r->positions, X));
     for (size_t b = 0; b < sim->nbreaks; b++) {

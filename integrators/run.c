@@ -105,8 +105,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
       numerical = rc == SELM_ENUMERIC || rc == SELM_ESOLVER;
       break;
     }
-    if (due(sc, sim.step, sim.t, &rows))
-      rc = selm_record_row(&rec, &sim);
+    if (due(sc, sim.step, sim.t, &rows)) rc = selm_record_row(&rec, &sim);
     if (!rc && due(sc, sim.step, sim.t, &snaps)) {
       rc = selm_record_snapshot(&rec, &sim);
       snap_step = sim.step;

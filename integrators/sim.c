@@ -89,6 +89,7 @@ int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim) {
 /* Go back to the state before the failed step; returns code. */
 static int restore(selm_sim *sim, double t_good, double ti_good, int code) {
   N_VScale(1.0, sim->good, sim->y);
+  if (sim->have_noise) selm_splitting_restore(&sim->noise, sim->fluid.lat.nspec);
   sim->t = t_good;
   sim->t_integrator = ti_good;
   sim->step--;
@@ -128,6 +129,7 @@ static int attempt(selm_sim *sim, double tstop) {
   if (sim->have_noise) { /* the step the noise layer completes */
     sim->noise.step = (uint64_t)sim->step;
     sim->noise.t0 = sim->t;
+    selm_splitting_save(&sim->noise, sim->fluid.lat.nspec);
   }
   if (sim->have_structures) sim->coupling.violation.hit = false;
   sim->step++;
@@ -144,7 +146,8 @@ static int attempt(selm_sim *sim, double tstop) {
   sim->t_integrator = t;
   /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
   sim->t = fixed ? sim->step * sc->integrator.step : t;
-  if (!isfinite(N_VDotProd(sim->y, sim->y)))
+  if (!isfinite(N_VDotProd(sim->y, sim->y)) ||
+      (sim->have_noise && !selm_splitting_finite(&sim->noise, sim->fluid.lat.nspec)))
     return restore(
         sim, t_good, ti_good,
         selm_fail(SELM_ENUMERIC,
@@ -178,13 +181,14 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   int rc = attempt(sim, tstop);
   /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
    * with a smaller step (the integrator retries by itself when a stage does). */
-  for (int retry = 0; rc == SELM_ENUMERIC && !fixed && sim->have_structures && retry < 30;
+  double h = selm_stepper_last_step(sim->stepper);
+  if (!(h > 0)) h = 1e-3 * fmax(tstop - sim->t, 1e-300);
+  for (int retry = 0; rc == SELM_ENUMERIC && !fixed && sim->have_structures && retry < 40;
        retry++) {
-    const double h = selm_stepper_last_step(sim->stepper);
-    if (selm_sim_reset(sim) || selm_stepper_set_max_step(sim->stepper, 0.5 * h)) break;
+    h *= 0.25;
+    if (selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, h)) break;
     sim->fene_retries++;
     rc = attempt(sim, tstop);
-    if (!rc) rc = selm_stepper_set_max_step(sim->stepper, 0.0);
   }
   if (rc) return rc;
   bool reset = false;

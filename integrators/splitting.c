@@ -18,7 +18,8 @@ int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_flu
   sp->h = sc->integrator.step;
   if (sp->scheme == SELM_NOISE_EXP) {
     sp->thermal = calloc(3 * f->lat.nspec, sizeof *sp->thermal);
-    if (!sp->thermal) return selm_fail(SELM_ENOMEM, "out of memory");
+    sp->thermal_good = calloc(3 * f->lat.nspec, sizeof *sp->thermal_good);
+    if (!sp->thermal || !sp->thermal_good) return selm_fail(SELM_ENOMEM, "out of memory");
     if (particles > 0) {
       sp->W = malloc(sizeof *sp->W * 3 * f->lat.nspec);
       sp->displacement = malloc(sizeof *sp->displacement * 3 * particles);
@@ -39,9 +40,10 @@ int selm_splitting_attach(selm_splitting *sp, const selm_scene *sc,
 
 void selm_splitting_free(selm_splitting *sp) {
   free(sp->thermal);
+  free(sp->thermal_good);
   free(sp->W);
   free(sp->displacement);
-  sp->thermal = sp->W = NULL;
+  sp->thermal = sp->thermal_good = sp->W = NULL;
   sp->displacement = NULL;
 }
 
@@ -149,4 +151,21 @@ void selm_splitting_equilibrium(selm_splitting *sp, const selm_fluid *f, double 
   selm_thermal_add(&sp->th, f, s, SELM_STREAM_INITIAL, 0, 1,
                    selm_thermal_equilibrium_amplitude, &sp->th,
                    selm_splitting_field(sp, state));
+}
+
+void selm_splitting_save(selm_splitting *sp, size_t nspec) {
+  if (sp->thermal) memcpy(sp->thermal_good, sp->thermal, sizeof *sp->thermal * 3 * nspec);
+}
+
+void selm_splitting_restore(selm_splitting *sp, size_t nspec) {
+  if (sp->thermal) memcpy(sp->thermal, sp->thermal_good, sizeof *sp->thermal * 3 * nspec);
+}
+
+bool selm_splitting_finite(const selm_splitting *sp, size_t nspec) {
+  if (!sp->thermal) return true;
+  double sum = 0;
+  for (size_t i = 0; i < 3 * nspec; i++)
+    sum += creal(sp->thermal[i]) * creal(sp->thermal[i]) +
+           cimag(sp->thermal[i]) * cimag(sp->thermal[i]);
+  return isfinite(sum);
 }

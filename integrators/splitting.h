@@ -20,6 +20,7 @@
 #define SELM_SPLITTING_H
 
 #include <complex.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <arkode/arkode_butcher.h>
@@ -35,8 +36,9 @@ typedef struct selm_splitting {
   double h;                 /* the fixed step */
   ARKodeButcherTable table; /* for fdt (not owned) */
   double complex *thermal;  /* exp: the thermal part of w' (3 components); else NULL */
-  double complex *W;        /* exp with particles: its time integral over the step */
-  double *displacement;     /* exp with particles: Gamma W, 3 per particle */
+  double complex *thermal_good; /* exp: the thermal part before the current step */
+  double complex *W;            /* exp with particles: its time integral over the step */
+  double *displacement;         /* exp with particles: Gamma W, 3 per particle */
   /* the step being completed (set by the simulation before each step) */
   uint64_t step;
   double t0;
@@ -61,6 +63,12 @@ void selm_splitting_free(selm_splitting *sp);
  * averages for W). */
 void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,
                                N_Vector y);
+
+/* exp: keep the thermal part before a step, put it back after a failed one; and is
+ * it finite? (All trivially true for fdt and em, whose noise is in the state.) */
+void selm_splitting_save(selm_splitting *sp, size_t nspec);
+void selm_splitting_restore(selm_splitting *sp, size_t nspec);
+bool selm_splitting_finite(const selm_splitting *sp, size_t nspec);
 
 /* The field that carries the noise: the thermal part (exp) or the state. */
 static inline double complex *selm_splitting_field(selm_splitting *sp,

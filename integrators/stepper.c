@@ -12,3 +12,24 @@ int selm_stepper_create(const selm_scene *sc, selm_system *sys, SUNContext ctx, 
   }
   return selm_scene_error(sc, "integrator.method", "unknown method");
 }
+
+int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out) {
+  const int rc = st->ops->stats(st, out);
+  const selm_stepper_stats *b = &st->before;
+  out->steps += b->steps;
+  out->attempts += b->attempts;
+  out->error_fails += b->error_fails;
+  out->nonlin_iters += b->nonlin_iters;
+  out->nonlin_fails += b->nonlin_fails;
+  out->lin_solves += b->lin_solves;
+  out->rhs_explicit += b->rhs_explicit;
+  out->rhs_implicit += b->rhs_implicit;
+  return rc;
+}
+
+int selm_stepper_bank_stats(selm_stepper st) {
+  selm_stepper_stats now;
+  const int rc = selm_stepper_stats_get(st, &now);
+  if (!rc) st->before = now;
+  return rc;
+}

@@ -32,8 +32,9 @@ typedef struct {
   /* Restart from (t, y) after the state changed discontinuously (a remap). */
   int (*reset)(selm_stepper st, double t, N_Vector y);
   int (*stats)(selm_stepper st, selm_stepper_stats *out);
-  /* Bound the step size of an adaptive integrator (0: no bound). */
-  int (*set_max_step)(selm_stepper st, double hmax);
+  /* Re-initialize at (t, y) after a rejected step and try next the step size h
+   * (adaptive integrators; SUNDIALS' reset keeps its planned step size). */
+  int (*restart)(selm_stepper st, double t, N_Vector y, double h);
   void (*destroy)(selm_stepper st);
 } selm_stepper_ops;
 
@@ -45,6 +46,8 @@ struct selm_stepper_s {
    * DIRK part of an IMEX pair, the ERK table of ERKStep; NULL for CVODE): the noise
    * layer needs it (DESIGN.md §5). Owned by the stepper. */
   ARKodeButcherTable table;
+  /* Counters from before re-initializations (which zero SUNDIALS' own). */
+  selm_stepper_stats before;
 };
 
 /* Build the stepper the scene asks for, at (t0, y0). Scene problems (unknown table,
@@ -59,17 +62,19 @@ static inline int selm_stepper_step(selm_stepper st, double tstop, N_Vector y,
 static inline int selm_stepper_reset(selm_stepper st, double t, N_Vector y) {
   return st->ops->reset(st, t, y);
 }
-static inline int selm_stepper_set_max_step(selm_stepper st, double hmax) {
-  return st->ops->set_max_step(st, hmax);
+static inline int selm_stepper_restart(selm_stepper st, double t, N_Vector y, double h) {
+  return st->ops->restart(st, t, y, h);
 }
 /* The size of the last step taken. */
 static inline double selm_stepper_last_step(selm_stepper st) {
   selm_stepper_stats s;
   return st->ops->stats(st, &s) ? 0.0 : s.last_step;
 }
-static inline int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out) {
-  return st->ops->stats(st, out);
-}
+/* The integrator's counters over the whole run. */
+int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out);
+
+/* Keep the counters before a re-initialization zeroes the integrator's own. */
+int selm_stepper_bank_stats(selm_stepper st);
 static inline void selm_stepper_destroy(selm_stepper st) {
   if (st) st->ops->destroy(st);
 }

@@ -60,9 +60,12 @@ static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-static int ark_set_max_step(selm_stepper st, double hmax) {
+static int ark_restart(selm_stepper st, double t, N_Vector y, double h) {
   ark_content *c = st->content;
-  ARK(ARKStepSetMaxStep(c->mem, hmax));
+  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+  ARK(ARKStepReInit(c->mem, selm_system_rhs_explicit, selm_system_rhs_implicit, t, y));
+  ARK(ARKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
+  ARK(ARKStepSetInitStep(c->mem, h));
   return SELM_OK;
 }
 
@@ -78,8 +81,8 @@ static void ark_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops ark_ops = {"arkstep", ark_step,         ark_reset,
-                                         ark_stats, ark_set_max_step, ark_destroy};
+static const selm_stepper_ops ark_ops = {"arkstep", ark_step,    ark_reset,
+                                         ark_stats, ark_restart, ark_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                      ark_content *c, selm_stepper st) {
@@ -96,6 +99,7 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
     return selm_fail(SELM_ESOLVER, "cannot load the ARKODE table %s", pairs[pair][1]);
   void *mem = c->mem;
   ARK(ARKStepSetUserData(mem, sys));
+  ARK(ARKStepSetErrHandlerFn(mem, selm_sun_error_handler, NULL));
   ARK(ARKStepSetTableName(mem, pairs[pair][1], pairs[pair][2]));
   /* The Lagrange interpolant needs no RHS at the post-processed state (Hermite would
    * cost one f_E and one f_I per step). It must be chosen before the first step. */

@@ -42,7 +42,9 @@ static int cv_step(selm_stepper st, double tstop, N_Vector y, double *t) {
 
 static int cv_reset(selm_stepper st, double t, N_Vector y) {
   cv_content *c = st->content;
-  /* BDF history does not survive a discontinuity: restart at order 1. */
+  /* BDF history does not survive a discontinuity: restart at order 1 (CVodeReInit
+   * zeroes the counters, so keep them first). */
+  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
   CV(CVodeReInit(c->mem, t, y));
   return SELM_OK;
 }
@@ -61,9 +63,11 @@ static int cv_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-static int cv_set_max_step(selm_stepper st, double hmax) {
+static int cv_restart(selm_stepper st, double t, N_Vector y, double h) {
   cv_content *c = st->content;
-  CV(CVodeSetMaxStep(c->mem, hmax));
+  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+  CV(CVodeReInit(c->mem, t, y));
+  CV(CVodeSetInitStep(c->mem, h));
   return SELM_OK;
 }
 
@@ -77,14 +81,15 @@ static void cv_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops cv_ops = {"cvode",  cv_step,         cv_reset,
-                                        cv_stats, cv_set_max_step, cv_destroy};
+static const selm_stepper_ops cv_ops = {"cvode",  cv_step,    cv_reset,
+                                        cv_stats, cv_restart, cv_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                      cv_content *c, double t0, N_Vector y0) {
   void *mem = c->mem;
   CV(CVodeInit(mem, selm_system_rhs_full, t0, y0));
   CV(CVodeSetUserData(mem, sys));
+  CV(CVodeSetErrHandlerFn(mem, selm_sun_error_handler, NULL));
   CV(CVodeSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
   CV(CVodeSetMaxOrd(mem, sc->integrator.max_order));
   CV(CVodeSetMaxNumSteps(mem, -1));

@@ -48,9 +48,12 @@ static int erk_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-static int erk_set_max_step(selm_stepper st, double hmax) {
+static int erk_restart(selm_stepper st, double t, N_Vector y, double h) {
   erk_content *c = st->content;
-  ERK(ERKStepSetMaxStep(c->mem, hmax));
+  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+  ERK(ERKStepReInit(c->mem, selm_system_rhs_full, t, y));
+  ERK(ERKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
+  ERK(ERKStepSetInitStep(c->mem, h));
   return SELM_OK;
 }
 
@@ -65,8 +68,8 @@ static void erk_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops erk_ops = {"erkstep", erk_step,         erk_reset,
-                                         erk_stats, erk_set_max_step, erk_destroy};
+static const selm_stepper_ops erk_ops = {"erkstep", erk_step,    erk_reset,
+                                         erk_stats, erk_restart, erk_destroy};
 
 /* Refuse a fixed step whose largest viscous rate lies outside the stability region. */
 static int check_stability(const selm_scene *sc, const selm_system *sys,
@@ -121,6 +124,7 @@ static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
   snprintf(st->method, sizeof st->method, "ERKStep %s", name);
   void *mem = c->mem;
   ERK(ERKStepSetUserData(mem, sys));
+  ERK(ERKStepSetErrHandlerFn(mem, selm_sun_error_handler, NULL));
   ERK(ERKStepSetTableName(mem, name));
   ERK(ERKStepSetInterpolantType(mem, ARK_INTERP_LAGRANGE));
   ERK(ERKStepSetPostprocessStepFn(mem, after_step));

@@ -1,5 +1,7 @@
-/* Checking SUNDIALS calls: every call's flag is tested, and a failure names the call
- * and the flag (SUNDIALS' own name for it) in the recorded error. */
+/* Checking SUNDIALS calls: every call's flag is tested, and a failure names the call,
+ * SUNDIALS' name for the flag and SUNDIALS' own message. The integrators' error
+ * handler is selm_sun_error_handler, which keeps that message instead of printing it
+ * (selm reports errors once, with context). */
 #ifndef SELM_SUNCHECK_H
 #define SELM_SUNCHECK_H
 
@@ -7,13 +9,16 @@
 
 #include "error.h"
 
-/* Record "CALL failed: NAME (FLAG)"; name is the malloc'd string SUNDIALS'
+/* An ARKODE/CVODE error handler that records the message. */
+void selm_sun_error_handler(int code, const char *module, const char *function, char *msg,
+                            void *data);
+
+/* The message recorded last on this thread ("" if none). */
+const char *selm_sun_last_message(void);
+
+/* Record "CALL failed: NAME (FLAG): MESSAGE"; name is the malloc'd string SUNDIALS'
  * *GetReturnFlagName functions return, and is freed here. */
-static inline int selm_sun_fail(const char *call, char *name, int flag) {
-  int rc = selm_fail(SELM_ESOLVER, "%s failed: %s (%d)", call, name ? name : "?", flag);
-  free(name);
-  return rc;
-}
+int selm_sun_fail(const char *call, char *name, int flag);
 
 #define SELM_SUN(call, flagname)                                                         \
   do {                                                                                   \

@@ -222,8 +222,8 @@ static int file_interaction(const selm_ynode *it, long first, long np,
 
 static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat,
                                 selm_structures *s) {
-  static const char *const keys[] = {"particles", "interactions", NULL};
-  selm_ynode root, parts, ix;
+  static const char *const keys[] = {"particles", "forces", "interactions", NULL};
+  selm_ynode root, parts, ix, forces;
   TRY(selm_yaml_root(y, &root));
   TRY(selm_yaml_keys(&root, keys));
   TRY(selm_yaml_needed(&root, "particles",
@@ -242,6 +242,24 @@ static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat
     }
     if (selm_structures_add(s, x, owner) < 0)
       return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  /* optional constant external forces, one per particle */
+  int rc = selm_yaml_child(&root, "forces", YAML_SEQUENCE_NODE, &forces);
+  if (rc && rc != SELM_YAML_ABSENT) return rc;
+  if (rc == SELM_OK) {
+    if ((long)selm_yaml_seq_len(&forces) != np)
+      return selm_yaml_error(&root, "forces", "must list one force per particle (%ld)",
+                             np);
+    for (long i = 0; i < np; i++) {
+      selm_ynode p, v;
+      selm_yaml_seq_item(&forces, (size_t)i, &p);
+      if (p.node->type != YAML_SEQUENCE_NODE || selm_yaml_seq_len(&p) != 3)
+        return selm_yaml_error(&p, NULL, "a force is a vector [fx, fy, fz]");
+      for (int c = 0; c < 3; c++) {
+        selm_yaml_seq_item(&p, (size_t)c, &v);
+        TRY(selm_yaml_item_double(&v, &s->fext[3 * (first + i) + c]));
+      }
+    }
   }
   if (selm_yaml_child(&root, "interactions", YAML_SEQUENCE_NODE, &ix) == SELM_OK)
     for (size_t i = 0; i < selm_yaml_seq_len(&ix); i++) {
