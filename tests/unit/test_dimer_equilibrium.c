@@ -1,0 +1,121 @@
+/* Boltzmann statistics of structures in the fluctuating fluid (DESIGN.md §11): at zero
+ * shear the bond lengths of dimers follow p(r) ~ r^2 exp(-phi(r)/kT), for a Hookean
+ * and a FENE bond, with the exp scheme at a_max h = 12 (particles move by Gamma W, the
+ * exact integral of the thermal velocity over the step). fdt is shown to fail there:
+ * its particles see the velocity only at the stages, where the implicit solve has
+ * damped the unresolved modes, so they diffuse too little and the bonds shrink (the
+ * test checks that the failure is visible). Bond lengths are sampled every `thin` steps,
+ * well beyond twice their integrated autocorrelation time (measured and printed), so
+ * that the samples are nearly independent; the chi-square statistic over bins of
+ * equal expected count is compared with the chi-square distribution: the test fails
+ * if p < 1e-3 (the stated threshold). */
+#include <gsl/gsl_cdf.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "noise_common.h"
+#include "testing.h"
+
+enum { BINS = 24, GRID = 20000 };
+
+/* Bin edges of equal probability under p(r) ~ r^2 exp(-phi(r)) (kT = 1). */
+static void edges(int fene, double K, double r0, double *e) {
+  const double rmax = fene ? r0 : 10.0 / sqrt(K);
+  double *cdf = malloc(sizeof *cdf * (GRID + 1)), prev = 0;
+  cdf[0] = 0;
+  for (int i = 1; i <= GRID; i++) {
+    const double r = rmax * i / GRID;
+    const double phi =
+        fene ? (r < r0 ? -0.5 * K * r0 * r0 * log(1 - r * r / (r0 * r0)) : INFINITY)
+             : 0.5 * K * r * r;
+    const double p = isfinite(phi) ? r * r * exp(-phi) : 0;
+    cdf[i] = cdf[i - 1] + 0.5 * (prev + p);
+    prev = p;
+  }
+  e[0] = 0;
+  int j = 1;
+  for (int i = 1; i <= GRID && j < BINS; i++)
+    while (j < BINS && cdf[i] >= cdf[GRID] * j / BINS) e[j++] = rmax * (i - 0.5) / GRID;
+  e[BINS] = INFINITY;
+  free(cdf);
+}
+
+static int check(const char *scheme, const char *bond, int fene, double K, double r0,
+                 long steps, double *mean_r2) {
+  const int ndimers = 128;
+  char text[2048];
+  snprintf(
+      text, sizeof text,
+      "units: reduced\ngrid: {N: 16, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
+      "temperature: 1.0\nintegrator: {method: imex, table: ARK324L2SA, step: 1.0}\n"
+      "noise: {scheme: %s, seed: 21}\nrun: {steps: %ld}\n"
+      "structures: [{type: dimers, count: %d, seed: 4, bond: %s}]\n"
+      "initial: {type: zero, thermal: true}\nfft: {planner: estimate}\n",
+      scheme, steps, ndimers, bond);
+  selm_scene sc;
+  selm_sim sim;
+  REQUIRE_OK(selm_scene_parse("dimers", text, strlen(text), &sc));
+  REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
+  double *series = malloc(sizeof *series * steps); /* one dimer's length, for tau */
+  double *r = malloc(sizeof *r * (size_t)steps * ndimers);
+  for (long n = 0; n < steps; n++) {
+    REQUIRE_OK(selm_sim_step(&sim, INFINITY));
+    const double *X = selm_sim_positions(&sim);
+    for (int d = 0; d < ndimers; d++) {
+      double q = 0;
+      for (int c = 0; c < 3; c++) q += pow(X[6 * d + 3 + c] - X[6 * d + c], 2);
+      r[n * ndimers + d] = sqrt(q);
+    }
+    series[n] = r[n * ndimers];
+  }
+  selm_stats_summary st;
+  REQUIRE_OK(selm_stats_summarize(series, steps, &st));
+  const long thin = (long)ceil(4 * st.tau); /* > 2 tau */
+  double e[BINS + 1];
+  edges(fene, K, r0, e);
+  long count[BINS] = {0}, total = 0;
+  for (long n = thin; n < steps; n += thin)
+    for (int d = 0; d < ndimers; d++) {
+      int b = 0;
+      while (b < BINS - 1 && r[n * ndimers + d] >= e[b + 1]) b++;
+      count[b]++;
+      total++;
+    }
+  double chi2 = 0;
+  for (int b = 0; b < BINS; b++) {
+    const double expect = (double)total / BINS;
+    chi2 += (count[b] - expect) * (count[b] - expect) / expect;
+  }
+  const double p = gsl_cdf_chisq_Q(chi2, BINS - 1);
+  double m2 = 0;
+  for (long i = 0; i < steps * ndimers; i++) m2 += r[i] * r[i];
+  *mean_r2 = m2 / (steps * ndimers);
+  printf(
+      "%s, %s: tau = %.1f steps, thinned every %ld, %ld samples in %d equal-probability "
+      "bins: chi2 = %.1f (dof %d), p = %.3g; <r^2> = %.3f\n",
+      scheme, bond, st.tau, thin, total, BINS, chi2, BINS - 1, p, *mean_r2);
+  if (!strcmp(scheme, "exp"))
+    CHECK(p > 1e-3, "%s: bond lengths do not follow r^2 exp(-phi/kT) (p = %.3g)", bond,
+          p);
+  free(series);
+  free(r);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+int main(void) {
+  double r2_hooke, r2_fene, r2_fdt;
+  if (check("exp", "{type: harmonic, K: 1.0, rest: 0}", 0, 1.0, 0, 12000, &r2_hooke) ||
+      check("exp", "{type: fene, K: 1.0, r0: 4.0}", 1, 1.0, 4.0, 8000, &r2_fene) ||
+      check("fdt", "{type: harmonic, K: 1.0, rest: 0}", 0, 1.0, 0, 1500, &r2_fdt))
+    return 1;
+  /* Hookean at kT/K = 1: <r^2> = 3; fdt's particles diffuse too little at this step */
+  CHECK(r2_fdt < 0.5 * 3.0,
+        "fdt at a_max h = 12 was expected to shrink the dimers "
+        "(<r^2> = %.3f)",
+        r2_fdt);
+  TEST_END();
+}
