@@ -5,6 +5,7 @@
  *  - At T = 0 under steady shear a free particle moves with U at its height, also
  *    while a force carries it across the Lees-Edwards boundary. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -141,7 +142,46 @@ static int check_shear_advection(void) {
   return 0;
 }
 
+/* A small gel sheared at T = 0 stretches its links past 3 sigma: they break
+ * irreversibly, each taking its two angle terms, and every break is recorded. */
+static int check_gel_breaks(void) {
+  const char *text = "units: paper\ngrid: {N: 16, dx: 11.25}\nfluid: {viscosity: "
+                     "6.0221e5, density: 6.0221e2}\n"
+                     "shear: {protocol: steady, rate: 0.5, start: sheared}\n"
+                     "integrator: {method: imex, step: 0.05}\nrun: {duration: 4}\n"
+                     "structures:\n  - type: gel\n    chains: 8\n    seed: 3\n"
+                     "    chain: {K: 2.9932e5, rest: 30, bend: 2.9932e8}\n"
+                     "    link: {K: 2.9932e5, rest: 30, sigma: 5}\n"
+                     "    angle: {K: 2.9932e8, theta0: 70}\nfft: {planner: estimate}\n";
+  selm_scene sc;
+  selm_sim sim;
+  REQUIRE_OK(selm_scene_parse("gel", text, strlen(text), &sc));
+  REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
+  while (sim.step < sc.steps) REQUIRE_OK(selm_sim_step(&sim, INFINITY));
+  size_t links = 0, angles = 0;
+  const selm_ix_list *w = &sim.structures.ix[SELM_IX_WELL],
+                     *a = &sim.structures.ix[SELM_IX_ANGLE];
+  for (size_t n = 0; n < w->n; n++) links += w->alive[n];
+  for (size_t n = 0; n < a->n; n++) angles += a->alive[n];
+  bool beyond = sim.nbreaks > 0;
+  for (size_t b = 0; b < sim.nbreaks; b++) beyond &= fabs(sim.breaks[b].r - 30) > 15;
+  printf("gel under shear (strain 2): %ld of %zu links broke (%zu recorded, all beyond 3 "
+         "sigma: %s); angle terms left %zu of %zu\n",
+         sim.breaks_total, w->n, sim.nbreaks, beyond ? "yes" : "no", angles, a->n);
+  CHECK(sim.breaks_total > 0, "no link broke");
+  CHECK((size_t)sim.breaks_total == sim.nbreaks && beyond,
+        "breaks are not recorded right");
+  CHECK(links == w->n - (size_t)sim.breaks_total &&
+            angles == a->n - 2 * (size_t)sim.breaks_total,
+        "broken links did not take exactly their two angle terms");
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return 0;
+}
+
 int main(void) {
-  if (check_fene_adaptive() || check_fene_fixed() || check_shear_advection()) return 1;
+  if (check_fene_adaptive() || check_fene_fixed() || check_shear_advection() ||
+      check_gel_breaks())
+    return 1;
   TEST_END();
 }

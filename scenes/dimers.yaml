@@ -1,0 +1,24 @@
+# Polymeric fluid of FENE dimers under steady shear (paper §6.1, Table 6.2), scaled
+# down to run in seconds: a 16^3 box (180 nm) with 20 dimers in water at 300 K. The
+# bond lengths start from their equilibrium distribution and the fluid from an
+# equilibrium sample; the exp scheme moves the particles by the exact integral of
+# the thermal velocity, so the step can be large. Stress and orientation follow in
+# the time series (stress_xz / shear rate = polymer viscosity).
+name: dimers
+units: paper
+grid: {N: 16, dx: 11.25}
+fluid: {viscosity: 6.0221e5, density: 6.0221e2}
+temperature: 300
+shear: {protocol: steady, rate: 0.05, start: sheared}
+integrator: {method: imex, table: ARK324L2SA, step: 0.1}
+noise: {scheme: exp, seed: 1}
+run: {duration: 20}
+output: {file: dimers.h5, every: 0.5}
+checkpoint: {every: 10}
+structures:
+  - type: dimers
+    count: 20
+    seed: 2
+    bond: {type: fene, K: 8.9796e3, r0: 200}
+initial: {type: zero, thermal: true}
+fft: {planner: estimate}
