@@ -82,8 +82,8 @@ int main(int argc, char **argv) {
     const double tr = seconds_per(rng_only, &c) / (4.0 * (1 << 16));
     printf("bench noise N=%d threads=%d inject_ms=%.4f fft_pair3_ms=%.4f ratio=%.3f "
            "variates=%ld ns_per_variate=%.2f rng_only_ns_per_variate=%.2f\n",
-           sizes[k], omp_get_max_threads(), 1e3 * ti, 1e3 * tf, ti / tf, per, 1e9 * ti / per,
-           1e9 * tr);
+           sizes[k], omp_get_max_threads(), 1e3 * ti, 1e3 * tf, ti / tf, per,
+           1e9 * ti / per, 1e9 * tr);
     free(c.w);
     selm_fft_free(&fft);
     selm_fluid_free(&f);
