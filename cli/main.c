@@ -1,12 +1,14 @@
-/* selm: the command line (docs/cli.md).
+/* selm: the command line (its usage text below is the reference; README.md too).
  *
- *   selm run SCENE [-o OUT.h5] [--force] [-q]   integrate a scene
- *   selm check SCENE                            validate a scene, run nothing
- *   selm demo [-o OUT.h5] [--force] [-q]        run the built-in demo scene
+ *   selm run SCENE [-o OUT.h5] [--force] [-q] [--resume CHECKPOINT]
+ *   selm check SCENE      validate and build a scene, run nothing
+ *   selm demo [-o OUT.h5] [--force] [-q]   run the built-in demo scene
  *   selm --version | selm help | selm run --help
  *
  * Exit codes: 0 success, 1 runtime error, 2 invalid scene or usage, 3 numerical
- * failure (the output then ends with the last good state). */
+ * failure (the output then ends with the last good state), 130 interrupted by a
+ * signal (the state went to a checkpoint). */
+#include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
@@ -19,7 +21,23 @@
 #include "sim.h"
 #include "selm_version.h"
 
-enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2, EXIT_NUMERIC = 3 };
+enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2, EXIT_NUMERIC = 3, EXIT_INTERRUPTED = 130 };
+
+/* SIGINT and SIGTERM ask the run to stop cleanly after the current step. */
+static volatile sig_atomic_t stop_requested = 0;
+
+static void on_signal(int sig) {
+  stop_requested = sig;
+}
+
+static void install_signal_handlers(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
 
 static const char usage_text[] =
     "usage: selm <command> [options]\n"
@@ -41,7 +59,8 @@ static const char usage_text[] =
     "  -q, --quiet        no progress line and no statistics\n"
     "  --version          print the version\n"
     "\n"
-    "exit codes: 0 ok, 1 runtime error, 2 invalid scene or usage, 3 numerical failure\n";
+    "exit codes: 0 ok, 1 runtime error, 2 invalid scene or usage, 3 numerical failure,\n"
+    "            130 interrupted by SIGINT or SIGTERM (a checkpoint was written)\n";
 
 static int usage(FILE *to, int code) {
   fputs(usage_text, to);
@@ -56,6 +75,8 @@ static int exit_code(int rc) {
     return EXIT_USAGE;
   case SELM_ENUMERIC:
     return EXIT_NUMERIC;
+  case SELM_EINTR:
+    return EXIT_INTERRUPTED;
   default:
     return EXIT_RUNTIME;
   }
@@ -134,12 +155,14 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
                           .force = a->force,
                           .progress = !a->quiet && isatty(fileno(stderr)),
                           .print_stats = !a->quiet,
-                          .resume = a->resume};
+                          .resume = a->resume,
+                          .stop = &stop_requested};
+  install_signal_handlers();
   selm_run_stats stats;
   memset(&stats, 0, sizeof stats);
   const int rc = selm_run(sc, &opt, &stats);
   if (rc) fprintf(stderr, "selm: %s\n", selm_last_error());
-  if ((rc == SELM_OK || rc == SELM_ENUMERIC) && opt.print_stats) {
+  if ((rc == SELM_OK || rc == SELM_ENUMERIC || rc == SELM_EINTR) && opt.print_stats) {
     print_stats(&stats);
     fprintf(stderr, "selm: wrote %s\n", a->output ? a->output : sc->output.file);
   }
@@ -189,7 +212,10 @@ int main(int argc, char **argv) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
     return exit_code(rc);
   }
-  if (is_check) {
+  if (is_check && a.resume) {
+    fprintf(stderr, "selm: check takes no --resume\n");
+    code = EXIT_USAGE;
+  } else if (is_check) {
     code = check_scene(&sc, a.scene);
   } else {
     if (is_demo && !a.output) a.output = "demo.h5";

@@ -69,6 +69,7 @@ int selm_h5_close(selm_h5 *h, bool keep) {
 }
 
 int selm_h5_group(selm_h5 *h, const char *path) {
+  if (H5Lexists(h->file, path, H5P_DEFAULT) > 0) return SELM_OK; /* a continued file */
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
   hid_t g = H5Gcreate2(h->file, path, lcpl, H5P_DEFAULT, H5P_DEFAULT);
@@ -392,4 +393,79 @@ int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char
   H5Tclose(t);
   H5Aclose(a);
   return rc;
+}
+
+int selm_h5_open_append(selm_h5 *h, const char *path) {
+  quiet_hdf5();
+  memset(h, 0, sizeof *h);
+  h->file = H5I_INVALID_HID;
+  h->path = strdup(path);
+  h->part = malloc(strlen(path) + 6);
+  if (!h->path || !h->part) return selm_fail(SELM_ENOMEM, "out of memory");
+  sprintf(h->part, "%s.part", path);
+  if (access(path, F_OK) == 0 && rename(path, h->part))
+    return selm_fail(SELM_EIO, "%s: cannot reopen: %s", path, strerror(errno));
+  h->file = H5Fopen(h->part, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (h->file < 0) {
+    free(h->path);
+    free(h->part);
+    h->path = h->part = NULL;
+    return selm_fail(SELM_EIO,
+                     "%s: the earlier output cannot be reopened to continue it (a run "
+                     "killed while writing may leave it damaged); write the continuation "
+                     "to another file with -o",
+                     path);
+  }
+  return SELM_OK;
+}
+
+/* Open dataset path and shrink its first dimension to n. */
+static hid_t reopen_truncated(hid_t file, const char *path, hsize_t n, int *rank,
+                              hsize_t *dims) {
+  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+  if (d < 0) return d;
+  hid_t sp = H5Dget_space(d);
+  *rank = H5Sget_simple_extent_ndims(sp);
+  hsize_t cur[7];
+  H5Sget_simple_extent_dims(sp, cur, NULL);
+  H5Sclose(sp);
+  if (cur[0] < n) n = cur[0];
+  cur[0] = n;
+  if (H5Dset_extent(d, cur) < 0) {
+    H5Dclose(d);
+    return H5I_INVALID_HID;
+  }
+  for (int i = 1; i < *rank; i++) dims[i - 1] = cur[i];
+  return d;
+}
+
+int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol, const char *const names[],
+                          hsize_t rows, selm_h5_series *s) {
+  memset(s, 0, sizeof *s);
+  s->dsets = calloc((size_t)ncol, sizeof *s->dsets);
+  if (!s->dsets) return selm_fail(SELM_ENOMEM, "out of memory");
+  for (int i = 0; i < ncol; i++) {
+    char path[256];
+    int rank;
+    hsize_t dims[6];
+    snprintf(path, sizeof path, "%s/%s", group, names[i]);
+    s->dsets[i] = reopen_truncated(h->file, path, rows, &rank, dims);
+    s->ncol = i + 1;
+    if (s->dsets[i] < 0) {
+      s->ncol = i;
+      selm_h5_series_close(s);
+      return selm_fail(SELM_EIO, "%s: cannot continue %s", h->part, path);
+    }
+  }
+  s->nrows = rows;
+  return SELM_OK;
+}
+
+int selm_h5_frames_reopen(selm_h5 *h, const char *path, hsize_t frames, selm_h5_frames *f) {
+  memset(f, 0, sizeof *f);
+  f->dset = reopen_truncated(h->file, path, frames, &f->rank, f->dims);
+  if (f->dset < 0) return selm_fail(SELM_EIO, "%s: cannot continue %s", h->part, path);
+  f->rank -= 1;
+  f->nframes = frames;
+  return SELM_OK;
 }

@@ -34,6 +34,10 @@ typedef struct {
 int selm_h5_check_writable(const char *path, bool force);
 
 int selm_h5_create(selm_h5 *h, const char *path, bool force);
+
+/* Reopen an earlier output to continue it (a resumed run): PATH, or PATH.part left
+ * by a killed run, is moved to PATH.part and opened for writing. */
+int selm_h5_open_append(selm_h5 *h, const char *path);
 /* Close; keep: rename PATH.part to PATH, else delete PATH.part. */
 int selm_h5_close(selm_h5 *h, bool keep);
 int selm_h5_flush(selm_h5 *h);
@@ -58,12 +62,17 @@ int selm_h5_series_open(selm_h5 *h, const char *group, int ncol,
                         const char *const names[], const char *const units[],
                         selm_h5_series *s);
 int selm_h5_series_append(selm_h5_series *s, const double *row);
+/* Reopen the columns of an existing table, keeping its first `rows` rows. */
+int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol, const char *const names[],
+                          hsize_t rows, selm_h5_series *s);
 void selm_h5_series_close(selm_h5_series *s);
 
 /* An extendable dataset of frames of the given rank and dims. */
 int selm_h5_frames_open(selm_h5 *h, const char *path, int rank, const hsize_t *dims,
                         selm_h5_frames *f);
 int selm_h5_frames_append(selm_h5_frames *f, const double *frame);
+/* Reopen an existing frame dataset, keeping its first `frames` frames. */
+int selm_h5_frames_reopen(selm_h5 *h, const char *path, hsize_t frames, selm_h5_frames *f);
 void selm_h5_frames_close(selm_h5_frames *f);
 
 /* A 1-D double dataset with n values. */

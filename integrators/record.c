@@ -99,78 +99,137 @@ static int write_metadata(selm_record *r, const selm_sim *sim) {
 
 enum { BASE_COLS = 7, MAX_COLS = BASE_COLS + SELM_IX_KINDS + 1 + 6 + 1 };
 
-int selm_record_open(selm_record *r, const char *path, bool force, selm_sim *sim) {
-  memset(r, 0, sizeof *r);
-  const selm_scene *sc = sim->scene;
-  const selm_fluid *f = &sim->fluid;
-  const selm_units *u = &sc->units;
-  r->xyz = malloc(sizeof *r->xyz * 3 * f->lat.nreal);
-  if (!r->xyz) return selm_fail(SELM_ENOMEM, "out of memory");
-  TRY(selm_h5_create(&r->h5, path, force));
-  int rc = write_metadata(r, sim);
+/* The time-series columns and their units: the fluid's, then with structures the
+ * energy per kind, the polymer stress -W/V and the count of broken bonds. */
+typedef struct {
+  const char *names[MAX_COLS], *units[MAX_COLS];
+  int n;
+  char energy[64], rate[32], stress[64];
+  char kind[SELM_IX_KINDS][48];
+} columns;
 
-  char energy[64], rate[32], vel[48], stress[64], len[16];
-  snprintf(energy, sizeof energy, "%s %s^2 %s^-2", u->mass, u->length, u->time);
-  snprintf(rate, sizeof rate, "%s^-1", u->time);
-  snprintf(vel, sizeof vel, "%s %s^-1", u->length, u->time);
-  snprintf(stress, sizeof stress, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
-  snprintf(len, sizeof len, "%s", u->length);
-  /* the columns: the fluid's, then with structures energies per kind, the polymer
-   * stress -W/V and the count of broken bonds */
-  const char *cols[MAX_COLS] = {"step",           "t",          "strain",
-                                "strain_lattice", "shear_rate", "kinetic_energy",
-                                "max_divergence"};
-  const char *units[MAX_COLS] = {"1", u->time, "1", "1", rate, energy, rate};
+static void make_columns(const selm_sim *sim, columns *c) {
+  const selm_units *u = &sim->scene->units;
+  snprintf(c->energy, sizeof c->energy, "%s %s^2 %s^-2", u->mass, u->length, u->time);
+  snprintf(c->rate, sizeof c->rate, "%s^-1", u->time);
+  snprintf(c->stress, sizeof c->stress, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
+  static const char *const base[BASE_COLS] = {"step",       "t",          "strain",
+                                              "strain_lattice", "shear_rate", "kinetic_energy",
+                                              "max_divergence"};
+  const char *const bu[BASE_COLS] = {"1", u->time, "1", "1", c->rate, c->energy, c->rate};
   static const char *const tau[6] = {"stress_xx", "stress_yy", "stress_zz",
                                      "stress_xy", "stress_xz", "stress_yz"};
-  static char names[SELM_IX_KINDS][48];
-  r->ncol = BASE_COLS;
-  if (sim->have_structures) {
-    for (int k = 0; k < SELM_IX_KINDS; k++) {
-      snprintf(names[k], sizeof names[k], "energy_%s", selm_ix_name((selm_ix_kind)k));
-      cols[r->ncol] = names[k];
-      units[r->ncol++] = energy;
-    }
-    cols[r->ncol] = "potential_energy";
-    units[r->ncol++] = energy;
-    for (int k = 0; k < 6; k++) {
-      cols[r->ncol] = tau[k];
-      units[r->ncol++] = stress;
-    }
-    cols[r->ncol] = "bond_breaks";
-    units[r->ncol++] = "1";
+  c->n = 0;
+  for (int k = 0; k < BASE_COLS; k++) {
+    c->names[c->n] = base[k];
+    c->units[c->n++] = bu[k];
   }
-  if (!rc)
-    rc = selm_h5_series_open(&r->h5, "/timeseries", r->ncol, cols, units, &r->series);
-  static const char *const snap_cols[] = {"step", "t", "strain", "strain_lattice"};
+  if (!sim->have_structures) return;
+  for (int k = 0; k < SELM_IX_KINDS; k++) {
+    snprintf(c->kind[k], sizeof c->kind[k], "energy_%s", selm_ix_name((selm_ix_kind)k));
+    c->names[c->n] = c->kind[k];
+    c->units[c->n++] = c->energy;
+  }
+  c->names[c->n] = "potential_energy";
+  c->units[c->n++] = c->energy;
+  for (int k = 0; k < 6; k++) {
+    c->names[c->n] = tau[k];
+    c->units[c->n++] = c->stress;
+  }
+  c->names[c->n] = "bond_breaks";
+  c->units[c->n++] = "1";
+}
+
+static const char *const snap_cols[] = {"step", "t", "strain", "strain_lattice"};
+static const char *const break_cols[] = {"t", "step", "i", "j", "r"};
+
+/* A fresh file: metadata and empty tables. */
+static int create_tables(selm_record *r, selm_sim *sim, const columns *c) {
+  const selm_units *u = &sim->scene->units;
+  const selm_fluid *f = &sim->fluid;
+  char vel[48], len[16];
+  snprintf(vel, sizeof vel, "%s %s^-1", u->length, u->time);
+  snprintf(len, sizeof len, "%s", u->length);
+  TRY(write_metadata(r, sim));
+  TRY(selm_h5_series_open(&r->h5, "/timeseries", c->n, c->names, c->units, &r->series));
   const char *const snap_units[] = {"1", u->time, "1", "1"};
-  if (!rc)
-    rc = selm_h5_series_open(&r->h5, "/fields", 4, snap_cols, snap_units, &r->snap_meta);
-  const hsize_t dims[4] = {3, (hsize_t)f->lat.n[0], (hsize_t)f->lat.n[1],
-                           (hsize_t)f->lat.n[2]};
-  if (!rc) rc = selm_h5_frames_open(&r->h5, "/fields/velocity", 4, dims, &r->velocity);
-  if (!rc) rc = selm_h5_attr_string(&r->h5, "/fields/velocity", "units", vel);
-  if (!rc)
-    rc = selm_h5_attr_string(&r->h5, "/fields/velocity", "layout",
-                             "(snapshot, component, i, j, k): w = velocity - U at node "
-                             "(i, j, k) of the sheared lattice");
-  if (!rc && sim->have_structures) {
-    const hsize_t pd[2] = {sim->structures.np, 3};
-    rc = selm_h5_frames_open(&r->h5, "/particles/positions", 2, pd, &r->positions);
-    if (!rc) rc = selm_h5_attr_string(&r->h5, "/particles/positions", "units", len);
-    if (!rc)
-      rc = selm_h5_attr_string(&r->h5, "/particles/positions", "layout",
-                               "(row of /timeseries, particle, xyz): unwrapped lab "
-                               "positions (continuous across Lees-Edwards boundaries)");
-    static const char *const bcols[] = {"t", "step", "i", "j", "r"};
-    const char *const bunits[] = {u->time, "1", "1", "1", len};
-    if (!rc)
-      rc = selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, bcols, bunits,
-                               &r->breaks);
+  TRY(selm_h5_series_open(&r->h5, "/fields", 4, snap_cols, snap_units, &r->snap_meta));
+  const hsize_t dims[4] = {3, (hsize_t)f->lat.n[0], (hsize_t)f->lat.n[1], (hsize_t)f->lat.n[2]};
+  TRY(selm_h5_frames_open(&r->h5, "/fields/velocity", 4, dims, &r->velocity));
+  TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "units", vel));
+  TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "layout",
+                          "(snapshot, component, i, j, k): w = velocity - U at node "
+                          "(i, j, k) of the sheared lattice"));
+  if (!sim->have_structures) return SELM_OK;
+  const hsize_t pd[2] = {sim->structures.np, 3};
+  TRY(selm_h5_frames_open(&r->h5, "/particles/positions", 2, pd, &r->positions));
+  TRY(selm_h5_attr_string(&r->h5, "/particles/positions", "units", len));
+  TRY(selm_h5_attr_string(&r->h5, "/particles/positions", "layout",
+                          "(row of /timeseries, particle, xyz): unwrapped lab "
+                          "positions (continuous across Lees-Edwards boundaries)"));
+  const char *const bunits[] = {u->time, "1", "1", "1", len};
+  return selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, break_cols, bunits, &r->breaks);
+}
+
+/* How many leading entries of the 1-D dataset path are < limit (or <= if inclusive). */
+static int count_before(hid_t file, const char *path, double limit, bool inclusive,
+                        hsize_t *n) {
+  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+  if (d < 0) return selm_fail(SELM_EIO, "the earlier output has no %s", path);
+  hid_t sp = H5Dget_space(d);
+  const hssize_t len = H5Sget_simple_extent_npoints(sp);
+  double *v = malloc(sizeof *v * (size_t)(len > 0 ? len : 1));
+  int rc = v ? SELM_OK : selm_fail(SELM_ENOMEM, "out of memory");
+  if (!rc && len > 0 && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0)
+    rc = selm_fail(SELM_EIO, "cannot read %s", path);
+  hsize_t k = 0;
+  while (!rc && (hssize_t)k < len && (inclusive ? v[k] <= limit : v[k] < limit)) k++;
+  *n = k;
+  free(v);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return rc;
+}
+
+/* An earlier output continued at the simulation's step: everything recorded from
+ * that step on is dropped, since the resumed run records it again. */
+static int reopen_tables(selm_record *r, selm_sim *sim, const columns *c) {
+  const hid_t f = r->h5.file;
+  const double step = (double)sim->step;
+  hsize_t rows, frames, breaks = 0;
+  TRY(count_before(f, "/timeseries/step", step, false, &rows));
+  TRY(count_before(f, "/fields/step", step, false, &frames));
+  TRY(selm_h5_series_reopen(&r->h5, "/timeseries", c->n, c->names, rows, &r->series));
+  TRY(selm_h5_series_reopen(&r->h5, "/fields", 4, snap_cols, frames, &r->snap_meta));
+  TRY(selm_h5_frames_reopen(&r->h5, "/fields/velocity", frames, &r->velocity));
+  if (!sim->have_structures) return SELM_OK;
+  TRY(count_before(f, "/events/bond_breaks/step", step, true, &breaks));
+  TRY(selm_h5_frames_reopen(&r->h5, "/particles/positions", rows, &r->positions));
+  TRY(selm_h5_series_reopen(&r->h5, "/events/bond_breaks", 5, break_cols, breaks, &r->breaks));
+  char note[128];
+  snprintf(note, sizeof note, "running (resumed at step %ld)", sim->step);
+  return selm_h5_attr_string(&r->h5, "/", "status", note);
+}
+
+int selm_record_open(selm_record *r, const char *path, bool force, bool append, selm_sim *sim) {
+  memset(r, 0, sizeof *r);
+  r->xyz = malloc(sizeof *r->xyz * 3 * sim->fluid.lat.nreal);
+  if (!r->xyz) return selm_fail(SELM_ENOMEM, "out of memory");
+  columns c;
+  make_columns(sim, &c);
+  r->ncol = c.n;
+  r->append = append;
+  int rc = append ? selm_h5_open_append(&r->h5, path) : selm_h5_create(&r->h5, path, force);
+  if (rc) {
+    free(r->xyz);
+    r->xyz = NULL;
+    return rc;
   }
+  rc = append ? reopen_tables(r, sim, &c) : create_tables(r, sim, &c);
   if (!rc) rc = selm_h5_flush(&r->h5);
   if (rc) {
-    selm_record_close(r, NULL, NULL, false);
+    /* a fresh file goes; an earlier output is put back as it was */
+    selm_record_close(r, NULL, NULL, append);
     return rc;
   }
   return SELM_OK;
@@ -265,7 +324,8 @@ int selm_record_close(selm_record *r, const selm_run_stats *st, const char *stat
   selm_h5_series_close(&r->breaks);
   selm_h5_frames_close(&r->velocity);
   selm_h5_frames_close(&r->positions);
-  const int rc2 = r->h5.path ? selm_h5_close(&r->h5, keep && !rc) : SELM_OK;
+  /* an earlier output that was being continued is kept whatever happened */
+  const int rc2 = r->h5.path ? selm_h5_close(&r->h5, r->append || (keep && !rc)) : SELM_OK;
   free(r->xyz);
   r->xyz = NULL;
   return rc ? rc : rc2;

@@ -19,10 +19,14 @@ typedef struct {
   selm_h5_series breaks;    /* /events/bond_breaks */
   double *xyz;              /* one snapshot in output layout */
   int ncol;                 /* time-series columns */
+  bool append;              /* an earlier output continued: never deleted */
   long ffts;                /* FFTs spent on output */
 } selm_record;
 
-int selm_record_open(selm_record *r, const char *path, bool force, selm_sim *sim);
+/* A new output file, or (append) an earlier output continued at the simulation's
+ * step (a resumed run): rows, snapshots and events from that step on are dropped. */
+int selm_record_open(selm_record *r, const char *path, bool force, bool append,
+                     selm_sim *sim);
 /* A time-series row (and particle positions, and any new bond breaks). */
 int selm_record_row(selm_record *r, selm_sim *sim);
 int selm_record_snapshot(selm_record *r, selm_sim *sim);

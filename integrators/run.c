@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "error.h"
 #include "progress.h"
@@ -48,6 +49,15 @@ static double cadence_next(const cadence *c) {
   return c->every > 0 ? c->t0 + (double)c->k * c->every : INFINITY;
 }
 
+/* Does step n at time t fall on a cadence of period every (from t = 0)? */
+static bool on_cadence(const selm_scene *sc, long n, double t, double every) {
+  if (every <= 0) return false;
+  const double h = sc->integrator.step;
+  if (h > 0) return n % lround(every / h) == 0;
+  const double k = round(t / every);
+  return fabs(t - k * every) <= 1e-12 * fmax(fabs(t), every);
+}
+
 /* Is step n at time t an output of c? Advances c if so. */
 static bool due(const selm_scene *sc, long n, double t, cadence *c) {
   if (c->every <= 0) return false;
@@ -63,7 +73,13 @@ static bool due(const selm_scene *sc, long n, double t, cadence *c) {
 
 int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *out) {
   const char *path = opt->output ? opt->output : sc->output.file;
-  int rc = selm_h5_check_writable(path, opt->force);
+  /* A resumed run continues the earlier output (PATH, or PATH.part after a kill)
+   * unless --force asks for a fresh file. */
+  char part[4096];
+  snprintf(part, sizeof part, "%s.part", path);
+  const bool append =
+      opt->resume && !opt->force && (access(path, F_OK) == 0 || access(part, F_OK) == 0);
+  int rc = append ? SELM_OK : selm_h5_check_writable(path, opt->force);
   if (rc) return rc;
   const double t0 = 0.0, t_end = sc->duration;
   const bool fixed = sc->integrator.step > 0;
@@ -77,7 +93,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   snprintf(ckpt, sizeof ckpt, "%s", sc->checkpoint.file ? sc->checkpoint.file : "");
   if (!ckpt[0]) snprintf(ckpt, sizeof ckpt, "%s.ckpt", path);
   selm_record rec;
-  if ((rc = selm_record_open(&rec, path, opt->force, &sim))) {
+  if ((rc = selm_record_open(&rec, path, opt->force, append, &sim))) {
     selm_sim_free(&sim);
     return rc;
   }
@@ -91,12 +107,21 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   cadence ckpts = cadence_from(t0, sc->checkpoint.every, t_start);
   long snap_step = -1, checkpoints = 0;
   bool numerical = false;
-  rc = selm_record_row(&rec, &sim);
-  if (!rc && sc->output.snapshot_every > 0) {
+  /* The starting state is recorded, except when continuing an earlier output off
+   * its cadence: then the file reads as if the run had never stopped. */
+  if (!append || on_cadence(sc, sim.step, sim.t, sc->output.every))
+    rc = selm_record_row(&rec, &sim);
+  if (!rc && sc->output.snapshot_every > 0 &&
+      (!append || on_cadence(sc, sim.step, sim.t, sc->output.snapshot_every))) {
     rc = selm_record_snapshot(&rec, &sim);
     snap_step = sim.step;
   }
+  bool interrupted = false;
   while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end)) {
+    if (opt->stop && *opt->stop) {
+      interrupted = true;
+      break;
+    }
     const double tstop =
         fixed ? t_end
               : fmin(t_end, fmin(cadence_next(&rows),
@@ -118,7 +143,14 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   selm_progress_finish(&prog);
 
   char status[2100] = "completed";
-  if (numerical) {
+  if (interrupted && !rc) {
+    /* Stopped by a signal: the state goes to a checkpoint, and the output says so. */
+    if (!(rc = selm_checkpoint_write(&sim, ckpt))) checkpoints++;
+    snprintf(status, sizeof status,
+             "interrupted at step %ld, t = %.9g; continue with --resume %s", sim.step, sim.t,
+             ckpt);
+    if (!rc && snap_step != sim.step) rc = selm_record_snapshot(&rec, &sim);
+  } else if (numerical) {
     /* Keep the last good state; the failure message is the run's status. */
     snprintf(status, sizeof status, "failed: %s", selm_last_error());
     rc = selm_record_snapshot(&rec, &sim);
@@ -126,8 +158,8 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
     rc = selm_record_snapshot(&rec, &sim);
   }
   /* A finished run that checkpoints leaves its final state to be continued. */
-  if (!rc && !numerical && sc->checkpoint.every > 0 && ckpts.last != sim.step &&
-      !(rc = selm_checkpoint_write(&sim, ckpt)))
+  if (!rc && !numerical && !interrupted && sc->checkpoint.every > 0 &&
+      ckpts.last != sim.step && !(rc = selm_checkpoint_write(&sim, ckpt)))
     checkpoints++;
   selm_run_stats st = {0};
   collect(&sim, &rec, &st);
@@ -138,5 +170,6 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   selm_sim_free(&sim);
   if (out) *out = st;
   if (numerical) return selm_fail(SELM_ENUMERIC, "%s", status + strlen("failed: "));
+  if (interrupted && !rc && !rc_close) return selm_fail(SELM_EINTR, "%s", status);
   return rc ? rc : rc_close;
 }

@@ -9,6 +9,7 @@
 #ifndef SELM_RUN_H
 #define SELM_RUN_H
 
+#include <signal.h>
 #include <stdbool.h>
 
 #include "scene.h"
@@ -20,6 +21,10 @@ typedef struct {
   bool progress;      /* progress line on stderr */
   bool print_stats;   /* integrator statistics on stderr at the end */
   const char *resume; /* continue from this checkpoint */
+  /* Set (by a signal handler) to ask the run to stop: it finishes the current step,
+   * writes a checkpoint, closes the output (status "interrupted") and returns
+   * SELM_EINTR. May be NULL. */
+  volatile sig_atomic_t *stop;
 } selm_run_options;
 
 typedef struct {

@@ -47,3 +47,4 @@ target_compile_definitions(test_structures_dynamics PRIVATE SELM_SOURCE_DIR="${C
 selm_test(test_mobility structures)
 selm_test(test_dimer_equilibrium structures)
 set_tests_properties(test_dimer_equilibrium PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+add_subdirectory(trust)
