@@ -14,12 +14,21 @@ endif()
 option(SELM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SELM_WERROR "Treat warnings as errors" OFF)
 option(SELM_OPENMP "Share per-mode loops and vector operations among OpenMP threads" ON)
+option(SELM_FUZZ "Build the libFuzzer scene target (needs clang)" OFF)
 
 # Messages and paths are deliberately bounded; snprintf truncation is intended.
-add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter -Wno-format-truncation)
+add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-format-truncation)
+endif()
 add_compile_definitions(_DEFAULT_SOURCE)
 if(SELM_WERROR)
   add_compile_options(-Werror)
+endif()
+if(SELM_FUZZ)
+  # coverage for the fuzzer everywhere, with ASan and UBSan
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(SELM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

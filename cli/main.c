@@ -179,7 +179,7 @@ static int check_scene(selm_scene *sc, const char *path) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
     return exit_code(rc);
   }
-  printf("%s: ok (%s, %d x %d x %d, %.6g %s)\n", path, sim.stepper->method, sc->n[0],
+  printf("%s: ok (%s, %d x %d x %d, %.6g %s)\n", path, selm_sim_method(&sim), sc->n[0],
          sc->n[1], sc->n[2], sc->duration, sc->units.time);
   selm_sim_free(&sim);
   return 0;

@@ -17,6 +17,7 @@ enum {
   SELM_STREAM_REMAP = 3,   /* variance restoration at remaps */
   SELM_STREAM_INITIAL = 4, /* equilibrium initial sample */
   SELM_STREAM_BUILD = 5,   /* structure construction (placements, bond lengths) */
+  SELM_STREAM_RFD = 6,     /* random finite differences of the thermal drift */
   SELM_STREAM_TEST = 255
 };
 

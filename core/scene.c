@@ -72,6 +72,10 @@ static int parse_fluid(const selm_ynode *root, selm_scene *s) {
   NEED(root, "fluid", section(root, "fluid", keys, &f));
   NEED(&f, "viscosity", selm_yaml_double(&f, "viscosity", &s->viscosity));
   TRY(positive(&f, "viscosity", s->viscosity));
+  if (s->overdamped && !selm_yaml_has(&f, "density")) {
+    s->density = 1.0; /* the overdamped regime has no fluid inertia: unused */
+    return SELM_OK;
+  }
   NEED(&f, "density", selm_yaml_double(&f, "density", &s->density));
   return positive(&f, "density", s->density);
 }
@@ -80,6 +84,17 @@ static int parse_fluid(const selm_ynode *root, selm_scene *s) {
 static bool is_multiple(double x, double unit) {
   const double k = round(x / unit);
   return k >= 1 && fabs(x - k * unit) <= 1e-9 * x;
+}
+
+static int parse_regime(const selm_ynode *root, selm_scene *s) {
+  static const char *const regimes[] = {"fluctuating", "overdamped", NULL};
+  int r = 0;
+  TRY(selm_yaml_enum(root, "regime", regimes, &r));
+  s->overdamped = r == 1;
+  if (s->overdamped && !selm_yaml_has(root, "structures"))
+    return selm_yaml_error(root, "regime",
+                           "the overdamped regime moves structures; the scene has none");
+  return SELM_OK;
 }
 
 static int parse_temperature(const selm_ynode *root, selm_scene *s) {
@@ -118,6 +133,11 @@ static int parse_noise(const selm_ynode *root, selm_scene *s) {
         "thermal noise needs a fixed integrator.step (the splitting layer "
         "injects it between steps)");
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (s->overdamped && (selm_yaml_has(&nz, "scheme") || selm_yaml_has(&nz, "base_step")))
+    return selm_yaml_error(
+        &nz, selm_yaml_has(&nz, "scheme") ? "scheme" : "base_step",
+        "the overdamped regime has one noise, Brownian increments; only "
+        "seed applies");
   int scheme = SELM_NOISE_FDT;
   TRY(selm_yaml_enum(&nz, "scheme", schemes, &scheme));
   s->noise.scheme = (selm_noise_scheme)scheme;
@@ -199,6 +219,10 @@ static int parse_shear(const selm_ynode *root, selm_scene *s) {
   }
   TRY(selm_yaml_enum(&sh, "start", starts, &start));
   s->start_at_rest = (start == 0);
+  if (s->overdamped && s->start_at_rest)
+    return selm_yaml_error(&sh, "start",
+                           "the overdamped regime imposes U instantly: there is no fluid "
+                           "to start at rest");
   if (s->shear.kind != SELM_SHEAR_NONE && s->n[0] != s->n[2])
     return selm_yaml_error(
         &sh, "protocol",
@@ -211,12 +235,29 @@ static int parse_shear(const selm_ynode *root, selm_scene *s) {
 static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {
       "method", "table", "step", "rtol", "atol", "max_order", "stability_check", NULL};
-  static const char *const methods[] = {"imex", "cvode", "erk", NULL};
+  static const char *const methods[] = {"imex", "cvode", "erk", "em", "heun", NULL};
   selm_ynode in;
   NEED(root, "integrator", section(root, "integrator", keys, &in));
-  int method = 0;
+  int method = s->overdamped ? SELM_METHOD_EM : SELM_METHOD_IMEX;
   TRY(selm_yaml_enum(&in, "method", methods, &method));
   s->integrator.method = (selm_method)method;
+  const bool od_method = method == SELM_METHOD_EM || method == SELM_METHOD_HEUN;
+  if (od_method != s->overdamped)
+    return selm_yaml_error(&in, "method",
+                           s->overdamped ? "the overdamped regime takes method em or heun"
+                                         : "em and heun are for regime: overdamped; the "
+                                           "fluctuating regime takes imex, cvode or erk");
+  if (s->overdamped) {
+    static const char *const fluid_only[] = {
+        "table", "rtol", "atol", "max_order", "stability_check", NULL};
+    for (int i = 0; fluid_only[i]; i++)
+      if (selm_yaml_has(&in, fluid_only[i]))
+        return selm_yaml_error(&in, fluid_only[i],
+                               "is not used in the overdamped regime");
+    TRY(selm_yaml_needed(&in, "step",
+                         selm_yaml_double(&in, "step", &s->integrator.step)));
+    return positive(&in, "step", s->integrator.step);
+  }
   TRY(selm_yaml_string(&in, "table", &s->integrator.table));
   if (s->integrator.method == SELM_METHOD_CVODE && s->integrator.table)
     return selm_yaml_error(&in, "table",
@@ -318,6 +359,9 @@ static int parse_output(const selm_ynode *root, selm_scene *s) {
     TRY(selm_yaml_double(&o, "snapshot_every", &s->output.snapshot_every));
     if (s->output.snapshot_every < 0)
       return selm_yaml_error(&o, "snapshot_every", "must be >= 0");
+    if (s->overdamped && s->output.snapshot_every > 0)
+      return selm_yaml_error(&o, "snapshot_every",
+                             "the overdamped regime has no fluid field to snapshot");
   }
   if (!s->output.file && !(s->output.file = default_output(s->file)))
     return selm_fail(SELM_ENOMEM, "out of memory");
@@ -387,6 +431,8 @@ static int parse_initial(const selm_ynode *root, selm_scene *s) {
   selm_ynode in;
   s->initial.kind = SELM_INIT_ZERO;
   s->initial.thermal = false;
+  if (s->overdamped && selm_yaml_has(root, "initial"))
+    return selm_yaml_error(root, "initial", "the overdamped regime has no fluid state");
   int rc = section(root, "initial", keys, &in);
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (rc) return rc;
@@ -655,14 +701,15 @@ static int parse_fft(const selm_ynode *root, selm_scene *s) {
 
 static int parse_document(selm_yaml *y, selm_scene *s) {
   static const char *const keys[] = {
-      "name",       "units",    "grid", "fluid",  "temperature", "shear",
-      "integrator", "noise",    "run",  "output", "initial",     "checkpoint",
-      "structures", "coupling", "fft",  NULL};
+      "name",       "units",      "regime",   "grid", "fluid",  "temperature",
+      "shear",      "integrator", "noise",    "run",  "output", "initial",
+      "checkpoint", "structures", "coupling", "fft",  NULL};
   selm_ynode root;
   TRY(selm_yaml_root(y, &root));
   TRY(selm_yaml_keys(&root, keys));
   TRY(selm_yaml_string(&root, "name", &s->name));
   TRY(parse_units(&root, s));
+  TRY(parse_regime(&root, s));
   TRY(parse_grid(&root, s));
   TRY(parse_fluid(&root, s));
   TRY(parse_temperature(&root, s));

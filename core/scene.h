@@ -16,7 +16,15 @@
 #include "shear.h"
 #include "units.h"
 
-typedef enum { SELM_METHOD_IMEX, SELM_METHOD_CVODE, SELM_METHOD_ERK } selm_method;
+/* imex, cvode, erk integrate the fluctuating regime (fluid and structures);
+ * em and heun the overdamped regime (structures only, DESIGN.md §6). */
+typedef enum {
+  SELM_METHOD_IMEX,
+  SELM_METHOD_CVODE,
+  SELM_METHOD_ERK,
+  SELM_METHOD_EM,
+  SELM_METHOD_HEUN
+} selm_method;
 typedef enum { SELM_INIT_ZERO, SELM_INIT_MODES, SELM_INIT_SNAPSHOT } selm_init_kind;
 /* The stochastic splitting schemes of DESIGN.md §5. */
 typedef enum { SELM_NOISE_FDT, SELM_NOISE_EM, SELM_NOISE_EXP } selm_noise_scheme;
@@ -78,6 +86,7 @@ typedef struct {
   char *name;
 
   selm_units units;
+  bool overdamped; /* regime: overdamped (the fluid eliminated, DESIGN §6) */
   int n[3];
   double dx;
   double viscosity, density, temperature;

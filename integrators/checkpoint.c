@@ -21,11 +21,12 @@ typedef struct {
   double value;
 } fp_entry;
 
-enum { FP_ENTRIES = 20 };
+enum { FP_ENTRIES = 21 };
 
 static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
   const selm_scene *sc = sim->scene;
   const fp_entry v[FP_ENTRIES] = {
+      {"regime", sc->overdamped},
       {"grid.N1", sc->n[0]},
       {"grid.N2", sc->n[1]},
       {"grid.N3", sc->n[2]},
@@ -84,15 +85,18 @@ static int write_all(const selm_sim *sim, selm_h5 *h) {
   TRY(selm_h5_attr_long(h, g, "bond_breaks", sim->breaks_total));
   TRY(selm_h5_attr_double(h, g, "removed_energy_max", sim->removed_energy_max));
   TRY(selm_h5_attr_double(h, g, "removed_energy_sum", sim->removed_energy_sum));
-  TRY(selm_h5_attr_long(h, g, "variates", sim->have_noise ? sim->noise.th.variates : 0));
+  const long *variates = selm_sim_variates((selm_sim *)sim);
+  TRY(selm_h5_attr_long(h, g, "variates", variates ? *variates : 0));
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
-  TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
-                              (const double *)selm_state_fluid(sim->y), n));
+  if (!sim->overdamped)
+    TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
+                                (const double *)selm_state_fluid(sim->y), n));
   if (sim->have_noise && sim->noise.thermal)
     TRY(selm_h5_dataset_doubles(h, "/checkpoint/thermal",
                                 (const double *)sim->noise.thermal, n));
   if (sim->have_structures) {
-    TRY(selm_h5_dataset_doubles(h, "/checkpoint/positions", selm_state_particles(sim->y),
+    TRY(selm_h5_dataset_doubles(h, "/checkpoint/positions",
+                                selm_sim_positions((selm_sim *)sim),
                                 3 * sim->structures.np));
     TRY(write_alive(h, &sim->structures.ix[SELM_IX_WELL]));
     TRY(write_alive(h, &sim->structures.ix[SELM_IX_ANGLE]));
@@ -163,16 +167,18 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
   sim->remaps = remaps;
   sim->breaks_total = breaks;
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
-  TRY(selm_h5_read_doubles(f, "/checkpoint/state", (double *)selm_state_fluid(sim->y),
-                           n));
+  if (!sim->overdamped)
+    TRY(selm_h5_read_doubles(f, "/checkpoint/state", (double *)selm_state_fluid(sim->y),
+                             n));
+  long *count = selm_sim_variates(sim);
+  if (count) *count = variates;
   if (sim->have_noise) {
-    sim->noise.th.variates = variates;
     if (sim->noise.thermal)
       TRY(selm_h5_read_doubles(f, "/checkpoint/thermal", (double *)sim->noise.thermal,
                                n));
   }
   if (sim->have_structures) {
-    TRY(selm_h5_read_doubles(f, "/checkpoint/positions", selm_state_particles(sim->y),
+    TRY(selm_h5_read_doubles(f, "/checkpoint/positions", selm_sim_positions(sim),
                              3 * sim->structures.np));
     TRY(read_alive(f, &sim->structures.ix[SELM_IX_WELL]));
     TRY(read_alive(f, &sim->structures.ix[SELM_IX_ANGLE]));

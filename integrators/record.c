@@ -18,7 +18,7 @@
 static int write_metadata(selm_record *r, const selm_sim *sim) {
   const selm_scene *sc = sim->scene;
   const selm_fluid *f = &sim->fluid;
-  const char *method = sim->stepper->method;
+  const char *method = selm_sim_method(sim);
   selm_h5 *h = &r->h5;
   char now[64];
   const time_t t = time(NULL);
@@ -66,11 +66,15 @@ static int write_metadata(selm_record *r, const selm_sim *sim) {
   if (sc->temperature > 0) {
     static const char *const schemes[] = {"fdt", "em", "exp"};
     TRY(selm_h5_group(h, "/noise"));
-    TRY(selm_h5_attr_string(h, "/noise", "scheme", schemes[sc->noise.scheme]));
     TRY(selm_h5_attr_long(h, "/noise", "seed", (long)sc->noise.seed));
-    TRY(selm_h5_attr_double(h, "/noise", "base_step", sc->noise.base_step));
-    TRY(selm_h5_attr_double(h, "/noise", "C0",
-                            u->kB * sc->temperature / (f->rho * pow(f->lat.dx, 3))));
+    if (sc->overdamped) {
+      TRY(selm_h5_attr_string(h, "/noise", "scheme", "brownian"));
+    } else {
+      TRY(selm_h5_attr_string(h, "/noise", "scheme", schemes[sc->noise.scheme]));
+      TRY(selm_h5_attr_double(h, "/noise", "base_step", sc->noise.base_step));
+      TRY(selm_h5_attr_double(h, "/noise", "C0",
+                              u->kB * sc->temperature / (f->rho * pow(f->lat.dx, 3))));
+    }
   }
   TRY(selm_h5_group(h, "/integrator"));
   TRY(selm_h5_attr_string(h, "/integrator", "method", method));
@@ -113,9 +117,9 @@ static void make_columns(const selm_sim *sim, columns *c) {
   snprintf(c->energy, sizeof c->energy, "%s %s^2 %s^-2", u->mass, u->length, u->time);
   snprintf(c->rate, sizeof c->rate, "%s^-1", u->time);
   snprintf(c->stress, sizeof c->stress, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
-  static const char *const base[BASE_COLS] = {"step",       "t",          "strain",
-                                              "strain_lattice", "shear_rate", "kinetic_energy",
-                                              "max_divergence"};
+  static const char *const base[BASE_COLS] = {
+      "step",          "t", "strain", "strain_lattice", "shear_rate", "kinetic_energy",
+      "max_divergence"};
   const char *const bu[BASE_COLS] = {"1", u->time, "1", "1", c->rate, c->energy, c->rate};
   static const char *const tau[6] = {"stress_xx", "stress_yy", "stress_zz",
                                      "stress_xy", "stress_xz", "stress_yz"};
@@ -154,7 +158,8 @@ static int create_tables(selm_record *r, selm_sim *sim, const columns *c) {
   TRY(selm_h5_series_open(&r->h5, "/timeseries", c->n, c->names, c->units, &r->series));
   const char *const snap_units[] = {"1", u->time, "1", "1"};
   TRY(selm_h5_series_open(&r->h5, "/fields", 4, snap_cols, snap_units, &r->snap_meta));
-  const hsize_t dims[4] = {3, (hsize_t)f->lat.n[0], (hsize_t)f->lat.n[1], (hsize_t)f->lat.n[2]};
+  const hsize_t dims[4] = {3, (hsize_t)f->lat.n[0], (hsize_t)f->lat.n[1],
+                           (hsize_t)f->lat.n[2]};
   TRY(selm_h5_frames_open(&r->h5, "/fields/velocity", 4, dims, &r->velocity));
   TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "units", vel));
   TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "layout",
@@ -168,7 +173,8 @@ static int create_tables(selm_record *r, selm_sim *sim, const columns *c) {
                           "(row of /timeseries, particle, xyz): unwrapped lab "
                           "positions (continuous across Lees-Edwards boundaries)"));
   const char *const bunits[] = {u->time, "1", "1", "1", len};
-  return selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, break_cols, bunits, &r->breaks);
+  return selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, break_cols, bunits,
+                             &r->breaks);
 }
 
 /* How many leading entries of the 1-D dataset path are < limit (or <= if inclusive). */
@@ -180,7 +186,8 @@ static int count_before(hid_t file, const char *path, double limit, bool inclusi
   const hssize_t len = H5Sget_simple_extent_npoints(sp);
   double *v = malloc(sizeof *v * (size_t)(len > 0 ? len : 1));
   int rc = v ? SELM_OK : selm_fail(SELM_ENOMEM, "out of memory");
-  if (!rc && len > 0 && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0)
+  if (!rc && len > 0 &&
+      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0)
     rc = selm_fail(SELM_EIO, "cannot read %s", path);
   hsize_t k = 0;
   while (!rc && (hssize_t)k < len && (inclusive ? v[k] <= limit : v[k] < limit)) k++;
@@ -205,13 +212,15 @@ static int reopen_tables(selm_record *r, selm_sim *sim, const columns *c) {
   if (!sim->have_structures) return SELM_OK;
   TRY(count_before(f, "/events/bond_breaks/step", step, true, &breaks));
   TRY(selm_h5_frames_reopen(&r->h5, "/particles/positions", rows, &r->positions));
-  TRY(selm_h5_series_reopen(&r->h5, "/events/bond_breaks", 5, break_cols, breaks, &r->breaks));
+  TRY(selm_h5_series_reopen(&r->h5, "/events/bond_breaks", 5, break_cols, breaks,
+                            &r->breaks));
   char note[128];
   snprintf(note, sizeof note, "running (resumed at step %ld)", sim->step);
   return selm_h5_attr_string(&r->h5, "/", "status", note);
 }
 
-int selm_record_open(selm_record *r, const char *path, bool force, bool append, selm_sim *sim) {
+int selm_record_open(selm_record *r, const char *path, bool force, bool append,
+                     selm_sim *sim) {
   memset(r, 0, sizeof *r);
   r->xyz = malloc(sizeof *r->xyz * 3 * sim->fluid.lat.nreal);
   if (!r->xyz) return selm_fail(SELM_ENOMEM, "out of memory");
@@ -219,7 +228,8 @@ int selm_record_open(selm_record *r, const char *path, bool force, bool append, 
   make_columns(sim, &c);
   r->ncol = c.n;
   r->append = append;
-  int rc = append ? selm_h5_open_append(&r->h5, path) : selm_h5_create(&r->h5, path, force);
+  int rc =
+      append ? selm_h5_open_append(&r->h5, path) : selm_h5_create(&r->h5, path, force);
   if (rc) {
     free(r->xyz);
     r->xyz = NULL;
@@ -239,14 +249,14 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
   const selm_fluid *f = &sim->fluid;
   const long before = sim->fft.count;
   const double t = sim->t, s = selm_fluid_strain(f, t);
-  const double complex *w = selm_sim_fluid_field(sim);
+  const double complex *w = selm_sim_fluid_field(sim); /* NULL: overdamped, no fluid */
   double row[MAX_COLS] = {(double)sim->step,
                           t,
                           selm_shear_strain(&f->shear, t),
                           s,
                           selm_shear_rate(&f->shear, t),
-                          selm_fluid_kinetic_energy(f, w),
-                          selm_fluid_max_divergence(f, s, w, &sim->fft)};
+                          w ? selm_fluid_kinetic_energy(f, w) : 0.0,
+                          w ? selm_fluid_max_divergence(f, s, w, &sim->fft) : 0.0};
   r->ffts += sim->fft.count - before;
   if (sim->have_structures) {
     const double *X = selm_sim_positions(sim);
@@ -277,6 +287,7 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
 
 int selm_record_snapshot(selm_record *r, selm_sim *sim) {
   const selm_fluid *f = &sim->fluid;
+  if (sim->overdamped) return SELM_OK; /* no fluid field */
   selm_fft_backward(&sim->fft, selm_sim_fluid_field(sim), 3);
   r->ffts += 3;
   selm_lattice_to_xyz(&f->lat, sim->fft.real, r->xyz, 3);
@@ -325,7 +336,8 @@ int selm_record_close(selm_record *r, const selm_run_stats *st, const char *stat
   selm_h5_frames_close(&r->velocity);
   selm_h5_frames_close(&r->positions);
   /* an earlier output that was being continued is kept whatever happened */
-  const int rc2 = r->h5.path ? selm_h5_close(&r->h5, r->append || (keep && !rc)) : SELM_OK;
+  const int rc2 =
+      r->h5.path ? selm_h5_close(&r->h5, r->append || (keep && !rc)) : SELM_OK;
   free(r->xyz);
   r->xyz = NULL;
   return rc ? rc : rc2;

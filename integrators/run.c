@@ -12,12 +12,16 @@
 #include "sim.h"
 
 static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats *st) {
-  selm_stepper_stats_get(sim->stepper, &st->integrator);
+  if (sim->stepper)
+    selm_stepper_stats_get(sim->stepper, &st->integrator);
+  else
+    st->integrator.steps = st->integrator.attempts = sim->step;
   st->steps = sim->step;
   st->remaps = sim->remaps;
   st->removed_energy_max = sim->removed_energy_max;
   st->removed_energy_mean = sim->remaps ? sim->removed_energy_sum / sim->remaps : 0.0;
-  st->variates = sim->have_noise ? sim->noise.th.variates : 0;
+  const long *variates = selm_sim_variates((selm_sim *)sim);
+  st->variates = variates ? *variates : 0;
   st->particles = (long)sim->structures.np;
   st->bond_breaks = sim->breaks_total;
   st->fene_retries = sim->fene_retries;
@@ -27,7 +31,7 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   st->ffts_output = rec->ffts;
   st->ffts_step = sim->fft.count - rec->ffts;
   st->t_final = sim->t;
-  snprintf(st->method, sizeof st->method, "%s", sim->stepper->method);
+  snprintf(st->method, sizeof st->method, "%s", selm_sim_method(sim));
 }
 
 /* An output cadence: times t0 + k every, k = 1, 2, ... (computed, not accumulated,
@@ -147,8 +151,8 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
     /* Stopped by a signal: the state goes to a checkpoint, and the output says so. */
     if (!(rc = selm_checkpoint_write(&sim, ckpt))) checkpoints++;
     snprintf(status, sizeof status,
-             "interrupted at step %ld, t = %.9g; continue with --resume %s", sim.step, sim.t,
-             ckpt);
+             "interrupted at step %ld, t = %.9g; continue with --resume %s", sim.step,
+             sim.t, ckpt);
     if (!rc && snap_step != sim.step) rc = selm_record_snapshot(&rec, &sim);
   } else if (numerical) {
     /* Keep the last good state; the failure message is the run's status. */

@@ -9,6 +9,7 @@
 #include "initial.h"
 
 void selm_sim_free(selm_sim *o) {
+  if (o->overdamped) selm_overdamped_free(&o->od);
   selm_stepper_destroy(o->stepper);
   selm_state_destroy(o->y);
   if (o->good) N_VDestroy(o->good);
@@ -47,6 +48,10 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
       return rc;
     o->sys.coupling = &o->coupling;
   }
+  if (sc->overdamped) { /* no fluid state, no SUNDIALS integrator */
+    o->overdamped = true;
+    return selm_overdamped_init(&o->od, sc, &o->fluid, &o->coupling);
+  }
   if ((rc = selm_state_create(o->ctx, &o->sys, &o->y))) return rc;
   if (!(o->good = N_VClone(o->y))) return selm_fail(SELM_ENOMEM, "out of memory");
   double complex *w = selm_state_fluid(o->y);
@@ -69,7 +74,13 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
   return SELM_OK;
 }
 
+const char *selm_sim_method(const selm_sim *sim) {
+  if (!sim->overdamped) return sim->stepper->method;
+  return sim->od.scheme == SELM_METHOD_HEUN ? "overdamped heun" : "overdamped em";
+}
+
 double complex *selm_sim_fluid_field(selm_sim *sim) {
+  if (sim->overdamped) return NULL;
   double complex *w = selm_state_fluid(sim->y);
   if (!sim->total) return w;
   const double complex *th = sim->noise.thermal;
@@ -97,6 +108,7 @@ static int restore(selm_sim *sim, double t_good, double ti_good, int code) {
 }
 
 int selm_sim_reset(selm_sim *sim) {
+  if (sim->overdamped) return SELM_OK;
   return selm_stepper_reset(sim->stepper, sim->t_integrator, sim->y);
 }
 
@@ -119,6 +131,49 @@ static int fene_message(const selm_sim *sim, const selm_ix_violation *v,
       "FENE bond (%d, %d) stretched to r = %.6g >= r0 = %.6g %s in step %ld at "
       "t = %.9g; the last good state is kept (use a smaller integrator.step)",
       v->i, v->j, v->r, v->r0, where, sim->step, sim->t);
+}
+
+/* A step of the overdamped regime: positions only; a failed step is undone. */
+static int overdamped_step(selm_sim *sim) {
+  selm_overdamped *od = &sim->od;
+  const size_t m = 3 * sim->structures.np;
+  const double t_good = sim->t;
+  memcpy(od->keep, od->X, sizeof *od->X * m);
+  sim->coupling.violation.hit = false;
+  int rc = selm_overdamped_step(od, sim->t, (uint64_t)sim->step);
+  sim->step++;
+  sim->t = sim->t_integrator = sim->step * sim->scene->integrator.step;
+  double norm = 0;
+  for (size_t i = 0; i < m; i++) norm += od->X[i] * od->X[i];
+  selm_ix_violation v = {0};
+  if (rc == SELM_ENUMERIC && sim->coupling.violation.hit)
+    rc = fene_message(sim, &sim->coupling.violation, "at the predictor");
+  else if (!rc && !isfinite(norm))
+    rc =
+        selm_fail(SELM_ENUMERIC,
+                  "numerical failure in step %ld at t = %.9g: the particle positions are "
+                  "not finite (NaN or Inf); the last good state is at t = %.9g",
+                  sim->step, sim->t, t_good);
+  else if (!rc &&
+           selm_structures_check(&sim->structures, &sim->fluid.lat,
+                                 selm_fluid_strain(&sim->fluid, sim->t), od->X, &v))
+    rc = fene_message(sim, &v, "at the end of the step");
+  if (rc) {
+    memcpy(od->X, od->keep, sizeof *od->X * m);
+    sim->step--;
+    sim->t = sim->t_integrator = t_good;
+  }
+  return rc;
+}
+
+/* Break the gaussian_well bonds past their break distance; the number broken. */
+static int take_breaks(selm_sim *sim) {
+  if (!sim->have_structures || sim->structures.ix[SELM_IX_WELL].n == 0) return 0;
+  const int n = selm_structures_break(&sim->structures, &sim->fluid.lat,
+                                      selm_fluid_strain(&sim->fluid, sim->t),
+                                      selm_sim_positions(sim), record_break, sim);
+  sim->breaks_total += n;
+  return n;
 }
 
 /* One integrator step from the current state; on failure the state is restored. */
@@ -168,6 +223,16 @@ static int attempt(selm_sim *sim, double tstop) {
 
 int selm_sim_step(selm_sim *sim, double tstop) {
   const selm_scene *sc = sim->scene;
+  if (sim->overdamped) {
+    const int rc = overdamped_step(sim);
+    if (rc) return rc;
+    take_breaks(sim);
+    /* nothing to permute: the positions are lab ones */
+    const int branch = selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
+    if (branch != sim->fluid.branch) sim->remaps++;
+    sim->fluid.branch = branch;
+    return SELM_OK;
+  }
   N_VScale(1.0, sim->y, sim->good);
   /* Adaptive runs stop at the remap so they remap exactly at s = +-1/2; fixed-step
    * runs remap at the end of the step that crossed. */
@@ -191,14 +256,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
     rc = attempt(sim, tstop);
   }
   if (rc) return rc;
-  bool reset = false;
-  if (sim->have_structures && sim->structures.ix[SELM_IX_WELL].n > 0) {
-    const int n = selm_structures_break(&sim->structures, &sim->fluid.lat,
-                                        selm_fluid_strain(&sim->fluid, sim->t),
-                                        selm_sim_positions(sim), record_break, sim);
-    sim->breaks_total += n;
-    reset |= n > 0; /* the forces changed discontinuously */
-  }
+  bool reset = take_breaks(sim) > 0; /* the forces changed discontinuously */
   const int branch =
       sim->t >= t_remap ? next_branch
                         : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);

@@ -13,6 +13,7 @@
 #include "fluid.h"
 #include "builders.h"
 #include "coupling.h"
+#include "overdamped.h"
 #include "scene.h"
 #include "splitting.h"
 #include "structures.h"
@@ -50,21 +51,32 @@ typedef struct {
   long breaks_total;
   long fene_retries;   /* adaptive steps retried for a FENE bond past r0 */
   double t_integrator; /* the integrator's own time (fixed steps: its running sum) */
+  selm_overdamped od;  /* regime: overdamped only (no fluid state, no stepper) */
+  bool overdamped;
   bool have_fluid, have_fft, have_noise, have_structures;
 } selm_sim;
 
 /* The particle positions (unwrapped lab coordinates), NULL without structures. */
 static inline double *selm_sim_positions(selm_sim *sim) {
-  return selm_state_particles(sim->y);
+  return sim->overdamped ? sim->od.X : selm_state_particles(sim->y);
 }
+
+/* The count of normal variates drawn so far (NULL at zero temperature). */
+static inline long *selm_sim_variates(selm_sim *sim) {
+  if (sim->overdamped) return &sim->od.th.variates;
+  return sim->have_noise ? &sim->noise.th.variates : NULL;
+}
+
+/* What integrates the scene, e.g. "ARKStep IMEX ARK324L2SA", "overdamped em". */
+const char *selm_sim_method(const selm_sim *sim);
 
 /* Build the scene's simulation at t0 with its initial state. */
 int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim);
 void selm_sim_free(selm_sim *sim);
 
-/* The fluid part of the integrator's state. */
+/* The fluid part of the integrator's state (NULL in the overdamped regime). */
 static inline double complex *selm_sim_fluid_state(selm_sim *sim) {
-  return selm_state_fluid(sim->y);
+  return sim->overdamped ? NULL : selm_state_fluid(sim->y);
 }
 
 /* The whole fluid field w': the state, plus the thermal part of the exp scheme. */

@@ -9,6 +9,9 @@ int selm_stepper_create(const selm_scene *sc, selm_system *sys, SUNContext ctx, 
     return selm_stepper_create_cvode(sc, sys, ctx, t0, y0, out);
   case SELM_METHOD_ERK:
     return selm_stepper_create_erk(sc, sys, ctx, t0, y0, out);
+  case SELM_METHOD_EM:
+  case SELM_METHOD_HEUN:
+    break; /* the overdamped regime needs no SUNDIALS integrator */
   }
   return selm_scene_error(sc, "integrator.method", "unknown method");
 }

@@ -48,3 +48,12 @@ selm_test(test_mobility structures)
 selm_test(test_dimer_equilibrium structures)
 set_tests_properties(test_dimer_equilibrium PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 add_subdirectory(trust)
+if(SELM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# The long statistical tests also carry "heavy": the sanitizer build in .ci/run
+# leaves them out (they would take several times longer there).
+set_tests_properties(test_noise_equilibrium_fdt test_noise_equilibrium_exp test_noise_spectrum
+                     test_noise_em PROPERTIES LABELS "noise;heavy")
+set_tests_properties(test_dimer_equilibrium PROPERTIES LABELS "structures;heavy")

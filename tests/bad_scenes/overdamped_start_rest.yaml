@@ -1,0 +1,19 @@
+# expect: 9 shear.start
+# expect-text: the overdamped regime imposes U inst
+name: bad
+units: paper
+regime: overdamped
+grid: {N: 8, dx: 11.25}
+fluid: {viscosity: 6.0221e5}
+temperature: 300
+shear: {protocol: steady, rate: 0.05, start: rest}
+integrator: {method: em, step: 100}
+noise: {seed: 1}
+run: {duration: 1000}
+output: {every: 500}
+structures:
+  - type: dimers
+    count: 2
+    seed: 2
+    bond: {type: harmonic, K: 8.9796e3}
+fft: {planner: estimate}
