@@ -88,20 +88,26 @@ static void print_stats(const selm_run_stats *s) {
   fprintf(stderr,
           "selm: run statistics\n"
           "  method               %s\n"
-          "  steps                %ld (attempts %ld, error test failures %ld)\n"
-          "  RHS evaluations      explicit %ld, implicit %ld (%.2f + %.2f per step)\n"
-          "  nonlinear iterations %ld, linear solves %ld\n"
+          "  steps                %ld (attempts %ld, error test failures %ld)\n",
+          s->method, s->steps, s->integrator.attempts, s->integrator.error_fails);
+  if (s->mobility_solves > 0) /* the overdamped regime: no fluid state */
+    fprintf(stderr, "  mobility solves      %ld (%.2f per step)\n", s->mobility_solves,
+            s->mobility_solves * per);
+  else
+    fprintf(stderr,
+            "  RHS evaluations      explicit %ld, implicit %ld (%.2f + %.2f per step)\n"
+            "  nonlinear iterations %ld, linear solves %ld\n",
+            s->rhs_explicit, s->rhs_implicit, s->rhs_explicit * per,
+            s->rhs_implicit * per, s->integrator.nonlin_iters, s->linear_solves);
+  fprintf(stderr,
           "  remaps               %ld (largest energy fraction removed %.3g)\n"
           "  FFTs                 %ld in steps (%.2f per step), %ld for output\n"
           "  normal variates      %ld (%.1f per step)\n"
           "  last step size       %.6g\n"
           "  wall time            %.3f s (%.1f steps/s)\n",
-          s->method, s->steps, s->integrator.attempts, s->integrator.error_fails,
-          s->rhs_explicit, s->rhs_implicit, s->rhs_explicit * per, s->rhs_implicit * per,
-          s->integrator.nonlin_iters, s->linear_solves, s->remaps, s->removed_energy_max,
-          s->ffts_step, s->ffts_step * per, s->ffts_output, s->variates,
-          s->variates * per, s->integrator.last_step, s->wall_seconds,
-          s->wall_seconds > 0 ? n / s->wall_seconds : 0.0);
+          s->remaps, s->removed_energy_max, s->ffts_step, s->ffts_step * per,
+          s->ffts_output, s->variates, s->variates * per, s->integrator.last_step,
+          s->wall_seconds, s->wall_seconds > 0 ? n / s->wall_seconds : 0.0);
 }
 
 typedef struct {

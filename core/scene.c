@@ -235,17 +235,17 @@ static int parse_shear(const selm_ynode *root, selm_scene *s) {
 static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {
       "method", "table", "step", "rtol", "atol", "max_order", "stability_check", NULL};
-  static const char *const methods[] = {"imex", "cvode", "erk", "em", "heun", NULL};
+  static const char *const methods[] = {"imex", "cvode", "erk", "em", "trapezoidal", NULL};
   selm_ynode in;
   NEED(root, "integrator", section(root, "integrator", keys, &in));
   int method = s->overdamped ? SELM_METHOD_EM : SELM_METHOD_IMEX;
   TRY(selm_yaml_enum(&in, "method", methods, &method));
   s->integrator.method = (selm_method)method;
-  const bool od_method = method == SELM_METHOD_EM || method == SELM_METHOD_HEUN;
+  const bool od_method = method == SELM_METHOD_EM || method == SELM_METHOD_TRAPEZOIDAL;
   if (od_method != s->overdamped)
     return selm_yaml_error(&in, "method",
-                           s->overdamped ? "the overdamped regime takes method em or heun"
-                                         : "em and heun are for regime: overdamped; the "
+                           s->overdamped ? "the overdamped regime takes method em or trapezoidal"
+                                         : "em and trapezoidal are for regime: overdamped; the "
                                            "fluctuating regime takes imex, cvode or erk");
   if (s->overdamped) {
     static const char *const fluid_only[] = {

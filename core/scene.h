@@ -17,13 +17,13 @@
 #include "units.h"
 
 /* imex, cvode, erk integrate the fluctuating regime (fluid and structures);
- * em and heun the overdamped regime (structures only, DESIGN.md §6). */
+ * em and trapezoidal the overdamped regime (structures only, DESIGN.md §6). */
 typedef enum {
   SELM_METHOD_IMEX,
   SELM_METHOD_CVODE,
   SELM_METHOD_ERK,
   SELM_METHOD_EM,
-  SELM_METHOD_HEUN
+  SELM_METHOD_TRAPEZOIDAL
 } selm_method;
 typedef enum { SELM_INIT_ZERO, SELM_INIT_MODES, SELM_INIT_SNAPSHOT } selm_init_kind;
 /* The stochastic splitting schemes of DESIGN.md §5. */

@@ -27,10 +27,13 @@ int selm_overdamped_init(selm_overdamped *od, const selm_scene *sc, selm_fluid *
   od->W = malloc(sizeof *od->W * n);
   od->D = malloc(sizeof *od->D * n);
   od->R = malloc(sizeof *od->R * n);
+  od->Xt = malloc(sizeof *od->Xt * n);
+  od->At = malloc(sizeof *od->At * n);
   od->keep = malloc(sizeof *od->keep * n);
   od->spec = malloc(sizeof *od->spec * 3 * f->lat.nspec);
+  od->noise = malloc(sizeof *od->noise * 3 * f->lat.nspec);
   if (!od->X || !od->A || !od->B || !od->Xp || !od->Xm || !od->W || !od->D || !od->R ||
-      !od->keep || !od->spec) {
+      !od->Xt || !od->At || !od->noise || !od->keep || !od->spec) {
     selm_overdamped_free(od);
     return selm_fail(SELM_ENOMEM, "out of memory");
   }
@@ -47,27 +50,45 @@ void selm_overdamped_free(selm_overdamped *od) {
   free(od->W);
   free(od->D);
   free(od->R);
+  free(od->Xt);
+  free(od->At);
+  free(od->noise);
   free(od->keep);
   free(od->spec);
   memset(od, 0, sizeof *od);
 }
 
-void selm_overdamped_mobility(selm_overdamped *od, double s, const double *X,
-                              const double *F, double *V) {
+/* Clear the node field that spread() accumulates into. */
+static void clear(selm_overdamped *od) {
+  memset(od->c->fft->real, 0, sizeof *od->c->fft->real * 3 * od->fluid->lat.nreal);
+}
+
+/* c->fft->real += Lambda(X) (sign F), the force density at the nodes (strain s). */
+static void spread(selm_overdamped *od, double s, const double *X, const double *F,
+                   double sign) {
   const selm_fluid *f = od->fluid;
   selm_coupling *c = od->c;
-  const size_t np = c->st->np;
-  memset(c->fft->real, 0, sizeof *c->fft->real * 3 * f->lat.nreal);
-  for (size_t j = 0; j < np; j++) {
-    double Q[3];
+  for (size_t j = 0; j < c->st->np; j++) {
+    double Q[3], G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
     selm_kernel_qcoords(&f->lat, s, X + 3 * j, Q);
     selm_kernel_stencil_at(&c->kernel, &f->lat, Q, &c->stencil[j]);
-    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], F + 3 * j, 3, c->fft->real);
+    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], G, 3, c->fft->real);
   }
-  selm_fft_forward(c->fft, 3);
-  selm_fluid_stokes(f, s, c->fft->spec, od->spec);
-  selm_coupling_interpolate(c, f, s, od->spec, X, V);
+}
+
+/* V = Gamma(Y) (-mu P L)^-1 applied to the spread force density. */
+static void solve_at(selm_overdamped *od, double s, const double *Y, double *V) {
+  selm_fft_forward(od->c->fft, 3);
+  selm_fluid_stokes(od->fluid, s, od->c->fft->spec, od->spec);
+  selm_coupling_interpolate(od->c, od->fluid, s, od->spec, Y, V);
   od->applications++;
+}
+
+void selm_overdamped_mobility(selm_overdamped *od, double s, const double *X,
+                              const double *F, double *V) {
+  clear(od);
+  spread(od, s, X, F, 1.0);
+  solve_at(od, s, X, V);
 }
 
 /* The Brownian field's amplitude per mode: sqrt(2 kT h / dx^3) / sqrt(mu (-l)). */
@@ -93,18 +114,22 @@ static int drift(selm_overdamped *od, double t, const double *X, double *A) {
   return SELM_OK;
 }
 
-void selm_overdamped_brownian(selm_overdamped *od, double s, uint64_t n, const double *X,
-                              double *dX) {
-  memset(od->spec, 0, sizeof *od->spec * 3 * od->fluid->lat.nspec);
+/* The Brownian velocity field of step n, sqrt(2 kT h) P B xi_n, into od->noise. */
+static void brownian_field(selm_overdamped *od, double s, uint64_t n) {
+  memset(od->noise, 0, sizeof *od->noise * 3 * od->fluid->lat.nspec);
   selm_thermal_add(&od->th, od->fluid, s, SELM_STREAM_NOISE, n, 1, brownian_amplitude, od,
-                   od->spec);
-  selm_coupling_interpolate(od->c, od->fluid, s, od->spec, X, dX);
+                   od->noise);
 }
 
-void selm_overdamped_thermal_drift(selm_overdamped *od, double s, uint64_t n,
-                                   const double *X, double *dX) {
-  const size_t np = od->c->st->np;
-  for (size_t j = 0; j < np; j++) {
+void selm_overdamped_brownian(selm_overdamped *od, double s, uint64_t n, const double *X,
+                              double *dX) {
+  brownian_field(od, s, n);
+  selm_coupling_interpolate(od->c, od->fluid, s, od->noise, X, dX);
+}
+
+/* The random displacements of step n: W (od->W) and X +- delta W/2 (od->Xp, od->Xm). */
+static void rfd_points(selm_overdamped *od, uint64_t n, const double *X) {
+  for (size_t j = 0; j < od->c->st->np; j++) {
     double w[4];
     selm_rng_normals(od->th.seed, SELM_STREAM_RFD, n, j, 4, w);
     for (int k = 0; k < 3; k++) {
@@ -113,36 +138,82 @@ void selm_overdamped_thermal_drift(selm_overdamped *od, double s, uint64_t n,
       od->Xm[3 * j + k] = X[3 * j + k] - 0.5 * od->delta * w[k];
     }
   }
-  od->th.variates += 4 * (long)np;
+  od->th.variates += 4 * (long)od->c->st->np;
+}
+
+void selm_overdamped_thermal_drift(selm_overdamped *od, double s, uint64_t n,
+                                   const double *X, double *dX) {
+  const size_t m = 3 * od->c->st->np;
+  rfd_points(od, n, X);
   selm_overdamped_mobility(od, s, od->Xp, od->W, dX);
   selm_overdamped_mobility(od, s, od->Xm, od->W, od->B);
   const double scale = od->h * od->kT / od->delta;
-  for (size_t i = 0; i < 3 * np; i++) dX[i] = scale * (dX[i] - od->B[i]);
+  for (size_t i = 0; i < m; i++) dX[i] = scale * (dX[i] - od->B[i]);
+}
+
+/* The spreading half of the thermal drift, h kT Gamma(X) (-mu P L)^-1 (div_X Lambda):
+ * (h kT/delta) Gamma(X) (-mu P L)^-1 [Lambda(X + delta W/2) - Lambda(X - delta W/2)] W,
+ * one solve. The trapezoidal scheme's average of Gamma over the step makes the other
+ * half (Delong et al., J. Chem. Phys. 140, 134110 (2014), the "trapezoidal" scheme). */
+static void spreading_drift(selm_overdamped *od, double s, uint64_t n, const double *X,
+                            double *dX) {
+  const size_t m = 3 * od->c->st->np;
+  rfd_points(od, n, X);
+  clear(od);
+  spread(od, s, od->Xp, od->W, 1.0);
+  spread(od, s, od->Xm, od->W, -1.0);
+  solve_at(od, s, X, dX);
+  const double scale = od->h * od->kT / od->delta;
+  for (size_t i = 0; i < m; i++) dX[i] *= scale;
+}
+
+/* Euler-Maruyama: X += h A(X) + sqrt(2 kT h) Gamma(X) P B xi + RFD (weak order 1). */
+static int step_em(selm_overdamped *od, double t, uint64_t n) {
+  const size_t m = 3 * od->c->st->np;
+  double *X = od->X, *A = od->A;
+  const int rc = drift(od, t, X, A);
+  if (rc) return rc;
+  for (size_t i = 0; i < m; i++) X[i] += od->h * A[i];
+  if (od->kT > 0) {
+    const double s = selm_fluid_strain(od->fluid, t);
+    selm_overdamped_brownian(od, s, n, od->keep, od->D);
+    selm_overdamped_thermal_drift(od, s, n, od->keep, od->R);
+    for (size_t i = 0; i < m; i++) X[i] += od->D[i] + od->R[i];
+  }
+  return SELM_OK;
+}
+
+/* The trapezoidal predictor-corrector: the predictor is an Euler-Maruyama step
+ * without the thermal drift; the corrector averages the drift and the interpolation
+ * of one Brownian field over the start and the predicted point, and adds the
+ * spreading half of the thermal drift. Second order for the deterministic drift and
+ * for additive noise. */
+static int step_trapezoidal(selm_overdamped *od, double t, uint64_t n) {
+  const size_t m = 3 * od->c->st->np;
+  const double h = od->h, s = selm_fluid_strain(od->fluid, t);
+  double *X = od->X, *A = od->A, *Xt = od->Xt, *At = od->At;
+  int rc = drift(od, t, X, A);
+  if (rc) return rc;
+  if (od->kT > 0) {
+    brownian_field(od, s, n);
+    selm_coupling_interpolate(od->c, od->fluid, s, od->noise, X, od->D);
+  } else {
+    memset(od->D, 0, sizeof *od->D * m);
+  }
+  for (size_t i = 0; i < m; i++) Xt[i] = X[i] + h * A[i] + od->D[i];
+  if ((rc = drift(od, t + h, Xt, At))) return rc;
+  for (size_t i = 0; i < m; i++) X[i] += 0.5 * h * (A[i] + At[i]);
+  if (od->kT > 0) {
+    /* the same field, interpolated at the predicted point at the same strain */
+    selm_coupling_interpolate(od->c, od->fluid, s, od->noise, Xt, od->B);
+    spreading_drift(od, s, n, od->keep, od->R);
+    for (size_t i = 0; i < m; i++) X[i] += 0.5 * (od->D[i] + od->B[i]) + od->R[i];
+  }
+  return SELM_OK;
 }
 
 int selm_overdamped_step(selm_overdamped *od, double t, uint64_t n) {
-  const size_t m = 3 * od->c->st->np;
-  const double h = od->h;
-  double *X = od->X, *A = od->A;
-  int rc = drift(od, t, X, A);
-  if (rc) return rc;
-  double *D = od->D;
-  if (od->kT > 0) { /* the random part of the step, at its start (Ito) */
-    const double s = selm_fluid_strain(od->fluid, t);
-    selm_overdamped_brownian(od, s, n, X, D);
-    selm_overdamped_thermal_drift(od, s, n, X, od->R);
-    for (size_t i = 0; i < m; i++) D[i] += od->R[i];
-  } else {
-    memset(D, 0, sizeof *D * m);
-  }
-  if (od->scheme == SELM_METHOD_HEUN) {
-    /* predictor, then the trapezoidal rule on the deterministic drift */
-    double *Xt = od->Xp, *At = od->Xm;
-    for (size_t i = 0; i < m; i++) Xt[i] = X[i] + h * A[i] + D[i];
-    if ((rc = drift(od, t + h, Xt, At))) return rc;
-    for (size_t i = 0; i < m; i++) X[i] += 0.5 * h * (A[i] + At[i]) + D[i];
-  } else {
-    for (size_t i = 0; i < m; i++) X[i] += h * A[i] + D[i];
-  }
-  return SELM_OK;
+  memcpy(od->keep, od->X, sizeof *od->X * 3 * od->c->st->np);
+  return od->scheme == SELM_METHOD_TRAPEZOIDAL ? step_trapezoidal(od, t, n)
+                                               : step_em(od, t, n);
 }

@@ -1,13 +1,18 @@
 /* The overdamped regime (DESIGN.md §6, paper §4.2): the fluid relaxes instantly, and
  * the structures move by
  *   dX = [H F + U(X) + k_B T div H] dt + sqrt(2 k_B T) Gamma P B dW,
- *   H = Gamma (-P L)^{-1} Lambda,  B B^T = (-L)^{-1},
+ *   H = Gamma (-mu P L)^{-1} Lambda,  B B^T = (-mu L)^{-1},
  * all applied through FFTs in O(N log N + M): spread, transform, divide per mode by
  * mu(-l(s)) and project, transform back, interpolate. The noise is the Brownian
- * field P B xi per mode (no Cholesky); k_B T div H is a random finite difference,
- *   (k_B T/delta) [H(X + delta W/2) - H(X - delta W/2)] W,  W ~ N(0, I) per step.
- * Schemes: em (Euler-Maruyama) and heun (trapezoidal in the deterministic drift, the
- * noise and the thermal drift taken at the start of the step). No fluid state. */
+ * field P B xi per mode (no Cholesky); k_B T div H is a random finite difference
+ * (RFD) with W ~ N(0, I) per step and delta = 1e-6 dx. Schemes:
+ *  - em: Euler-Maruyama, (kT/delta) [H(X + delta W/2) - H(X - delta W/2)] W for the
+ *    thermal drift (two solves);
+ *  - trapezoidal: the predictor-corrector of Delong et al. (J. Chem. Phys. 140,
+ *    134110, 2014), in which the interpolation of one Brownian field averaged over
+ *    the start and the predicted point carries the Gamma half of the thermal drift
+ *    and an RFD of Lambda alone the other (one solve).
+ * No fluid state. The particle velocity is the lab one: U(X) is added at X. */
 #ifndef SELM_OVERDAMPED_H
 #define SELM_OVERDAMPED_H
 
@@ -21,14 +26,14 @@
 typedef struct {
   selm_fluid *fluid;
   selm_coupling *c;
-  selm_method scheme; /* SELM_METHOD_EM or SELM_METHOD_HEUN */
+  selm_method scheme; /* SELM_METHOD_EM or SELM_METHOD_TRAPEZOIDAL */
   double h, kT, delta;
   selm_thermal th; /* Brownian fields: seed, C0 = 1 (amplitudes carry the rest) */
   double *X;       /* positions, 3 per particle (unwrapped lab frame) */
-  double *keep;    /* the positions before the step (the last good state) */
-  double *A, *B, *D, *R, *Xp, *Xm, *W; /* work, 3 per particle */
-  double complex *spec;                /* one 3-component half spectrum */
-  long applications; /* H applications (each one FFT pair of 3 components) */
+  double *keep;    /* the positions at the start of the last step (the last good state) */
+  double *A, *At, *B, *D, *R, *Xt, *Xp, *Xm, *W; /* work, 3 per particle */
+  double complex *spec, *noise; /* half spectra (3 components): solves, Brownian field */
+  long applications;            /* H applications (each one FFT pair of 3 components) */
 } selm_overdamped;
 
 int selm_overdamped_init(selm_overdamped *od, const selm_scene *sc, selm_fluid *f,
@@ -49,8 +54,9 @@ void selm_overdamped_brownian(selm_overdamped *od, double s, uint64_t n, const d
 void selm_overdamped_thermal_drift(selm_overdamped *od, double s, uint64_t n,
                                    const double *X, double *dX);
 
-/* One step of the scheme from (t, X), step index n (the random numbers' key);
- * SELM_ENUMERIC where the forces cannot be evaluated (FENE past r0). */
+/* One step of the scheme from (t, X), step index n (the random numbers' key); the
+ * start is kept in od->keep. SELM_ENUMERIC (X partly advanced) where the forces
+ * cannot be evaluated (FENE past r0). */
 int selm_overdamped_step(selm_overdamped *od, double t, uint64_t n);
 
 #endif

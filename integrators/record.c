@@ -309,6 +309,7 @@ static int write_stats(selm_record *r, const selm_run_stats *st) {
   TRY(selm_h5_attr_long(h, g, "rhs_explicit", st->rhs_explicit));
   TRY(selm_h5_attr_long(h, g, "rhs_implicit", st->rhs_implicit));
   TRY(selm_h5_attr_long(h, g, "linear_solves", st->linear_solves));
+  TRY(selm_h5_attr_long(h, g, "mobility_solves", st->mobility_solves));
   TRY(selm_h5_attr_long(h, g, "remaps", st->remaps));
   TRY(selm_h5_attr_double(h, g, "remap_removed_energy_max", st->removed_energy_max));
   TRY(selm_h5_attr_double(h, g, "remap_removed_energy_mean", st->removed_energy_mean));

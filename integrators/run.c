@@ -14,8 +14,10 @@
 static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats *st) {
   if (sim->stepper)
     selm_stepper_stats_get(sim->stepper, &st->integrator);
-  else
+  else { /* the overdamped regime: fixed steps of our own */
     st->integrator.steps = st->integrator.attempts = sim->step;
+    st->integrator.last_step = sim->scene->integrator.step;
+  }
   st->steps = sim->step;
   st->remaps = sim->remaps;
   st->removed_energy_max = sim->removed_energy_max;
@@ -28,6 +30,7 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   st->rhs_explicit = sim->sys.n_explicit;
   st->rhs_implicit = sim->sys.n_implicit;
   st->linear_solves = sim->sys.n_solves;
+  st->mobility_solves = sim->overdamped ? sim->od.applications : 0;
   st->ffts_output = rec->ffts;
   st->ffts_step = sim->fft.count - rec->ffts;
   st->t_final = sim->t;

@@ -31,13 +31,14 @@ typedef struct {
   long steps, remaps;
   selm_stepper_stats integrator;
   long rhs_explicit, rhs_implicit, linear_solves; /* counted by the system */
-  long ffts_step, ffts_output;                    /* component FFTs */
-  double removed_energy_max;                      /* by a remap's re-projection */
-  double removed_energy_mean;                     /* over the remaps */
-  long variates;                                  /* normal variates drawn */
-  long checkpoints;                               /* checkpoint files written */
-  long step0;                                     /* the step the run started from */
-  long particles, bond_breaks, fene_retries;      /* structures */
+  long mobility_solves;        /* overdamped: applications of (-mu P L)^-1 */
+  long ffts_step, ffts_output; /* component FFTs */
+  double removed_energy_max;   /* by a remap's re-projection */
+  double removed_energy_mean;  /* over the remaps */
+  long variates;               /* normal variates drawn */
+  long checkpoints;            /* checkpoint files written */
+  long step0;                  /* the step the run started from */
+  long particles, bond_breaks, fene_retries; /* structures */
   double wall_seconds;
   double t_final;
   char method[96];

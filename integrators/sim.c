@@ -76,7 +76,8 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
 
 const char *selm_sim_method(const selm_sim *sim) {
   if (!sim->overdamped) return sim->stepper->method;
-  return sim->od.scheme == SELM_METHOD_HEUN ? "overdamped heun" : "overdamped em";
+  return sim->od.scheme == SELM_METHOD_TRAPEZOIDAL ? "overdamped trapezoidal"
+                                                   : "overdamped em";
 }
 
 double complex *selm_sim_fluid_field(selm_sim *sim) {
@@ -138,7 +139,6 @@ static int overdamped_step(selm_sim *sim) {
   selm_overdamped *od = &sim->od;
   const size_t m = 3 * sim->structures.np;
   const double t_good = sim->t;
-  memcpy(od->keep, od->X, sizeof *od->X * m);
   sim->coupling.violation.hit = false;
   int rc = selm_overdamped_step(od, sim->t, (uint64_t)sim->step);
   sim->step++;

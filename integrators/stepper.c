@@ -10,7 +10,7 @@ int selm_stepper_create(const selm_scene *sc, selm_system *sys, SUNContext ctx, 
   case SELM_METHOD_ERK:
     return selm_stepper_create_erk(sc, sys, ctx, t0, y0, out);
   case SELM_METHOD_EM:
-  case SELM_METHOD_HEUN:
+  case SELM_METHOD_TRAPEZOIDAL:
     break; /* the overdamped regime needs no SUNDIALS integrator */
   }
   return selm_scene_error(sc, "integrator.method", "unknown method");

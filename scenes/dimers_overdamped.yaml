@@ -10,7 +10,7 @@ grid: {N: 16, dx: 11.25}
 fluid: {viscosity: 6.0221e5}
 temperature: 300
 shear: {protocol: steady, rate: 0.05}
-integrator: {method: heun, step: 200}
+integrator: {method: trapezoidal, step: 200}
 noise: {seed: 1}
 run: {duration: 100000}
 output: {file: dimers_overdamped.h5, every: 1000}

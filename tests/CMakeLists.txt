@@ -57,3 +57,12 @@ endif()
 set_tests_properties(test_noise_equilibrium_fdt test_noise_equilibrium_exp test_noise_spectrum
                      test_noise_em PROPERTIES LABELS "noise;heavy")
 set_tests_properties(test_dimer_equilibrium PROPERTIES LABELS "structures;heavy")
+
+# The overdamped regime (label overdamped)
+selm_test(test_overdamped overdamped)
+set_tests_properties(test_overdamped PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+selm_test(test_tracer_diffusion overdamped)
+set_tests_properties(test_tracer_diffusion PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME test_dimer_equilibrium_overdamped COMMAND test_dimer_equilibrium overdamped)
+set_tests_properties(test_dimer_equilibrium_overdamped PROPERTIES LABELS "overdamped;heavy"
+                     ENVIRONMENT OMP_NUM_THREADS=1)

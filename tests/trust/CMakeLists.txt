@@ -8,11 +8,13 @@ set_tests_properties(kill_resume PROPERTIES LABELS trust)
 # memory errors fail; the OpenMP runtime's pool is left out with one thread).
 find_program(VALGRIND valgrind)
 if(VALGRIND AND NOT SELM_SANITIZE AND NOT SELM_FUZZ)
-  add_test(NAME valgrind_all_structures
-           COMMAND ${VALGRIND} --error-exitcode=1 --leak-check=full
-                   --errors-for-leak-kinds=definite -q $<TARGET_FILE:selm> run
-                   ${CMAKE_CURRENT_SOURCE_DIR}/all_structures.yaml
-                   -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind.h5 --force -q)
-  set_tests_properties(valgrind_all_structures PROPERTIES LABELS trust
-                       ENVIRONMENT OMP_NUM_THREADS=1)
+  foreach(scene all_structures all_structures_overdamped)
+    add_test(NAME valgrind_${scene}
+             COMMAND ${VALGRIND} --error-exitcode=1 --leak-check=full
+                     --errors-for-leak-kinds=definite -q $<TARGET_FILE:selm> run
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${scene}.yaml
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/valgrind_${scene}.h5 --force -q)
+    set_tests_properties(valgrind_${scene} PROPERTIES LABELS trust
+                         ENVIRONMENT OMP_NUM_THREADS=1)
+  endforeach()
 endif()

@@ -8,7 +8,12 @@
  * well beyond twice their integrated autocorrelation time (measured and printed), so
  * that the samples are nearly independent; the chi-square statistic over bins of
  * equal expected count is compared with the chi-square distribution: the test fails
- * if p < 1e-3 (the stated threshold). */
+ * if p < 1e-3 (the stated threshold).
+ *
+ * `test_dimer_equilibrium overdamped` runs the same check in the overdamped regime
+ * (DESIGN.md §6), with trapezoidal and em: there the relative mobility of the two beads
+ * vanishes as they overlap (their kernels coincide), so the noise is multiplicative
+ * and the distribution is right only with the kT div H drift. */
 #include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <stdlib.h>
@@ -42,18 +47,29 @@ static void edges(int fene, double K, double r0, double *e) {
   free(cdf);
 }
 
-static int check(const char *scheme, const char *bond, int fene, double K, double r0,
-                 long steps, double *mean_r2) {
+/* scheme: a noise scheme of the fluctuating regime (step 1), or "overdamped em" /
+ * "overdamped trapezoidal" with the step h. */
+static int check(const char *scheme, double h, const char *bond, int fene, double K,
+                 double r0, long steps, double *mean_r2) {
   const int ndimers = 128;
-  char text[2048];
-  snprintf(
-      text, sizeof text,
-      "units: reduced\ngrid: {N: 16, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
-      "temperature: 1.0\nintegrator: {method: imex, table: ARK324L2SA, step: 1.0}\n"
-      "noise: {scheme: %s, seed: 21}\nrun: {steps: %ld}\n"
-      "structures: [{type: dimers, count: %d, seed: 4, bond: %s}]\n"
-      "initial: {type: zero, thermal: true}\nfft: {planner: estimate}\n",
-      scheme, steps, ndimers, bond);
+  char text[2048], regime[512];
+  if (!strncmp(scheme, "overdamped ", 11))
+    snprintf(regime, sizeof regime,
+             "regime: overdamped\nfluid: {viscosity: 1.0}\n"
+             "integrator: {method: %s, step: %g}\nnoise: {seed: 21}\n",
+             scheme + 11, h);
+  else
+    snprintf(regime, sizeof regime,
+             "fluid: {viscosity: 1.0, density: 1.0}\n"
+             "integrator: {method: imex, table: ARK324L2SA, step: %g}\n"
+             "noise: {scheme: %s, seed: 21}\ninitial: {type: zero, thermal: true}\n",
+             h, scheme);
+  snprintf(text, sizeof text,
+           "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s"
+           "run: {steps: %ld}\n"
+           "structures: [{type: dimers, count: %d, seed: 4, bond: %s}]\n"
+           "fft: {planner: estimate}\n",
+           regime, steps, ndimers, bond);
   selm_scene sc;
   selm_sim sim;
   REQUIRE_OK(selm_scene_parse("dimers", text, strlen(text), &sc));
@@ -92,11 +108,11 @@ static int check(const char *scheme, const char *bond, int fene, double K, doubl
   double m2 = 0;
   for (long i = 0; i < steps * ndimers; i++) m2 += r[i] * r[i];
   *mean_r2 = m2 / (steps * ndimers);
-  printf(
-      "%s, %s: tau = %.1f steps, thinned every %ld, %ld samples in %d equal-probability "
-      "bins: chi2 = %.1f (dof %d), p = %.3g; <r^2> = %.3f\n",
-      scheme, bond, st.tau, thin, total, BINS, chi2, BINS - 1, p, *mean_r2);
-  if (!strcmp(scheme, "exp"))
+  printf("%s (h = %g), %s: tau = %.1f steps, thinned every %ld, %ld samples in %d "
+         "equal-probability "
+         "bins: chi2 = %.1f (dof %d), p = %.3g; <r^2> = %.3f\n",
+         scheme, h, bond, st.tau, thin, total, BINS, chi2, BINS - 1, p, *mean_r2);
+  if (strcmp(scheme, "fdt"))
     CHECK(p > 1e-3, "%s: bond lengths do not follow r^2 exp(-phi/kT) (p = %.3g)", bond,
           p);
   free(series);
@@ -106,11 +122,23 @@ static int check(const char *scheme, const char *bond, int fene, double K, doubl
   return 0;
 }
 
-int main(void) {
+int main(int argc, char **argv) {
+  const char *hooke = "{type: harmonic, K: 1.0, rest: 0}",
+             *fene = "{type: fene, K: 1.0, r0: 4.0}";
   double r2_hooke, r2_fene, r2_fdt;
-  if (check("exp", "{type: harmonic, K: 1.0, rest: 0}", 0, 1.0, 0, 12000, &r2_hooke) ||
-      check("exp", "{type: fene, K: 1.0, r0: 4.0}", 1, 1.0, 4.0, 8000, &r2_fene) ||
-      check("fdt", "{type: harmonic, K: 1.0, rest: 0}", 0, 1.0, 0, 1500, &r2_fdt))
+  if (argc > 1 && !strcmp(argv[1], "overdamped")) {
+    /* With hydrodynamic interactions the weak error is set by the mobility's
+     * variation over one step's displacement sqrt(2 kT mu h) (0.29 dx at h = 1, where
+     * em's <r^2> is 13% high and trapezoidal's 3% low); at h = 0.25 (0.14 dx) both
+     * are within about 1.5%, below what these samples resolve. */
+    if (check("overdamped trapezoidal", 0.25, hooke, 0, 1.0, 0, 16000, &r2_hooke) ||
+        check("overdamped em", 0.25, fene, 1, 1.0, 4.0, 16000, &r2_fene))
+      return 1;
+    TEST_END();
+  }
+  if (check("exp", 1.0, hooke, 0, 1.0, 0, 12000, &r2_hooke) ||
+      check("exp", 1.0, fene, 1, 1.0, 4.0, 8000, &r2_fene) ||
+      check("fdt", 1.0, hooke, 0, 1.0, 0, 1500, &r2_fdt))
     return 1;
   /* Hookean at kT/K = 1: <r^2> = 3; fdt's particles diffuse too little at this step */
   CHECK(r2_fdt < 0.5 * 3.0,

@@ -1,0 +1,25 @@
+# Every structure kind in the overdamped regime (trapezoidal), with shear, noise,
+# output and checkpoints: the valgrind memcheck of that regime (label trust).
+units: paper
+regime: overdamped
+grid: {N: 12, dx: 11.25}
+fluid: {viscosity: 6.0221e5}
+temperature: 300
+shear: {protocol: steady, rate: 0.5}
+integrator: {method: trapezoidal, step: 0.2}
+noise: {seed: 3}
+run: {steps: 8}
+output: {every: 0.4}
+checkpoint: {every: 0.8}
+structures:
+  - {type: particles, positions: [[10, 20, 30], [60, 60, 130]], force: [1.0e3, 0, 0]}
+  - {type: dimers, count: 3, bond: {type: fene, K: 8.9796e3, r0: 60}}
+  - {type: dimers, count: 2, bond: {type: harmonic, K: 8.9796e3, rest: 10}}
+  - {type: vesicle, diameter: 40, level: 1, K_stretch: 2.2449e5, K_bend: 8.9796e5}
+  - type: gel
+    chains: 3
+    chain: {K: 2.9932e3, rest: 30, bend: 2.9932e5}
+    link: {K: 2.9932e3, rest: 30, sigma: 5}
+    angle: {K: 2.9932e5, theta0: 70}
+  - {type: file, path: ../data/triangle.yaml}
+fft: {planner: estimate}

@@ -1,0 +1,91 @@
+/* Tracer diffusion: the fluctuating regime's exp noise layer at a_max h >= 10^3 against
+ * the overdamped regime (DESIGN.md §5, §6). Eight free particles diffuse in the same
+ * periodic box at zero shear in both regimes; at a_min h = 15 every fluid mode relaxes
+ * within a fluctuating step, so that regime must reproduce the overdamped diffusion
+ * coefficient. The overdamped reference steps at h = 1 (a displacement of 0.26 dx per
+ * step): its random finite difference adds a variance O(h^2) per step, which at the
+ * fluctuating run's h = 100 (2.6 dx per step) would raise the MSD by 10%. D = MSD(lag)/(6
+ * lag) at a lag of 5 steps, averaged over particles and all time origins; its standard
+ * error comes from the integrated autocorrelation time (Geyer) of the per-origin
+ * estimates, which accounts for the overlap of the windows and for the particles'
+ * hydrodynamic correlation within an origin. The two must agree within 3 combined
+ * standard errors (the issue's bound); Stokes-Einstein with the Hasimoto mobility of a
+ * = 1.2522 dx is printed beside. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "sim.h"
+#include "stats.h"
+#include "testing.h"
+
+enum { NP = 8, LAG = 5 };
+
+static const char *const positions =
+    "[[2.1, 3.3, 4.0], [10.2, 2.7, 5.1], [6.5, 9.8, 1.2], [13.4, 12.1, 3.3], "
+    "[1.7, 11.2, 10.6], [9.3, 6.6, 12.8], [5.2, 1.4, 14.9], [14.6, 8.1, 9.7]]";
+
+/* D and its standard error from a run of `steps` steps of the scene's regime. */
+static int diffusion(const char *regime, long steps, double *D, double *se) {
+  char text[2048];
+  snprintf(text, sizeof text,
+           "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s\n"
+           "run: {steps: %ld}\nstructures: [{type: particles, positions: %s}]\n"
+           "fft: {planner: estimate}\n",
+           regime, steps, positions);
+  selm_scene sc;
+  selm_sim sim;
+  REQUIRE_OK(selm_scene_parse("tracers", text, strlen(text), &sc));
+  REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
+  double *X = malloc(sizeof *X * 3 * NP * (steps + 1));
+  memcpy(X, selm_sim_positions(&sim), sizeof *X * 3 * NP);
+  for (long n = 1; n <= steps; n++) {
+    REQUIRE_OK(selm_sim_step(&sim, INFINITY));
+    memcpy(X + 3 * NP * n, selm_sim_positions(&sim), sizeof *X * 3 * NP);
+  }
+  const size_t origins = (size_t)(steps + 1 - LAG);
+  double *est = malloc(sizeof *est * origins);
+  for (size_t o = 0; o < origins; o++) {
+    double msd = 0;
+    for (int i = 0; i < 3 * NP; i++)
+      msd += pow(X[3 * NP * (o + LAG) + i] - X[3 * NP * o + i], 2);
+    est[o] = msd / NP / (6 * LAG * sc.integrator.step);
+  }
+  selm_stats_summary st;
+  REQUIRE_OK(selm_stats_summarize(est, origins, &st));
+  *D = st.mean;
+  *se = st.se;
+  printf("%s\n    D = %.5e +- %.2e (tau %.1f origins)\n", regime, *D, *se, st.tau);
+  free(est);
+  free(X);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+int main(void) {
+  /* mu = rho = dx = 1: a_max = 12 (the 7-point Laplacian's largest symbol), a_min =
+   * (2 pi/16)^2; h = 100 gives a_max h = 1200 and a_min h = 15.4 */
+  const double h = 100;
+  const long steps = 3000;
+  char fluct[512], over[512];
+  snprintf(fluct, sizeof fluct,
+           "fluid: {viscosity: 1.0, density: 1.0}\n"
+           "integrator: {method: imex, table: ARK324L2SA, step: %g}\n"
+           "noise: {scheme: exp, seed: 3}\ninitial: {type: zero, thermal: true}",
+           h);
+  snprintf(over, sizeof over,
+           "regime: overdamped\nfluid: {viscosity: 1.0}\n"
+           "integrator: {method: em, step: 1}\nnoise: {seed: 3}");
+  double Df, sf, Do, so;
+  if (diffusion(fluct, steps, &Df, &sf) || diffusion(over, steps, &Do, &so)) return 1;
+  const double a = 1.2522, L = 16, x = a / L;
+  const double se_law = (1 - 2.837297 * x + 4 * M_PI / 3 * x * x * x) / (6 * M_PI * a);
+  const double z = fabs(Df - Do) / sqrt(sf * sf + so * so);
+  printf("fluctuating (exp, a_max h = %.0f) against overdamped: %.2f combined SE; "
+         "kT mu(L) = %.5e\n",
+         12 * h, z, se_law);
+  CHECK(z < 3, "the tracer diffusion coefficients differ by %.2f standard errors", z);
+  TEST_END();
+}
