@@ -31,4 +31,11 @@ const char *selm_last_error(void);
 /* Forget the recorded message. */
 void selm_clear_error(void);
 
+/* Pass a failure up: return the code of expr unless it is SELM_OK. */
+#define SELM_TRY(expr)                                                                   \
+  do {                                                                                   \
+    int rc_ = (expr);                                                                    \
+    if (rc_) return rc_;                                                                 \
+  } while (0)
+
 #endif

@@ -439,8 +439,8 @@ static hid_t reopen_truncated(hid_t file, const char *path, hsize_t n, int *rank
   return d;
 }
 
-int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol, const char *const names[],
-                          hsize_t rows, selm_h5_series *s) {
+int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol,
+                          const char *const names[], hsize_t rows, selm_h5_series *s) {
   memset(s, 0, sizeof *s);
   s->dsets = calloc((size_t)ncol, sizeof *s->dsets);
   if (!s->dsets) return selm_fail(SELM_ENOMEM, "out of memory");
@@ -461,7 +461,8 @@ int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol, const char *c
   return SELM_OK;
 }
 
-int selm_h5_frames_reopen(selm_h5 *h, const char *path, hsize_t frames, selm_h5_frames *f) {
+int selm_h5_frames_reopen(selm_h5 *h, const char *path, hsize_t frames,
+                          selm_h5_frames *f) {
   memset(f, 0, sizeof *f);
   f->dset = reopen_truncated(h->file, path, frames, &f->rank, f->dims);
   if (f->dset < 0) return selm_fail(SELM_EIO, "%s: cannot continue %s", h->part, path);

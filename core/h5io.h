@@ -63,8 +63,8 @@ int selm_h5_series_open(selm_h5 *h, const char *group, int ncol,
                         selm_h5_series *s);
 int selm_h5_series_append(selm_h5_series *s, const double *row);
 /* Reopen the columns of an existing table, keeping its first `rows` rows. */
-int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol, const char *const names[],
-                          hsize_t rows, selm_h5_series *s);
+int selm_h5_series_reopen(selm_h5 *h, const char *group, int ncol,
+                          const char *const names[], hsize_t rows, selm_h5_series *s);
 void selm_h5_series_close(selm_h5_series *s);
 
 /* An extendable dataset of frames of the given rank and dims. */
@@ -72,7 +72,8 @@ int selm_h5_frames_open(selm_h5 *h, const char *path, int rank, const hsize_t *d
                         selm_h5_frames *f);
 int selm_h5_frames_append(selm_h5_frames *f, const double *frame);
 /* Reopen an existing frame dataset, keeping its first `frames` frames. */
-int selm_h5_frames_reopen(selm_h5 *h, const char *path, hsize_t frames, selm_h5_frames *f);
+int selm_h5_frames_reopen(selm_h5 *h, const char *path, hsize_t frames,
+                          selm_h5_frames *f);
 void selm_h5_frames_close(selm_h5_frames *f);
 
 /* A 1-D double dataset with n values. */

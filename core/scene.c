@@ -12,12 +12,7 @@
 #include "error.h"
 #include "yamldoc.h"
 
-#define TRY(expr)                                                                        \
-  do {                                                                                   \
-    int rc_ = (expr);                                                                    \
-    if (rc_ != SELM_OK && rc_ != SELM_YAML_ABSENT) return rc_;                           \
-  } while (0)
-#define NEED(map, key, expr) TRY(selm_yaml_needed((map), (key), (expr)))
+#define NEED(map, key, expr) SELM_YAML_TRY(selm_yaml_needed((map), (key), (expr)))
 
 /* A mapping section that may be absent: returns SELM_YAML_ABSENT if so. */
 static int section(const selm_ynode *root, const char *key, const char *const keys[],
@@ -54,12 +49,12 @@ static int parse_grid(const selm_ynode *root, selm_scene *s) {
       selm_ynode it;
       long v;
       selm_yaml_seq_item(&nn, (size_t)j, &it);
-      TRY(selm_yaml_item_long(&it, 4, 4096, &v));
+      SELM_YAML_TRY(selm_yaml_item_long(&it, 4, 4096, &v));
       s->n[j] = (int)v;
     }
   } else {
     long v;
-    TRY(selm_yaml_item_long(&nn, 4, 4096, &v));
+    SELM_YAML_TRY(selm_yaml_item_long(&nn, 4, 4096, &v));
     s->n[0] = s->n[1] = s->n[2] = (int)v;
   }
   NEED(&g, "dx", selm_yaml_double(&g, "dx", &s->dx));
@@ -71,7 +66,7 @@ static int parse_fluid(const selm_ynode *root, selm_scene *s) {
   selm_ynode f;
   NEED(root, "fluid", section(root, "fluid", keys, &f));
   NEED(&f, "viscosity", selm_yaml_double(&f, "viscosity", &s->viscosity));
-  TRY(positive(&f, "viscosity", s->viscosity));
+  SELM_YAML_TRY(positive(&f, "viscosity", s->viscosity));
   if (s->overdamped && !selm_yaml_has(&f, "density")) {
     s->density = 1.0; /* the overdamped regime has no fluid inertia: unused */
     return SELM_OK;
@@ -89,7 +84,7 @@ static bool is_multiple(double x, double unit) {
 static int parse_regime(const selm_ynode *root, selm_scene *s) {
   static const char *const regimes[] = {"fluctuating", "overdamped", NULL};
   int r = 0;
-  TRY(selm_yaml_enum(root, "regime", regimes, &r));
+  SELM_YAML_TRY(selm_yaml_enum(root, "regime", regimes, &r));
   s->overdamped = r == 1;
   if (s->overdamped && !selm_yaml_has(root, "structures"))
     return selm_yaml_error(root, "regime",
@@ -99,7 +94,7 @@ static int parse_regime(const selm_ynode *root, selm_scene *s) {
 
 static int parse_temperature(const selm_ynode *root, selm_scene *s) {
   s->temperature = 0.0;
-  TRY(selm_yaml_double(root, "temperature", &s->temperature));
+  SELM_YAML_TRY(selm_yaml_double(root, "temperature", &s->temperature));
   if (s->temperature < 0)
     return selm_yaml_error(root, "temperature", "must be >= 0 (got %g)", s->temperature);
   return SELM_OK;
@@ -139,13 +134,13 @@ static int parse_noise(const selm_ynode *root, selm_scene *s) {
         "the overdamped regime has one noise, Brownian increments; only "
         "seed applies");
   int scheme = SELM_NOISE_FDT;
-  TRY(selm_yaml_enum(&nz, "scheme", schemes, &scheme));
+  SELM_YAML_TRY(selm_yaml_enum(&nz, "scheme", schemes, &scheme));
   s->noise.scheme = (selm_noise_scheme)scheme;
   long seed = 1;
-  TRY(selm_yaml_long(&nz, "seed", 0, 9223372036854775807L, &seed));
+  SELM_YAML_TRY(selm_yaml_long(&nz, "seed", 0, 9223372036854775807L, &seed));
   s->noise.seed = (unsigned long long)seed;
-  TRY(selm_yaml_double(&nz, "base_step", &s->noise.base_step));
-  TRY(positive(&nz, "base_step", s->noise.base_step));
+  SELM_YAML_TRY(selm_yaml_double(&nz, "base_step", &s->noise.base_step));
+  SELM_YAML_TRY(positive(&nz, "base_step", s->noise.base_step));
   const double r = s->integrator.step / s->noise.base_step;
   if (fabs(r - round(r)) > 1e-9 * r || round(r) < 1)
     return selm_yaml_error(
@@ -168,11 +163,11 @@ static int parse_checkpoint(const selm_ynode *root, selm_scene *s) {
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (rc) return rc;
   NEED(&ck, "every", selm_yaml_double(&ck, "every", &s->checkpoint.every));
-  TRY(positive(&ck, "every", s->checkpoint.every));
+  SELM_YAML_TRY(positive(&ck, "every", s->checkpoint.every));
   if (s->integrator.step > 0 && !is_multiple(s->checkpoint.every, s->integrator.step))
     return selm_yaml_error(&ck, "every", "%g is not a whole number of fixed steps of %g",
                            s->checkpoint.every, s->integrator.step);
-  TRY(selm_yaml_string(&ck, "file", &s->checkpoint.file));
+  SELM_YAML_TRY(selm_yaml_string(&ck, "file", &s->checkpoint.file));
   return SELM_OK;
 }
 
@@ -200,24 +195,25 @@ static int parse_shear(const selm_ynode *root, selm_scene *s) {
     if (!used && selm_yaml_has(&sh, params[i]))
       return selm_yaml_error(&sh, params[i], "is not a parameter of protocol %s",
                              protocols[kind]);
-    if (used && strcmp(params[i], "start")) TRY(selm_yaml_require_key(&sh, params[i]));
+    if (used && strcmp(params[i], "start"))
+      SELM_YAML_TRY(selm_yaml_require_key(&sh, params[i]));
   }
   switch (s->shear.kind) {
   case SELM_SHEAR_NONE:
     break;
   case SELM_SHEAR_STEADY:
-    TRY(selm_yaml_double(&sh, "rate", &s->shear.rate));
+    SELM_YAML_TRY(selm_yaml_double(&sh, "rate", &s->shear.rate));
     if (s->shear.rate == 0)
       return selm_yaml_error(&sh, "rate", "must be nonzero (use protocol: none)");
     break;
   case SELM_SHEAR_OSCILLATORY:
-    TRY(selm_yaml_double(&sh, "amplitude", &s->shear.amplitude));
-    TRY(positive(&sh, "amplitude", s->shear.amplitude));
-    TRY(selm_yaml_double(&sh, "omega", &s->shear.omega));
-    TRY(positive(&sh, "omega", s->shear.omega));
+    SELM_YAML_TRY(selm_yaml_double(&sh, "amplitude", &s->shear.amplitude));
+    SELM_YAML_TRY(positive(&sh, "amplitude", s->shear.amplitude));
+    SELM_YAML_TRY(selm_yaml_double(&sh, "omega", &s->shear.omega));
+    SELM_YAML_TRY(positive(&sh, "omega", s->shear.omega));
     break;
   }
-  TRY(selm_yaml_enum(&sh, "start", starts, &start));
+  SELM_YAML_TRY(selm_yaml_enum(&sh, "start", starts, &start));
   s->start_at_rest = (start == 0);
   if (s->overdamped && s->start_at_rest)
     return selm_yaml_error(&sh, "start",
@@ -235,18 +231,20 @@ static int parse_shear(const selm_ynode *root, selm_scene *s) {
 static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {
       "method", "table", "step", "rtol", "atol", "max_order", "stability_check", NULL};
-  static const char *const methods[] = {"imex", "cvode", "erk", "em", "trapezoidal", NULL};
+  static const char *const methods[] = {"imex", "cvode",       "erk",
+                                        "em",   "trapezoidal", NULL};
   selm_ynode in;
   NEED(root, "integrator", section(root, "integrator", keys, &in));
   int method = s->overdamped ? SELM_METHOD_EM : SELM_METHOD_IMEX;
-  TRY(selm_yaml_enum(&in, "method", methods, &method));
+  SELM_YAML_TRY(selm_yaml_enum(&in, "method", methods, &method));
   s->integrator.method = (selm_method)method;
   const bool od_method = method == SELM_METHOD_EM || method == SELM_METHOD_TRAPEZOIDAL;
   if (od_method != s->overdamped)
     return selm_yaml_error(&in, "method",
-                           s->overdamped ? "the overdamped regime takes method em or trapezoidal"
-                                         : "em and trapezoidal are for regime: overdamped; the "
-                                           "fluctuating regime takes imex, cvode or erk");
+                           s->overdamped
+                               ? "the overdamped regime takes method em or trapezoidal"
+                               : "em and trapezoidal are for regime: overdamped; the "
+                                 "fluctuating regime takes imex, cvode or erk");
   if (s->overdamped) {
     static const char *const fluid_only[] = {
         "table", "rtol", "atol", "max_order", "stability_check", NULL};
@@ -254,11 +252,11 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
       if (selm_yaml_has(&in, fluid_only[i]))
         return selm_yaml_error(&in, fluid_only[i],
                                "is not used in the overdamped regime");
-    TRY(selm_yaml_needed(&in, "step",
-                         selm_yaml_double(&in, "step", &s->integrator.step)));
+    SELM_YAML_TRY(selm_yaml_needed(&in, "step",
+                                   selm_yaml_double(&in, "step", &s->integrator.step)));
     return positive(&in, "step", s->integrator.step);
   }
-  TRY(selm_yaml_string(&in, "table", &s->integrator.table));
+  SELM_YAML_TRY(selm_yaml_string(&in, "table", &s->integrator.table));
   if (s->integrator.method == SELM_METHOD_CVODE && s->integrator.table)
     return selm_yaml_error(&in, "table",
                            "CVODE (BDF) takes no Butcher table; use max_order");
@@ -268,7 +266,7 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   long order = 5;
   if (s->integrator.method != SELM_METHOD_CVODE && selm_yaml_has(&in, "max_order"))
     return selm_yaml_error(&in, "max_order", "applies to method cvode only");
-  TRY(selm_yaml_long(&in, "max_order", 1, 5, &order));
+  SELM_YAML_TRY(selm_yaml_long(&in, "max_order", 1, 5, &order));
   s->integrator.max_order = (int)order;
 
   const bool fixed = selm_yaml_has(&in, "step");
@@ -292,17 +290,17 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
     return selm_yaml_error(&in, "stability_check",
                            "applies to method erk with a fixed step only");
   s->integrator.stability_check = true;
-  TRY(selm_yaml_bool(&in, "stability_check", &s->integrator.stability_check));
+  SELM_YAML_TRY(selm_yaml_bool(&in, "stability_check", &s->integrator.stability_check));
   if (fixed) {
-    TRY(selm_yaml_double(&in, "step", &s->integrator.step));
-    TRY(positive(&in, "step", s->integrator.step));
+    SELM_YAML_TRY(selm_yaml_double(&in, "step", &s->integrator.step));
+    SELM_YAML_TRY(positive(&in, "step", s->integrator.step));
   } else {
-    TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
+    SELM_YAML_TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
     if (!(s->integrator.rtol > 0 && s->integrator.rtol < 1))
       return selm_yaml_error(&in, "rtol", "must lie in (0, 1) (got %g)",
                              s->integrator.rtol);
-    TRY(selm_yaml_double(&in, "atol", &s->integrator.atol));
-    TRY(positive(&in, "atol", s->integrator.atol));
+    SELM_YAML_TRY(selm_yaml_double(&in, "atol", &s->integrator.atol));
+    SELM_YAML_TRY(positive(&in, "atol", s->integrator.atol));
   }
   return SELM_OK;
 }
@@ -316,8 +314,8 @@ static int parse_run(const selm_ynode *root, selm_scene *s) {
     return selm_yaml_error(&r, has_s ? "steps" : NULL,
                            "give exactly one of duration, steps");
   if (has_d) {
-    TRY(selm_yaml_double(&r, "duration", &s->duration));
-    TRY(positive(&r, "duration", s->duration));
+    SELM_YAML_TRY(selm_yaml_double(&r, "duration", &s->duration));
+    SELM_YAML_TRY(positive(&r, "duration", s->duration));
     if (s->integrator.step > 0) {
       if (!is_multiple(s->duration, s->integrator.step))
         return selm_yaml_error(&r, "duration",
@@ -328,7 +326,7 @@ static int parse_run(const selm_ynode *root, selm_scene *s) {
   } else {
     if (!(s->integrator.step > 0))
       return selm_yaml_error(&r, "steps", "needs a fixed integrator.step");
-    TRY(selm_yaml_long(&r, "steps", 1, 1000000000L, &s->steps));
+    SELM_YAML_TRY(selm_yaml_long(&r, "steps", 1, 1000000000L, &s->steps));
     s->duration = s->steps * s->integrator.step;
   }
   return SELM_OK;
@@ -353,10 +351,10 @@ static int parse_output(const selm_ynode *root, selm_scene *s) {
   s->output.every = s->duration / 100;
   s->output.snapshot_every = 0;
   if (have) {
-    TRY(selm_yaml_string(&o, "file", &s->output.file));
-    TRY(selm_yaml_double(&o, "every", &s->output.every));
-    TRY(positive(&o, "every", s->output.every));
-    TRY(selm_yaml_double(&o, "snapshot_every", &s->output.snapshot_every));
+    SELM_YAML_TRY(selm_yaml_string(&o, "file", &s->output.file));
+    SELM_YAML_TRY(selm_yaml_double(&o, "every", &s->output.every));
+    SELM_YAML_TRY(positive(&o, "every", s->output.every));
+    SELM_YAML_TRY(selm_yaml_double(&o, "snapshot_every", &s->output.snapshot_every));
     if (s->output.snapshot_every < 0)
       return selm_yaml_error(&o, "snapshot_every", "must be >= 0");
     if (s->overdamped && s->output.snapshot_every > 0)
@@ -387,7 +385,7 @@ static int parse_mode(const selm_ynode *item, const selm_scene *s, selm_scene_mo
   if (item->node->type != YAML_MAPPING_NODE)
     return selm_yaml_error(item, NULL,
                            "a mode is a mapping with keys m, amplitude, phase");
-  TRY(selm_yaml_keys(item, keys));
+  SELM_YAML_TRY(selm_yaml_keys(item, keys));
   const char *vec[2] = {"m", "amplitude"};
   for (int v = 0; v < 2; v++) {
     selm_ynode seq;
@@ -400,17 +398,17 @@ static int parse_mode(const selm_ynode *item, const selm_scene *s, selm_scene_mo
       if (v == 0) {
         long m;
         const long half = s->n[j] / 2;
-        TRY(selm_yaml_item_long(&it, -(s->n[j] - 1) / 2, half, &m));
+        SELM_YAML_TRY(selm_yaml_item_long(&it, -(s->n[j] - 1) / 2, half, &m));
         md->m[j] = (int)m;
       } else {
-        TRY(selm_yaml_item_double(&it, &md->amplitude[j]));
+        SELM_YAML_TRY(selm_yaml_item_double(&it, &md->amplitude[j]));
       }
     }
   }
   if (!md->m[0] && !md->m[1] && !md->m[2])
     return selm_yaml_error(item, "m", "the k = 0 mode is held at zero (zero momentum)");
   md->phase = 0;
-  TRY(selm_yaml_double(item, "phase", &md->phase));
+  SELM_YAML_TRY(selm_yaml_double(item, "phase", &md->phase));
   return SELM_OK;
 }
 
@@ -436,7 +434,7 @@ static int parse_initial(const selm_ynode *root, selm_scene *s) {
   int rc = section(root, "initial", keys, &in);
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (rc) return rc;
-  TRY(selm_yaml_bool(&in, "thermal", &s->initial.thermal));
+  SELM_YAML_TRY(selm_yaml_bool(&in, "thermal", &s->initial.thermal));
   if (s->initial.thermal && s->temperature == 0)
     return selm_yaml_error(&in, "thermal", "an equilibrium sample needs temperature > 0");
   int kind = 0;
@@ -457,7 +455,7 @@ static int parse_initial(const selm_ynode *root, selm_scene *s) {
     for (size_t i = 0; i < n; i++) {
       selm_ynode it;
       selm_yaml_seq_item(&seq, i, &it);
-      TRY(parse_mode(&it, s, &s->initial.modes[i]));
+      SELM_YAML_TRY(parse_mode(&it, s, &s->initial.modes[i]));
     }
   }
   if (kind == SELM_INIT_SNAPSHOT && s->start_at_rest)
@@ -487,7 +485,7 @@ static int vec3(const selm_ynode *map, const char *key, double out[3]) {
   for (size_t j = 0; j < 3; j++) {
     selm_ynode it;
     selm_yaml_seq_item(&seq, j, &it);
-    TRY(selm_yaml_item_double(&it, &out[j]));
+    SELM_YAML_TRY(selm_yaml_item_double(&it, &out[j]));
   }
   return SELM_OK;
 }
@@ -506,16 +504,16 @@ static int parse_bond(const selm_ynode *st, selm_scene_bond *b) {
   int t = 0;
   NEED(&bn, "type", selm_yaml_enum(&bn, "type", types, &t));
   b->fene = t;
-  TRY(need_positive(&bn, "K", &b->K));
+  SELM_YAML_TRY(need_positive(&bn, "K", &b->K));
   if (b->fene) {
     if (selm_yaml_has(&bn, "rest"))
       return selm_yaml_error(&bn, "rest", "a FENE bond has no rest length (give r0)");
-    TRY(need_positive(&bn, "r0", &b->r0));
+    SELM_YAML_TRY(need_positive(&bn, "r0", &b->r0));
   } else {
     if (selm_yaml_has(&bn, "r0"))
       return selm_yaml_error(&bn, "r0", "is for FENE bonds only");
     b->rest = 0;
-    TRY(selm_yaml_double(&bn, "rest", &b->rest));
+    SELM_YAML_TRY(selm_yaml_double(&bn, "rest", &b->rest));
     if (b->rest < 0) return selm_yaml_error(&bn, "rest", "must be >= 0");
   }
   return SELM_OK;
@@ -536,10 +534,10 @@ static int parse_particles(const selm_ynode *st, selm_scene_structure *x) {
       return selm_yaml_error(&it, NULL, "a position is a list of three numbers");
     for (size_t j = 0; j < 3; j++) {
       selm_yaml_seq_item(&it, j, &row);
-      TRY(selm_yaml_item_double(&row, &x->positions[3 * i + j]));
+      SELM_YAML_TRY(selm_yaml_item_double(&row, &x->positions[3 * i + j]));
     }
   }
-  TRY(vec3(st, "force", x->force));
+  SELM_YAML_TRY(vec3(st, "force", x->force));
   return SELM_OK;
 }
 
@@ -547,7 +545,7 @@ static int parse_dimers(const selm_ynode *st, selm_scene_structure *x) {
   long count;
   NEED(st, "count", selm_yaml_long(st, "count", 1, 10000000, &count));
   x->count = (int)count;
-  TRY(parse_bond(st, &x->bond));
+  SELM_YAML_TRY(parse_bond(st, &x->bond));
   x->length = -1; /* equilibrium */
   selm_ynode len;
   if (selm_yaml_child(st, "length", 0, &len) == SELM_OK) {
@@ -555,8 +553,8 @@ static int parse_dimers(const selm_ynode *st, selm_scene_structure *x) {
                           ? (const char *)len.node->data.scalar.value
                           : "";
     if (strcmp(txt, "equilibrium")) {
-      TRY(selm_yaml_double(st, "length", &x->length));
-      TRY(positive(st, "length", x->length));
+      SELM_YAML_TRY(selm_yaml_double(st, "length", &x->length));
+      SELM_YAML_TRY(positive(st, "length", x->length));
       if (x->bond.fene && x->length >= x->bond.r0)
         return selm_yaml_error(st, "length", "%g is not below the FENE r0 = %g",
                                x->length, x->bond.r0);
@@ -566,12 +564,12 @@ static int parse_dimers(const selm_ynode *st, selm_scene_structure *x) {
 }
 
 static int parse_vesicle(const selm_ynode *st, selm_scene_structure *x) {
-  TRY(need_positive(st, "diameter", &x->diameter));
+  SELM_YAML_TRY(need_positive(st, "diameter", &x->diameter));
   long level = 2;
-  TRY(selm_yaml_long(st, "level", 0, 6, &level));
+  SELM_YAML_TRY(selm_yaml_long(st, "level", 0, 6, &level));
   x->level = (int)level;
-  TRY(need_positive(st, "K_stretch", &x->K_stretch));
-  TRY(need_positive(st, "K_bend", &x->K_bend));
+  SELM_YAML_TRY(need_positive(st, "K_stretch", &x->K_stretch));
+  SELM_YAML_TRY(need_positive(st, "K_bend", &x->K_bend));
   return SELM_OK;
 }
 
@@ -581,27 +579,27 @@ static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
   static const char *const angle_keys[] = {"K", "theta0", NULL};
   long chains, points = 5, links = 1;
   NEED(st, "chains", selm_yaml_long(st, "chains", 1, 1000000, &chains));
-  TRY(selm_yaml_long(st, "points", 4, 64, &points));
-  TRY(selm_yaml_long(st, "links_per_site", 1, 8, &links));
+  SELM_YAML_TRY(selm_yaml_long(st, "points", 4, 64, &points));
+  SELM_YAML_TRY(selm_yaml_long(st, "links_per_site", 1, 8, &links));
   x->chains = (int)chains;
   x->points = (int)points;
   x->links_per_site = (int)links;
   selm_ynode c, l, a;
   NEED(st, "chain", section(st, "chain", chain_keys, &c));
-  TRY(need_positive(&c, "K", &x->chain_K));
-  TRY(need_positive(&c, "rest", &x->chain_rest));
-  TRY(need_positive(&c, "bend", &x->chain_bend));
+  SELM_YAML_TRY(need_positive(&c, "K", &x->chain_K));
+  SELM_YAML_TRY(need_positive(&c, "rest", &x->chain_rest));
+  SELM_YAML_TRY(need_positive(&c, "bend", &x->chain_bend));
   NEED(st, "link", section(st, "link", link_keys, &l));
-  TRY(need_positive(&l, "K", &x->link_K));
-  TRY(need_positive(&l, "rest", &x->link_rest));
-  TRY(need_positive(&l, "sigma", &x->link_sigma));
+  SELM_YAML_TRY(need_positive(&l, "K", &x->link_K));
+  SELM_YAML_TRY(need_positive(&l, "rest", &x->link_rest));
+  SELM_YAML_TRY(need_positive(&l, "sigma", &x->link_sigma));
   x->link_break = 3.0;
-  TRY(selm_yaml_double(&l, "break", &x->link_break));
-  TRY(positive(&l, "break", x->link_break));
+  SELM_YAML_TRY(selm_yaml_double(&l, "break", &x->link_break));
+  SELM_YAML_TRY(positive(&l, "break", x->link_break));
   NEED(st, "angle", section(st, "angle", angle_keys, &a));
-  TRY(need_positive(&a, "K", &x->angle_K));
+  SELM_YAML_TRY(need_positive(&a, "K", &x->angle_K));
   double deg = 70.0;
-  TRY(selm_yaml_double(&a, "theta0", &deg));
+  SELM_YAML_TRY(selm_yaml_double(&a, "theta0", &deg));
   if (!(deg > 0 && deg < 180))
     return selm_yaml_error(&a, "theta0", "must lie in (0, 180) degrees (got %g)", deg);
   x->angle_theta0 = deg * M_PI / 180.0;
@@ -637,25 +635,25 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
     int type = 0;
     NEED(&st, "type", selm_yaml_enum(&st, "type", types, &type));
     x->type = (selm_struct_type)type;
-    TRY(selm_yaml_keys(&st, keys[type]));
+    SELM_YAML_TRY(selm_yaml_keys(&st, keys[type]));
     rc = vec3(&st, "center", x->center);
     if (rc && rc != SELM_YAML_ABSENT) return rc;
     x->has_center = rc == SELM_OK;
     long seed = 1;
-    TRY(selm_yaml_long(&st, "seed", 0, 9223372036854775807L, &seed));
+    SELM_YAML_TRY(selm_yaml_long(&st, "seed", 0, 9223372036854775807L, &seed));
     x->seed = (unsigned long long)seed;
     switch (x->type) {
     case SELM_STRUCT_PARTICLES:
-      TRY(parse_particles(&st, x));
+      SELM_YAML_TRY(parse_particles(&st, x));
       break;
     case SELM_STRUCT_DIMERS:
-      TRY(parse_dimers(&st, x));
+      SELM_YAML_TRY(parse_dimers(&st, x));
       break;
     case SELM_STRUCT_VESICLE:
-      TRY(parse_vesicle(&st, x));
+      SELM_YAML_TRY(parse_vesicle(&st, x));
       break;
     case SELM_STRUCT_GEL:
-      TRY(parse_gel(&st, x));
+      SELM_YAML_TRY(parse_gel(&st, x));
       break;
     case SELM_STRUCT_FILE: {
       char *p = NULL;
@@ -680,7 +678,7 @@ static int parse_coupling(const selm_ynode *root, selm_scene *s) {
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (rc) return rc;
   long w = 1;
-  TRY(selm_yaml_long(&c, "kernel_width", 1, 4, &w));
+  SELM_YAML_TRY(selm_yaml_long(&c, "kernel_width", 1, 4, &w));
   s->kernel_width = (int)w;
   return SELM_OK;
 }
@@ -694,7 +692,7 @@ static int parse_fft(const selm_ynode *root, selm_scene *s) {
   if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (rc) return rc;
   int p = SELM_FFT_MEASURE;
-  TRY(selm_yaml_enum(&f, "planner", planners, &p));
+  SELM_YAML_TRY(selm_yaml_enum(&f, "planner", planners, &p));
   s->fft_planner = (selm_fft_planner)p;
   return SELM_OK;
 }
@@ -705,24 +703,24 @@ static int parse_document(selm_yaml *y, selm_scene *s) {
       "shear",      "integrator", "noise",    "run",  "output", "initial",
       "checkpoint", "structures", "coupling", "fft",  NULL};
   selm_ynode root;
-  TRY(selm_yaml_root(y, &root));
-  TRY(selm_yaml_keys(&root, keys));
-  TRY(selm_yaml_string(&root, "name", &s->name));
-  TRY(parse_units(&root, s));
-  TRY(parse_regime(&root, s));
-  TRY(parse_grid(&root, s));
-  TRY(parse_fluid(&root, s));
-  TRY(parse_temperature(&root, s));
-  TRY(parse_shear(&root, s));
-  TRY(parse_integrator(&root, s));
-  TRY(parse_noise(&root, s));
-  TRY(parse_run(&root, s));
-  TRY(parse_output(&root, s));
-  TRY(parse_initial(&root, s));
-  TRY(parse_checkpoint(&root, s));
-  TRY(parse_structures(&root, s));
-  TRY(parse_coupling(&root, s));
-  TRY(parse_fft(&root, s));
+  SELM_YAML_TRY(selm_yaml_root(y, &root));
+  SELM_YAML_TRY(selm_yaml_keys(&root, keys));
+  SELM_YAML_TRY(selm_yaml_string(&root, "name", &s->name));
+  SELM_YAML_TRY(parse_units(&root, s));
+  SELM_YAML_TRY(parse_regime(&root, s));
+  SELM_YAML_TRY(parse_grid(&root, s));
+  SELM_YAML_TRY(parse_fluid(&root, s));
+  SELM_YAML_TRY(parse_temperature(&root, s));
+  SELM_YAML_TRY(parse_shear(&root, s));
+  SELM_YAML_TRY(parse_integrator(&root, s));
+  SELM_YAML_TRY(parse_noise(&root, s));
+  SELM_YAML_TRY(parse_run(&root, s));
+  SELM_YAML_TRY(parse_output(&root, s));
+  SELM_YAML_TRY(parse_initial(&root, s));
+  SELM_YAML_TRY(parse_checkpoint(&root, s));
+  SELM_YAML_TRY(parse_structures(&root, s));
+  SELM_YAML_TRY(parse_coupling(&root, s));
+  SELM_YAML_TRY(parse_fft(&root, s));
   return SELM_OK;
 }
 

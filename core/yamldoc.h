@@ -69,4 +69,11 @@ int selm_yaml_item_long(const selm_ynode *item, long lo, long hi, long *out);
 /* If rc is SELM_YAML_ABSENT and the key is required, turn it into an error. */
 int selm_yaml_needed(const selm_ynode *map, const char *key, int rc);
 
+/* Pass a failure up, treating an absent optional key (SELM_YAML_ABSENT) as success. */
+#define SELM_YAML_TRY(expr)                                                              \
+  do {                                                                                   \
+    int rc_ = (expr);                                                                    \
+    if (rc_ != SELM_OK && rc_ != SELM_YAML_ABSENT) return rc_;                           \
+  } while (0)
+
 #endif

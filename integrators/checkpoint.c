@@ -8,12 +8,6 @@
 #include "h5io.h"
 #include "selm_version.h"
 
-#define TRY(expr)                                                                        \
-  do {                                                                                   \
-    int rc_ = (expr);                                                                    \
-    if (rc_) return rc_;                                                                 \
-  } while (0)
-
 /* What a continuation must share with the run that wrote the checkpoint: each value
  * is stored under its scene key and compared one by one. */
 typedef struct {
@@ -68,45 +62,45 @@ static int write_all(const selm_sim *sim, selm_h5 *h) {
   const char *g = "/checkpoint";
   fp_entry fp[FP_ENTRIES];
   fingerprint(sim, fp);
-  TRY(selm_h5_group(h, g));
-  TRY(selm_h5_group(h, "/checkpoint/fingerprint"));
+  SELM_TRY(selm_h5_group(h, g));
+  SELM_TRY(selm_h5_group(h, "/checkpoint/fingerprint"));
   for (int i = 0; i < FP_ENTRIES; i++)
-    TRY(selm_h5_attr_double(h, "/checkpoint/fingerprint", fp[i].key, fp[i].value));
-  TRY(selm_h5_attr_string(h, "/checkpoint/fingerprint", "integrator.table",
-                          sim->scene->integrator.table ? sim->scene->integrator.table
-                                                       : ""));
-  TRY(selm_h5_attr_string(h, "/", "selm_version", SELM_VERSION));
-  TRY(selm_h5_dataset_string(h, "/scene", sim->scene->text));
-  TRY(selm_h5_attr_double(h, g, "t", sim->t));
-  TRY(selm_h5_attr_double(h, g, "t_integrator", sim->t_integrator));
-  TRY(selm_h5_attr_long(h, g, "step", sim->step));
-  TRY(selm_h5_attr_long(h, g, "branch", sim->fluid.branch));
-  TRY(selm_h5_attr_long(h, g, "remaps", sim->remaps));
-  TRY(selm_h5_attr_long(h, g, "bond_breaks", sim->breaks_total));
-  TRY(selm_h5_attr_double(h, g, "removed_energy_max", sim->removed_energy_max));
-  TRY(selm_h5_attr_double(h, g, "removed_energy_sum", sim->removed_energy_sum));
+    SELM_TRY(selm_h5_attr_double(h, "/checkpoint/fingerprint", fp[i].key, fp[i].value));
+  SELM_TRY(selm_h5_attr_string(h, "/checkpoint/fingerprint", "integrator.table",
+                               sim->scene->integrator.table ? sim->scene->integrator.table
+                                                            : ""));
+  SELM_TRY(selm_h5_attr_string(h, "/", "selm_version", SELM_VERSION));
+  SELM_TRY(selm_h5_dataset_string(h, "/scene", sim->scene->text));
+  SELM_TRY(selm_h5_attr_double(h, g, "t", sim->t));
+  SELM_TRY(selm_h5_attr_double(h, g, "t_integrator", sim->t_integrator));
+  SELM_TRY(selm_h5_attr_long(h, g, "step", sim->step));
+  SELM_TRY(selm_h5_attr_long(h, g, "branch", sim->fluid.branch));
+  SELM_TRY(selm_h5_attr_long(h, g, "remaps", sim->remaps));
+  SELM_TRY(selm_h5_attr_long(h, g, "bond_breaks", sim->breaks_total));
+  SELM_TRY(selm_h5_attr_double(h, g, "removed_energy_max", sim->removed_energy_max));
+  SELM_TRY(selm_h5_attr_double(h, g, "removed_energy_sum", sim->removed_energy_sum));
   const long *variates = selm_sim_variates((selm_sim *)sim);
-  TRY(selm_h5_attr_long(h, g, "variates", variates ? *variates : 0));
+  SELM_TRY(selm_h5_attr_long(h, g, "variates", variates ? *variates : 0));
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
   if (!sim->overdamped)
-    TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
-                                (const double *)selm_state_fluid(sim->y), n));
+    SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
+                                     (const double *)selm_state_fluid(sim->y), n));
   if (sim->have_noise && sim->noise.thermal)
-    TRY(selm_h5_dataset_doubles(h, "/checkpoint/thermal",
-                                (const double *)sim->noise.thermal, n));
+    SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/thermal",
+                                     (const double *)sim->noise.thermal, n));
   if (sim->have_structures) {
-    TRY(selm_h5_dataset_doubles(h, "/checkpoint/positions",
-                                selm_sim_positions((selm_sim *)sim),
-                                3 * sim->structures.np));
-    TRY(write_alive(h, &sim->structures.ix[SELM_IX_WELL]));
-    TRY(write_alive(h, &sim->structures.ix[SELM_IX_ANGLE]));
+    SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/positions",
+                                     selm_sim_positions((selm_sim *)sim),
+                                     3 * sim->structures.np));
+    SELM_TRY(write_alive(h, &sim->structures.ix[SELM_IX_WELL]));
+    SELM_TRY(write_alive(h, &sim->structures.ix[SELM_IX_ANGLE]));
   }
   return SELM_OK;
 }
 
 int selm_checkpoint_write(const selm_sim *sim, const char *path) {
   selm_h5 h;
-  TRY(selm_h5_create(&h, path, true));
+  SELM_TRY(selm_h5_create(&h, path, true));
   const int rc = write_all(sim, &h);
   const int rc2 = selm_h5_close(&h, rc == SELM_OK);
   return rc ? rc : rc2;
@@ -139,7 +133,8 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
           have, path);
   }
   char *table = NULL;
-  TRY(selm_h5_read_attr_string(f, "/checkpoint/fingerprint", "integrator.table", &table));
+  SELM_TRY(
+      selm_h5_read_attr_string(f, "/checkpoint/fingerprint", "integrator.table", &table));
   const char *mine = sim->scene->integrator.table ? sim->scene->integrator.table : "";
   const int same = !strcmp(table, mine);
   free(table);
@@ -148,47 +143,49 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
                             "differs from the run that wrote the checkpoint %s", path);
   long step, branch, remaps, variates, breaks;
   double t;
-  TRY(selm_h5_read_attr_double(f, g, "t", &t));
+  SELM_TRY(selm_h5_read_attr_double(f, g, "t", &t));
   if (t > sim->scene->duration * (1 + 1e-12))
     return selm_scene_error(
         sim->scene, "run", "the checkpoint %s is at t = %.9g, beyond this run's end %.9g",
         path, t, sim->scene->duration);
   sim->t = t;
-  TRY(selm_h5_read_attr_double(f, g, "t_integrator", &sim->t_integrator));
-  TRY(selm_h5_read_attr_long(f, g, "step", &step));
-  TRY(selm_h5_read_attr_long(f, g, "branch", &branch));
-  TRY(selm_h5_read_attr_long(f, g, "remaps", &remaps));
-  TRY(selm_h5_read_attr_long(f, g, "bond_breaks", &breaks));
-  TRY(selm_h5_read_attr_long(f, g, "variates", &variates));
-  TRY(selm_h5_read_attr_double(f, g, "removed_energy_max", &sim->removed_energy_max));
-  TRY(selm_h5_read_attr_double(f, g, "removed_energy_sum", &sim->removed_energy_sum));
+  SELM_TRY(selm_h5_read_attr_double(f, g, "t_integrator", &sim->t_integrator));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "step", &step));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "branch", &branch));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "remaps", &remaps));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "bond_breaks", &breaks));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "variates", &variates));
+  SELM_TRY(
+      selm_h5_read_attr_double(f, g, "removed_energy_max", &sim->removed_energy_max));
+  SELM_TRY(
+      selm_h5_read_attr_double(f, g, "removed_energy_sum", &sim->removed_energy_sum));
   sim->step = step;
   sim->fluid.branch = (int)branch;
   sim->remaps = remaps;
   sim->breaks_total = breaks;
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
   if (!sim->overdamped)
-    TRY(selm_h5_read_doubles(f, "/checkpoint/state", (double *)selm_state_fluid(sim->y),
-                             n));
+    SELM_TRY(selm_h5_read_doubles(f, "/checkpoint/state",
+                                  (double *)selm_state_fluid(sim->y), n));
   long *count = selm_sim_variates(sim);
   if (count) *count = variates;
   if (sim->have_noise) {
     if (sim->noise.thermal)
-      TRY(selm_h5_read_doubles(f, "/checkpoint/thermal", (double *)sim->noise.thermal,
-                               n));
+      SELM_TRY(selm_h5_read_doubles(f, "/checkpoint/thermal",
+                                    (double *)sim->noise.thermal, n));
   }
   if (sim->have_structures) {
-    TRY(selm_h5_read_doubles(f, "/checkpoint/positions", selm_sim_positions(sim),
-                             3 * sim->structures.np));
-    TRY(read_alive(f, &sim->structures.ix[SELM_IX_WELL]));
-    TRY(read_alive(f, &sim->structures.ix[SELM_IX_ANGLE]));
+    SELM_TRY(selm_h5_read_doubles(f, "/checkpoint/positions", selm_sim_positions(sim),
+                                  3 * sim->structures.np));
+    SELM_TRY(read_alive(f, &sim->structures.ix[SELM_IX_WELL]));
+    SELM_TRY(read_alive(f, &sim->structures.ix[SELM_IX_ANGLE]));
   }
   return SELM_OK;
 }
 
 int selm_checkpoint_read(selm_sim *sim, const char *path) {
   hid_t f;
-  TRY(selm_h5_open_read(path, &f));
+  SELM_TRY(selm_h5_open_read(path, &f));
   int rc = read_all(sim, f, path);
   H5Fclose(f);
   if (rc == SELM_EIO) return selm_fail_context(SELM_EINVAL, "%s: ", path);

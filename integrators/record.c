@@ -8,12 +8,7 @@
 
 #include "error.h"
 #include "selm_version.h"
-
-#define TRY(expr)                                                                        \
-  do {                                                                                   \
-    int rc_ = (expr);                                                                    \
-    if (rc_) return rc_;                                                                 \
-  } while (0)
+#include "stress.h"
 
 static int write_metadata(selm_record *r, const selm_sim *sim) {
   const selm_scene *sc = sim->scene;
@@ -23,92 +18,107 @@ static int write_metadata(selm_record *r, const selm_sim *sim) {
   char now[64];
   const time_t t = time(NULL);
   strftime(now, sizeof now, "%Y-%m-%dT%H:%M:%SZ", gmtime(&t));
-  TRY(selm_h5_attr_string(h, "/", "selm_version", SELM_VERSION));
-  TRY(selm_h5_attr_string(h, "/", "selm_git", SELM_GIT_DESCRIBE));
-  TRY(selm_h5_attr_string(h, "/", "created", now));
-  TRY(selm_h5_attr_string(h, "/", "scene_file", sc->file));
-  TRY(selm_h5_attr_string(h, "/", "name", sc->name ? sc->name : ""));
-  TRY(selm_h5_attr_string(h, "/", "status", "running"));
-  TRY(selm_h5_dataset_string(h, "/scene", sc->text));
+  SELM_TRY(selm_h5_attr_string(h, "/", "selm_version", SELM_VERSION));
+  SELM_TRY(selm_h5_attr_string(h, "/", "selm_git", SELM_GIT_DESCRIBE));
+  SELM_TRY(selm_h5_attr_string(h, "/", "created", now));
+  SELM_TRY(selm_h5_attr_string(h, "/", "scene_file", sc->file));
+  SELM_TRY(selm_h5_attr_string(h, "/", "name", sc->name ? sc->name : ""));
+  SELM_TRY(selm_h5_attr_string(h, "/", "status", "running"));
+  SELM_TRY(selm_h5_dataset_string(h, "/scene", sc->text));
 
   const selm_units *u = &sc->units;
-  TRY(selm_h5_group(h, "/units"));
-  TRY(selm_h5_attr_string(h, "/units", "system", u->name));
-  TRY(selm_h5_attr_string(h, "/units", "length", u->length));
-  TRY(selm_h5_attr_string(h, "/units", "time", u->time));
-  TRY(selm_h5_attr_string(h, "/units", "mass", u->mass));
-  TRY(selm_h5_attr_string(h, "/units", "temperature", u->temperature));
-  TRY(selm_h5_attr_double(h, "/units", "k_B", u->kB));
+  SELM_TRY(selm_h5_group(h, "/units"));
+  SELM_TRY(selm_h5_attr_string(h, "/units", "system", u->name));
+  SELM_TRY(selm_h5_attr_string(h, "/units", "length", u->length));
+  SELM_TRY(selm_h5_attr_string(h, "/units", "time", u->time));
+  SELM_TRY(selm_h5_attr_string(h, "/units", "mass", u->mass));
+  SELM_TRY(selm_h5_attr_string(h, "/units", "temperature", u->temperature));
+  SELM_TRY(selm_h5_attr_double(h, "/units", "k_B", u->kB));
 
   const selm_lattice *lat = &f->lat;
-  TRY(selm_h5_group(h, "/grid"));
-  TRY(selm_h5_attr_ints(h, "/grid", "N", lat->n, 3));
-  TRY(selm_h5_attr_double(h, "/grid", "dx", lat->dx));
-  TRY(selm_h5_attr_doubles(h, "/grid", "L", lat->len, 3));
-  TRY(selm_h5_attr_double(h, "/grid", "zbar", f->zbar));
-  TRY(selm_h5_attr_string(h, "/grid", "nodes",
-                          "q = (i, j, k) dx on the sheared lattice; lab x = q1 + s q3"));
+  SELM_TRY(selm_h5_group(h, "/grid"));
+  SELM_TRY(selm_h5_attr_ints(h, "/grid", "N", lat->n, 3));
+  SELM_TRY(selm_h5_attr_double(h, "/grid", "dx", lat->dx));
+  SELM_TRY(selm_h5_attr_doubles(h, "/grid", "L", lat->len, 3));
+  SELM_TRY(selm_h5_attr_double(h, "/grid", "zbar", f->zbar));
+  SELM_TRY(selm_h5_attr_string(
+      h, "/grid", "nodes", "q = (i, j, k) dx on the sheared lattice; lab x = q1 + s q3"));
 
-  TRY(selm_h5_group(h, "/fluid"));
-  TRY(selm_h5_attr_double(h, "/fluid", "viscosity", f->mu));
-  TRY(selm_h5_attr_double(h, "/fluid", "density", f->rho));
-  TRY(selm_h5_attr_double(h, "/fluid", "temperature", sc->temperature));
+  SELM_TRY(selm_h5_group(h, "/fluid"));
+  SELM_TRY(selm_h5_attr_double(h, "/fluid", "viscosity", f->mu));
+  SELM_TRY(selm_h5_attr_double(h, "/fluid", "density", f->rho));
+  SELM_TRY(selm_h5_attr_double(h, "/fluid", "temperature", sc->temperature));
 
-  TRY(selm_h5_group(h, "/shear"));
-  TRY(selm_h5_attr_string(h, "/shear", "protocol", selm_shear_kind_name(f->shear.kind)));
-  TRY(selm_h5_attr_double(h, "/shear", "rate", f->shear.rate));
-  TRY(selm_h5_attr_double(h, "/shear", "amplitude", f->shear.amplitude));
-  TRY(selm_h5_attr_double(h, "/shear", "omega", f->shear.omega));
-  TRY(selm_h5_attr_string(h, "/shear", "start", sc->start_at_rest ? "rest" : "sheared"));
-  TRY(selm_h5_attr_string(h, "/shear", "background",
-                          "U = shear_rate(t) (z - zbar) e_x; velocity = w + U"));
+  SELM_TRY(selm_h5_group(h, "/shear"));
+  SELM_TRY(
+      selm_h5_attr_string(h, "/shear", "protocol", selm_shear_kind_name(f->shear.kind)));
+  SELM_TRY(selm_h5_attr_double(h, "/shear", "rate", f->shear.rate));
+  SELM_TRY(selm_h5_attr_double(h, "/shear", "amplitude", f->shear.amplitude));
+  SELM_TRY(selm_h5_attr_double(h, "/shear", "omega", f->shear.omega));
+  SELM_TRY(
+      selm_h5_attr_string(h, "/shear", "start", sc->start_at_rest ? "rest" : "sheared"));
+  SELM_TRY(selm_h5_attr_string(h, "/shear", "background",
+                               "U = shear_rate(t) (z - zbar) e_x; velocity = w + U"));
 
   if (sc->temperature > 0) {
     static const char *const schemes[] = {"fdt", "em", "exp"};
-    TRY(selm_h5_group(h, "/noise"));
-    TRY(selm_h5_attr_long(h, "/noise", "seed", (long)sc->noise.seed));
+    SELM_TRY(selm_h5_group(h, "/noise"));
+    SELM_TRY(selm_h5_attr_long(h, "/noise", "seed", (long)sc->noise.seed));
     if (sc->overdamped) {
-      TRY(selm_h5_attr_string(h, "/noise", "scheme", "brownian"));
+      SELM_TRY(selm_h5_attr_string(h, "/noise", "scheme", "brownian"));
     } else {
-      TRY(selm_h5_attr_string(h, "/noise", "scheme", schemes[sc->noise.scheme]));
-      TRY(selm_h5_attr_double(h, "/noise", "base_step", sc->noise.base_step));
-      TRY(selm_h5_attr_double(h, "/noise", "C0",
-                              u->kB * sc->temperature / (f->rho * pow(f->lat.dx, 3))));
+      SELM_TRY(selm_h5_attr_string(h, "/noise", "scheme", schemes[sc->noise.scheme]));
+      SELM_TRY(selm_h5_attr_double(h, "/noise", "base_step", sc->noise.base_step));
+      SELM_TRY(selm_h5_attr_double(
+          h, "/noise", "C0", u->kB * sc->temperature / (f->rho * pow(f->lat.dx, 3))));
     }
   }
-  TRY(selm_h5_group(h, "/integrator"));
-  TRY(selm_h5_attr_string(h, "/integrator", "method", method));
-  TRY(selm_h5_attr_double(h, "/integrator", "step", sc->integrator.step));
-  TRY(selm_h5_attr_double(h, "/integrator", "rtol", sc->integrator.rtol));
-  TRY(selm_h5_attr_double(h, "/integrator", "atol", sc->integrator.atol));
+  SELM_TRY(selm_h5_group(h, "/integrator"));
+  SELM_TRY(selm_h5_attr_string(h, "/integrator", "method", method));
+  SELM_TRY(selm_h5_attr_double(h, "/integrator", "step", sc->integrator.step));
+  SELM_TRY(selm_h5_attr_double(h, "/integrator", "rtol", sc->integrator.rtol));
+  SELM_TRY(selm_h5_attr_double(h, "/integrator", "atol", sc->integrator.atol));
   if (sim->have_structures) {
     const selm_structures *st = &sim->structures;
-    TRY(selm_h5_group(h, "/particles"));
-    TRY(selm_h5_attr_long(h, "/particles", "count", (long)st->np));
-    TRY(selm_h5_attr_long(h, "/particles", "kernel_width", sim->coupling.kernel.width));
+    SELM_TRY(selm_h5_group(h, "/particles"));
+    SELM_TRY(selm_h5_attr_long(h, "/particles", "count", (long)st->np));
+    SELM_TRY(
+        selm_h5_attr_long(h, "/particles", "kernel_width", sim->coupling.kernel.width));
     double *owner = malloc(sizeof *owner * st->np);
     if (!owner) return selm_fail(SELM_ENOMEM, "out of memory");
     for (size_t i = 0; i < st->np; i++) owner[i] = st->owner[i];
     const int rc = selm_h5_dataset_doubles(h, "/particles/structure", owner, st->np);
     free(owner);
-    TRY(rc);
+    SELM_TRY(rc);
     for (int k = 0; k < SELM_IX_KINDS; k++) {
       char name[64];
       snprintf(name, sizeof name, "interactions_%s", selm_ix_name((selm_ix_kind)k));
-      TRY(selm_h5_attr_long(h, "/particles", name, (long)st->ix[k].n));
+      SELM_TRY(selm_h5_attr_long(h, "/particles", name, (long)st->ix[k].n));
     }
   }
   return SELM_OK;
 }
 
-enum { BASE_COLS = 7, MAX_COLS = BASE_COLS + SELM_IX_KINDS + 1 + 6 + 1 };
+enum { BASE_COLS = 8, MAX_COLS = BASE_COLS + SELM_IX_KINDS + 1 + 6 + 1 + 6 };
 
-/* The time-series columns and their units: the fluid's, then with structures the
- * energy per kind, the polymer stress -W/V and the count of broken bonds. */
+/* Whether structure k of the scene is a set of dimers (into is_dimers[k]); any. */
+static bool dimer_structures(const selm_scene *sc, unsigned char *is_dimers) {
+  bool any = false;
+  for (int k = 0; k < sc->nstructures; k++) {
+    if (is_dimers) is_dimers[k] = sc->structures[k].type == SELM_STRUCT_DIMERS;
+    any |= sc->structures[k].type == SELM_STRUCT_DIMERS;
+  }
+  return any;
+}
+
+/* The time-series columns and their units: the fluid's (with the solvent stress
+ * mu shear_rate), then with structures the energy per kind, the polymer stress of
+ * the cut-plane estimator, the count of broken bonds, and with dimers their
+ * orientation tensor M = <z z^T>. */
 typedef struct {
   const char *names[MAX_COLS], *units[MAX_COLS];
   int n;
-  char energy[64], rate[32], stress[64];
+  char energy[64], rate[32], stress[64], area[32];
   char kind[SELM_IX_KINDS][48];
 } columns;
 
@@ -117,10 +127,16 @@ static void make_columns(const selm_sim *sim, columns *c) {
   snprintf(c->energy, sizeof c->energy, "%s %s^2 %s^-2", u->mass, u->length, u->time);
   snprintf(c->rate, sizeof c->rate, "%s^-1", u->time);
   snprintf(c->stress, sizeof c->stress, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
-  static const char *const base[BASE_COLS] = {
-      "step",          "t", "strain", "strain_lattice", "shear_rate", "kinetic_energy",
-      "max_divergence"};
-  const char *const bu[BASE_COLS] = {"1", u->time, "1", "1", c->rate, c->energy, c->rate};
+  snprintf(c->area, sizeof c->area, "%s^2", u->length);
+  static const char *const base[BASE_COLS] = {"step",           "t",
+                                              "strain",         "strain_lattice",
+                                              "shear_rate",     "kinetic_energy",
+                                              "max_divergence", "solvent_stress_xz"};
+  const char *const bu[BASE_COLS] = {"1",     u->time,   "1",     "1",
+                                     c->rate, c->energy, c->rate, c->stress};
+  static const char *const orient[6] = {"orientation_xx", "orientation_yy",
+                                        "orientation_zz", "orientation_xy",
+                                        "orientation_xz", "orientation_yz"};
   static const char *const tau[6] = {"stress_xx", "stress_yy", "stress_zz",
                                      "stress_xy", "stress_xz", "stress_yz"};
   c->n = 0;
@@ -142,6 +158,11 @@ static void make_columns(const selm_sim *sim, columns *c) {
   }
   c->names[c->n] = "bond_breaks";
   c->units[c->n++] = "1";
+  if (!dimer_structures(sim->scene, NULL)) return;
+  for (int k = 0; k < 6; k++) {
+    c->names[c->n] = orient[k];
+    c->units[c->n++] = c->area;
+  }
 }
 
 static const char *const snap_cols[] = {"step", "t", "strain", "strain_lattice"};
@@ -154,24 +175,26 @@ static int create_tables(selm_record *r, selm_sim *sim, const columns *c) {
   char vel[48], len[16];
   snprintf(vel, sizeof vel, "%s %s^-1", u->length, u->time);
   snprintf(len, sizeof len, "%s", u->length);
-  TRY(write_metadata(r, sim));
-  TRY(selm_h5_series_open(&r->h5, "/timeseries", c->n, c->names, c->units, &r->series));
+  SELM_TRY(write_metadata(r, sim));
+  SELM_TRY(
+      selm_h5_series_open(&r->h5, "/timeseries", c->n, c->names, c->units, &r->series));
   const char *const snap_units[] = {"1", u->time, "1", "1"};
-  TRY(selm_h5_series_open(&r->h5, "/fields", 4, snap_cols, snap_units, &r->snap_meta));
+  SELM_TRY(
+      selm_h5_series_open(&r->h5, "/fields", 4, snap_cols, snap_units, &r->snap_meta));
   const hsize_t dims[4] = {3, (hsize_t)f->lat.n[0], (hsize_t)f->lat.n[1],
                            (hsize_t)f->lat.n[2]};
-  TRY(selm_h5_frames_open(&r->h5, "/fields/velocity", 4, dims, &r->velocity));
-  TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "units", vel));
-  TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "layout",
-                          "(snapshot, component, i, j, k): w = velocity - U at node "
-                          "(i, j, k) of the sheared lattice"));
+  SELM_TRY(selm_h5_frames_open(&r->h5, "/fields/velocity", 4, dims, &r->velocity));
+  SELM_TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "units", vel));
+  SELM_TRY(selm_h5_attr_string(&r->h5, "/fields/velocity", "layout",
+                               "(snapshot, component, i, j, k): w = velocity - U at node "
+                               "(i, j, k) of the sheared lattice"));
   if (!sim->have_structures) return SELM_OK;
   const hsize_t pd[2] = {sim->structures.np, 3};
-  TRY(selm_h5_frames_open(&r->h5, "/particles/positions", 2, pd, &r->positions));
-  TRY(selm_h5_attr_string(&r->h5, "/particles/positions", "units", len));
-  TRY(selm_h5_attr_string(&r->h5, "/particles/positions", "layout",
-                          "(row of /timeseries, particle, xyz): unwrapped lab "
-                          "positions (continuous across Lees-Edwards boundaries)"));
+  SELM_TRY(selm_h5_frames_open(&r->h5, "/particles/positions", 2, pd, &r->positions));
+  SELM_TRY(selm_h5_attr_string(&r->h5, "/particles/positions", "units", len));
+  SELM_TRY(selm_h5_attr_string(&r->h5, "/particles/positions", "layout",
+                               "(row of /timeseries, particle, xyz): unwrapped lab "
+                               "positions (continuous across Lees-Edwards boundaries)"));
   const char *const bunits[] = {u->time, "1", "1", "1", len};
   return selm_h5_series_open(&r->h5, "/events/bond_breaks", 5, break_cols, bunits,
                              &r->breaks);
@@ -204,16 +227,17 @@ static int reopen_tables(selm_record *r, selm_sim *sim, const columns *c) {
   const hid_t f = r->h5.file;
   const double step = (double)sim->step;
   hsize_t rows, frames, breaks = 0;
-  TRY(count_before(f, "/timeseries/step", step, false, &rows));
-  TRY(count_before(f, "/fields/step", step, false, &frames));
-  TRY(selm_h5_series_reopen(&r->h5, "/timeseries", c->n, c->names, rows, &r->series));
-  TRY(selm_h5_series_reopen(&r->h5, "/fields", 4, snap_cols, frames, &r->snap_meta));
-  TRY(selm_h5_frames_reopen(&r->h5, "/fields/velocity", frames, &r->velocity));
+  SELM_TRY(count_before(f, "/timeseries/step", step, false, &rows));
+  SELM_TRY(count_before(f, "/fields/step", step, false, &frames));
+  SELM_TRY(
+      selm_h5_series_reopen(&r->h5, "/timeseries", c->n, c->names, rows, &r->series));
+  SELM_TRY(selm_h5_series_reopen(&r->h5, "/fields", 4, snap_cols, frames, &r->snap_meta));
+  SELM_TRY(selm_h5_frames_reopen(&r->h5, "/fields/velocity", frames, &r->velocity));
   if (!sim->have_structures) return SELM_OK;
-  TRY(count_before(f, "/events/bond_breaks/step", step, true, &breaks));
-  TRY(selm_h5_frames_reopen(&r->h5, "/particles/positions", rows, &r->positions));
-  TRY(selm_h5_series_reopen(&r->h5, "/events/bond_breaks", 5, break_cols, breaks,
-                            &r->breaks));
+  SELM_TRY(count_before(f, "/events/bond_breaks/step", step, true, &breaks));
+  SELM_TRY(selm_h5_frames_reopen(&r->h5, "/particles/positions", rows, &r->positions));
+  SELM_TRY(selm_h5_series_reopen(&r->h5, "/events/bond_breaks", 5, break_cols, breaks,
+                                 &r->breaks));
   char note[128];
   snprintf(note, sizeof note, "running (resumed at step %ld)", sim->step);
   return selm_h5_attr_string(&r->h5, "/", "status", note);
@@ -224,6 +248,13 @@ int selm_record_open(selm_record *r, const char *path, bool force, bool append,
   memset(r, 0, sizeof *r);
   r->xyz = malloc(sizeof *r->xyz * 3 * sim->fluid.lat.nreal);
   if (!r->xyz) return selm_fail(SELM_ENOMEM, "out of memory");
+  if (dimer_structures(sim->scene, NULL)) {
+    if (!(r->is_dimers = malloc((size_t)sim->scene->nstructures))) {
+      free(r->xyz);
+      return selm_fail(SELM_ENOMEM, "out of memory");
+    }
+    dimer_structures(sim->scene, r->is_dimers);
+  }
   columns c;
   make_columns(sim, &c);
   r->ncol = c.n;
@@ -232,7 +263,9 @@ int selm_record_open(selm_record *r, const char *path, bool force, bool append,
       append ? selm_h5_open_append(&r->h5, path) : selm_h5_create(&r->h5, path, force);
   if (rc) {
     free(r->xyz);
+    free(r->is_dimers);
     r->xyz = NULL;
+    r->is_dimers = NULL;
     return rc;
   }
   rc = append ? reopen_tables(r, sim, &c) : create_tables(r, sim, &c);
@@ -256,32 +289,38 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
                           s,
                           selm_shear_rate(&f->shear, t),
                           w ? selm_fluid_kinetic_energy(f, w) : 0.0,
-                          w ? selm_fluid_max_divergence(f, s, w, &sim->fft) : 0.0};
+                          w ? selm_fluid_max_divergence(f, s, w, &sim->fft) : 0.0,
+                          f->mu * selm_shear_rate(&f->shear, t)};
   r->ffts += sim->fft.count - before;
+  static const int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
   if (sim->have_structures) {
     const double *X = selm_sim_positions(sim);
     selm_coupling *c = &sim->coupling;
-    selm_coupling_forces(c, f, s, X); /* energies and virial at this state */
+    SELM_TRY(selm_coupling_forces(c, f, s, X)); /* energies at this state */
     int k = BASE_COLS;
     double total = 0;
     for (int q = 0; q < SELM_IX_KINDS; q++) total += (row[k++] = c->energy[q]);
     row[k++] = total;
-    const double V = f->lat.len[0] * f->lat.len[1] * f->lat.len[2];
-    static const int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
-    for (int q = 0; q < 6; q++) /* tension positive: -W/V, symmetrised */
-      row[k++] =
-          -0.5 *
-          (c->virial[3 * ij[q][0] + ij[q][1]] + c->virial[3 * ij[q][1] + ij[q][0]]) / V;
+    double tau[9];
+    SELM_TRY(selm_stress_cutplane(&sim->structures, &f->lat, s, X, tau));
+    for (int q = 0; q < 6; q++) /* symmetric for central and rotation-invariant forces */
+      row[k++] = 0.5 * (tau[3 * ij[q][0] + ij[q][1]] + tau[3 * ij[q][1] + ij[q][0]]);
     row[k++] = (double)sim->breaks_total;
-    TRY(selm_h5_frames_append(&r->positions, X));
+    if (r->is_dimers) {
+      double M[9];
+      long count;
+      selm_stress_orientation(&sim->structures, &f->lat, s, X, r->is_dimers, M, &count);
+      for (int q = 0; q < 6; q++) row[k++] = M[3 * ij[q][0] + ij[q][1]];
+    }
+    SELM_TRY(selm_h5_frames_append(&r->positions, X));
     for (size_t b = 0; b < sim->nbreaks; b++) {
       const selm_break_event *e = &sim->breaks[b];
       const double ev[5] = {e->t, (double)e->step, e->i, e->j, e->r};
-      TRY(selm_h5_series_append(&r->breaks, ev));
+      SELM_TRY(selm_h5_series_append(&r->breaks, ev));
     }
     sim->nbreaks = 0;
   }
-  TRY(selm_h5_series_append(&r->series, row));
+  SELM_TRY(selm_h5_series_append(&r->series, row));
   return selm_h5_flush(&r->h5);
 }
 
@@ -293,36 +332,37 @@ int selm_record_snapshot(selm_record *r, selm_sim *sim) {
   selm_lattice_to_xyz(&f->lat, sim->fft.real, r->xyz, 3);
   const double meta[4] = {(double)sim->step, sim->t, selm_shear_strain(&f->shear, sim->t),
                           selm_fluid_strain(f, sim->t)};
-  TRY(selm_h5_frames_append(&r->velocity, r->xyz));
-  TRY(selm_h5_series_append(&r->snap_meta, meta));
+  SELM_TRY(selm_h5_frames_append(&r->velocity, r->xyz));
+  SELM_TRY(selm_h5_series_append(&r->snap_meta, meta));
   return selm_h5_flush(&r->h5);
 }
 
 static int write_stats(selm_record *r, const selm_run_stats *st) {
   selm_h5 *h = &r->h5;
   const char *g = "/run_statistics";
-  TRY(selm_h5_group(h, g));
-  TRY(selm_h5_attr_long(h, g, "steps", st->steps));
-  TRY(selm_h5_attr_long(h, g, "step_attempts", st->integrator.attempts));
-  TRY(selm_h5_attr_long(h, g, "error_test_failures", st->integrator.error_fails));
-  TRY(selm_h5_attr_long(h, g, "nonlinear_iterations", st->integrator.nonlin_iters));
-  TRY(selm_h5_attr_long(h, g, "rhs_explicit", st->rhs_explicit));
-  TRY(selm_h5_attr_long(h, g, "rhs_implicit", st->rhs_implicit));
-  TRY(selm_h5_attr_long(h, g, "linear_solves", st->linear_solves));
-  TRY(selm_h5_attr_long(h, g, "mobility_solves", st->mobility_solves));
-  TRY(selm_h5_attr_long(h, g, "remaps", st->remaps));
-  TRY(selm_h5_attr_double(h, g, "remap_removed_energy_max", st->removed_energy_max));
-  TRY(selm_h5_attr_double(h, g, "remap_removed_energy_mean", st->removed_energy_mean));
-  TRY(selm_h5_attr_long(h, g, "normal_variates", st->variates));
-  TRY(selm_h5_attr_long(h, g, "checkpoints", st->checkpoints));
-  TRY(selm_h5_attr_long(h, g, "first_step", st->step0));
-  TRY(selm_h5_attr_long(h, g, "particles", st->particles));
-  TRY(selm_h5_attr_long(h, g, "bond_breaks", st->bond_breaks));
-  TRY(selm_h5_attr_long(h, g, "fene_retries", st->fene_retries));
-  TRY(selm_h5_attr_long(h, g, "ffts_step", st->ffts_step));
-  TRY(selm_h5_attr_long(h, g, "ffts_output", st->ffts_output));
-  TRY(selm_h5_attr_double(h, g, "wall_seconds", st->wall_seconds));
-  TRY(selm_h5_attr_double(h, g, "last_step_size", st->integrator.last_step));
+  SELM_TRY(selm_h5_group(h, g));
+  SELM_TRY(selm_h5_attr_long(h, g, "steps", st->steps));
+  SELM_TRY(selm_h5_attr_long(h, g, "step_attempts", st->integrator.attempts));
+  SELM_TRY(selm_h5_attr_long(h, g, "error_test_failures", st->integrator.error_fails));
+  SELM_TRY(selm_h5_attr_long(h, g, "nonlinear_iterations", st->integrator.nonlin_iters));
+  SELM_TRY(selm_h5_attr_long(h, g, "rhs_explicit", st->rhs_explicit));
+  SELM_TRY(selm_h5_attr_long(h, g, "rhs_implicit", st->rhs_implicit));
+  SELM_TRY(selm_h5_attr_long(h, g, "linear_solves", st->linear_solves));
+  SELM_TRY(selm_h5_attr_long(h, g, "mobility_solves", st->mobility_solves));
+  SELM_TRY(selm_h5_attr_long(h, g, "remaps", st->remaps));
+  SELM_TRY(selm_h5_attr_double(h, g, "remap_removed_energy_max", st->removed_energy_max));
+  SELM_TRY(
+      selm_h5_attr_double(h, g, "remap_removed_energy_mean", st->removed_energy_mean));
+  SELM_TRY(selm_h5_attr_long(h, g, "normal_variates", st->variates));
+  SELM_TRY(selm_h5_attr_long(h, g, "checkpoints", st->checkpoints));
+  SELM_TRY(selm_h5_attr_long(h, g, "first_step", st->step0));
+  SELM_TRY(selm_h5_attr_long(h, g, "particles", st->particles));
+  SELM_TRY(selm_h5_attr_long(h, g, "bond_breaks", st->bond_breaks));
+  SELM_TRY(selm_h5_attr_long(h, g, "fene_retries", st->fene_retries));
+  SELM_TRY(selm_h5_attr_long(h, g, "ffts_step", st->ffts_step));
+  SELM_TRY(selm_h5_attr_long(h, g, "ffts_output", st->ffts_output));
+  SELM_TRY(selm_h5_attr_double(h, g, "wall_seconds", st->wall_seconds));
+  SELM_TRY(selm_h5_attr_double(h, g, "last_step_size", st->integrator.last_step));
   return SELM_OK;
 }
 
@@ -340,6 +380,8 @@ int selm_record_close(selm_record *r, const selm_run_stats *st, const char *stat
   const int rc2 =
       r->h5.path ? selm_h5_close(&r->h5, r->append || (keep && !rc)) : SELM_OK;
   free(r->xyz);
+  free(r->is_dimers);
   r->xyz = NULL;
+  r->is_dimers = NULL;
   return rc ? rc : rc2;
 }

@@ -18,6 +18,7 @@ typedef struct {
   selm_h5_frames positions; /* /particles/positions, with each row (structures) */
   selm_h5_series breaks;    /* /events/bond_breaks */
   double *xyz;              /* one snapshot in output layout */
+  unsigned char *is_dimers; /* per scene structure (NULL: no dimers) */
   int ncol;                 /* time-series columns */
   bool append;              /* an earlier output continued: never deleted */
   long ffts;                /* FFTs spent on output */

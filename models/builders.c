@@ -133,12 +133,6 @@ int selm_build_dimers(const selm_scene *sc, const selm_scene_structure *x, int o
 
 /* --- structures from a file (docs/scene-format.md, "structure files") --- */
 
-#define TRY(expr)                                                                        \
-  do {                                                                                   \
-    int rc_ = (expr);                                                                    \
-    if (rc_ != SELM_OK && rc_ != SELM_YAML_ABSENT) return rc_;                           \
-  } while (0)
-
 static int read_file_text(const char *path, char **text, size_t *len) {
   FILE *fp = fopen(path, "rb");
   if (!fp) return selm_fail(SELM_EINVAL, "%s: cannot open", path);
@@ -164,24 +158,24 @@ static int file_interaction(const selm_ynode *it, long first, long np,
                                      "break", "theta0", "members", NULL};
   if (it->node->type != YAML_MAPPING_NODE)
     return selm_yaml_error(it, NULL, "an interaction is a mapping with a type");
-  TRY(selm_yaml_keys(it, keys));
+  SELM_YAML_TRY(selm_yaml_keys(it, keys));
   int type = 0;
-  TRY(selm_yaml_needed(it, "type", selm_yaml_enum(it, "type", types, &type)));
+  SELM_YAML_TRY(selm_yaml_needed(it, "type", selm_yaml_enum(it, "type", types, &type)));
   const selm_ix_kind kind = (selm_ix_kind)type;
   double p[4] = {0, 0, 0, 3};
-  TRY(selm_yaml_needed(it, "K", selm_yaml_double(it, "K", &p[0])));
+  SELM_YAML_TRY(selm_yaml_needed(it, "K", selm_yaml_double(it, "K", &p[0])));
   if (!(p[0] > 0)) return selm_yaml_error(it, "K", "must be positive");
   switch (kind) {
   case SELM_IX_HARMONIC:
-    TRY(selm_yaml_double(it, "rest", &p[1]));
+    SELM_YAML_TRY(selm_yaml_double(it, "rest", &p[1]));
     break;
   case SELM_IX_FENE:
   case SELM_IX_WELL:
-    TRY(selm_yaml_needed(it, "r0", selm_yaml_double(it, "r0", &p[1])));
+    SELM_YAML_TRY(selm_yaml_needed(it, "r0", selm_yaml_double(it, "r0", &p[1])));
     if (!(p[1] > 0)) return selm_yaml_error(it, "r0", "must be positive");
     if (kind == SELM_IX_WELL) {
-      TRY(selm_yaml_needed(it, "sigma", selm_yaml_double(it, "sigma", &p[2])));
-      TRY(selm_yaml_double(it, "break", &p[3]));
+      SELM_YAML_TRY(selm_yaml_needed(it, "sigma", selm_yaml_double(it, "sigma", &p[2])));
+      SELM_YAML_TRY(selm_yaml_double(it, "break", &p[3]));
       if (!(p[2] > 0) || !(p[3] > 0))
         return selm_yaml_error(it, "sigma", "sigma and break must be positive");
       p[3] *= p[2]; /* break_at in length units */
@@ -189,7 +183,7 @@ static int file_interaction(const selm_ynode *it, long first, long np,
     break;
   case SELM_IX_ANGLE: {
     double deg = 0;
-    TRY(selm_yaml_needed(it, "theta0", selm_yaml_double(it, "theta0", &deg)));
+    SELM_YAML_TRY(selm_yaml_needed(it, "theta0", selm_yaml_double(it, "theta0", &deg)));
     p[1] = deg * M_PI / 180;
     break;
   }
@@ -197,8 +191,8 @@ static int file_interaction(const selm_ynode *it, long first, long np,
     break;
   }
   selm_ynode mem;
-  TRY(selm_yaml_needed(it, "members",
-                       selm_yaml_child(it, "members", YAML_SEQUENCE_NODE, &mem)));
+  SELM_YAML_TRY(selm_yaml_needed(
+      it, "members", selm_yaml_child(it, "members", YAML_SEQUENCE_NODE, &mem)));
   const int arity = selm_ix_arity(kind);
   for (size_t i = 0; i < selm_yaml_seq_len(&mem); i++) {
     selm_ynode t;
@@ -211,7 +205,7 @@ static int file_interaction(const selm_ynode *it, long first, long np,
       selm_ynode v;
       long idx;
       selm_yaml_seq_item(&t, (size_t)k, &v);
-      TRY(selm_yaml_item_long(&v, 0, np - 1, &idx));
+      SELM_YAML_TRY(selm_yaml_item_long(&v, 0, np - 1, &idx));
       m[k] = (int)(first + idx);
     }
     if (selm_ix_list_add(&s->ix[kind], m, p))
@@ -224,9 +218,10 @@ static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat
                                 selm_structures *s) {
   static const char *const keys[] = {"particles", "forces", "interactions", NULL};
   selm_ynode root, parts, ix, forces;
-  TRY(selm_yaml_root(y, &root));
-  TRY(selm_yaml_keys(&root, keys));
-  TRY(selm_yaml_needed(&root, "particles",
+  SELM_YAML_TRY(selm_yaml_root(y, &root));
+  SELM_YAML_TRY(selm_yaml_keys(&root, keys));
+  SELM_YAML_TRY(
+      selm_yaml_needed(&root, "particles",
                        selm_yaml_child(&root, "particles", YAML_SEQUENCE_NODE, &parts)));
   const long first = (long)s->np, np = (long)selm_yaml_seq_len(&parts);
   if (np == 0) return selm_yaml_error(&root, "particles", "lists no particle");
@@ -238,7 +233,7 @@ static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat
     double x[3];
     for (int c = 0; c < 3; c++) {
       selm_yaml_seq_item(&p, (size_t)c, &v);
-      TRY(selm_yaml_item_double(&v, &x[c]));
+      SELM_YAML_TRY(selm_yaml_item_double(&v, &x[c]));
     }
     if (selm_structures_add(s, x, owner) < 0)
       return selm_fail(SELM_ENOMEM, "out of memory");
@@ -257,7 +252,7 @@ static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat
         return selm_yaml_error(&p, NULL, "a force is a vector [fx, fy, fz]");
       for (int c = 0; c < 3; c++) {
         selm_yaml_seq_item(&p, (size_t)c, &v);
-        TRY(selm_yaml_item_double(&v, &s->fext[3 * (first + i) + c]));
+        SELM_YAML_TRY(selm_yaml_item_double(&v, &s->fext[3 * (first + i) + c]));
       }
     }
   }
@@ -265,7 +260,7 @@ static int parse_structure_file(selm_yaml *y, int owner, const selm_lattice *lat
     for (size_t i = 0; i < selm_yaml_seq_len(&ix); i++) {
       selm_ynode it;
       selm_yaml_seq_item(&ix, i, &it);
-      TRY(file_interaction(&it, first, np, s));
+      SELM_YAML_TRY(file_interaction(&it, first, np, s));
     }
   /* Make the structure contiguous: particles given in different periodic images are
    * moved next to the particles they are bonded to (minimum images at zero strain). */

@@ -250,7 +250,8 @@ void selm_fluid_stokes(const selm_fluid *f, double s, const double complex *src,
       continue;
     }
     const double complex p =
-        md.dd > 0 ? (md.d[0] * a[0] + md.d[1] * a[ns] + md.d[2] * a[2 * ns]) / md.dd : 0.0;
+        md.dd > 0 ? (md.d[0] * a[0] + md.d[1] * a[ns] + md.d[2] * a[2 * ns]) / md.dd
+                  : 0.0;
     const double inv = 1.0 / (f->mu * -md.lap);
     for (int c = 0; c < 3; c++) dst[c * ns + md.idx] = inv * (a[c * ns] - p * md.d[c]);
   }

@@ -128,6 +128,46 @@ static double triple_energy(selm_ix_kind kind, const double *p, const double u[3
   return E;
 }
 
+void selm_ix_members(const selm_ix_list *l, size_t n, const selm_lattice *lat, double s,
+                     const double *X, double *x) {
+  const int a = kinds[l->kind].arity;
+  const int *m = l->idx + n * (size_t)a;
+  /* pairs from the first member, triples from the middle one (the angle's vertex) */
+  const int ref = a == 2 ? 0 : 1;
+  for (int k = 0; k < a; k++) {
+    double d[3];
+    disp(lat, s, X, m[ref], m[k], d);
+    for (int c = 0; c < 3; c++) x[3 * k + c] = X[3 * m[ref] + c] + d[c];
+  }
+}
+
+bool selm_ix_eval(selm_ix_kind kind, const double *p, const double *x, double *f,
+                  double *energy) {
+  if (kinds[kind].arity == 2) {
+    double r[3], dE;
+    for (int c = 0; c < 3; c++) r[c] = x[3 + c] - x[c];
+    const double rr = norm3(r);
+    if (!pair_energy(kind, p, rr, energy, &dE)) return false;
+    for (int c = 0; c < 3; c++) { /* on the second member; the first gets -f */
+      f[3 + c] = rr > 0 ? -dE * r[c] / rr : 0.0;
+      f[c] = -f[3 + c];
+    }
+    return true;
+  }
+  double u[3], v[3], gu[3], gv[3];
+  for (int c = 0; c < 3; c++) {
+    u[c] = x[c] - x[3 + c];
+    v[c] = x[6 + c] - x[3 + c];
+  }
+  *energy = triple_energy(kind, p, u, v, gu, gv);
+  for (int c = 0; c < 3; c++) {
+    f[c] = -gu[c];
+    f[6 + c] = -gv[c];
+    f[3 + c] = gu[c] + gv[c];
+  }
+  return true;
+}
+
 int selm_ix_forces(const selm_ix_list *l, const selm_lattice *lat, double s,
                    const double *X, double *F, double *energy, double W[9],
                    selm_ix_violation *viol) {
@@ -138,39 +178,25 @@ int selm_ix_forces(const selm_ix_list *l, const selm_lattice *lat, double s,
     if (!l->alive[n]) continue;
     const int *m = l->idx + n * (size_t)a;
     const double *p = l->par + n * (size_t)np;
-    if (a == 2) {
-      double r[3], e, dE;
-      disp(lat, s, X, m[0], m[1], r);
-      const double rr = norm3(r);
-      if (!pair_energy(l->kind, p, rr, &e, &dE)) {
-        if (viol && !viol->hit) *viol = (selm_ix_violation){true, m[0], m[1], rr, p[1]};
-        rc = SELM_ENUMERIC;
-        continue;
-      }
-      E += e;
-      if (rr == 0) continue;
-      double f[3]; /* on m[1]; m[0] gets -f */
+    double x[9], f[9], e;
+    selm_ix_members(l, n, lat, s, X, x);
+    if (!selm_ix_eval(l->kind, p, x, f, &e)) {
+      if (viol && !viol->hit)
+        *viol = (selm_ix_violation){
+            true, m[0], m[1], norm3((double[3]){x[3] - x[0], x[4] - x[1], x[5] - x[2]}),
+            p[1]};
+      rc = SELM_ENUMERIC;
+      continue;
+    }
+    E += e;
+    /* W = sum_k (x_k - x_ref) (x) f_k: independent of the reference as sum_k f_k = 0 */
+    for (int k = 0; k < a; k++) {
+      double r[3];
       for (int c = 0; c < 3; c++) {
-        f[c] = -dE * r[c] / rr;
-        F[3 * m[1] + c] += f[c];
-        F[3 * m[0] + c] -= f[c];
+        F[3 * m[k] + c] += f[3 * k + c];
+        r[c] = x[3 * k + c] - x[c];
       }
-      virial_add(W, r, f);
-    } else {
-      double u[3], v[3], gu[3], gv[3];
-      disp(lat, s, X, m[1], m[0], u);
-      disp(lat, s, X, m[1], m[2], v);
-      E += triple_energy(l->kind, p, u, v, gu, gv);
-      double fi[3], fk[3];
-      for (int c = 0; c < 3; c++) {
-        fi[c] = -gu[c];
-        fk[c] = -gv[c];
-        F[3 * m[0] + c] += fi[c];
-        F[3 * m[2] + c] += fk[c];
-        F[3 * m[1] + c] -= fi[c] + fk[c];
-      }
-      virial_add(W, u, fi);
-      virial_add(W, v, fk);
+      virial_add(W, r, f + 3 * k);
     }
   }
   *energy += E;
@@ -188,7 +214,7 @@ int selm_ix_break(selm_ix_list *l, const selm_lattice *lat, double s, const doub
     double r[3];
     disp(lat, s, X, m[0], m[1], r);
     const double rr = norm3(r);
-    if (fabs(rr - p[1]) > p[3]) {
+    if (rr - p[1] > p[3]) { /* stretched past break_at (DESIGN §7), not compressed */
       l->alive[n] = 0;
       broke++;
       if (on_break) on_break(m[0], m[1], rr, ctx);

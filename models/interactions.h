@@ -1,12 +1,12 @@
 /* The interaction library (DESIGN.md §7): energies, forces and virials of the
  * microstructures' bonded interactions, with sheared minimum images.
  *
- *   harmonic       E = K/2 (r - l)^2                     (6.4, 6.9; l = 0: Hookean)
- *   fene           E = -K r0^2/2 log(1 - (r/r0)^2)       (6.1, physical sign)
- *   bending        E = K/2 |t_ij - t_jk|^2               (6.5, 6.10), t_ij = (X_i -
- * X_j)/r_ij gaussian_well  E = -sigma^2 K exp(-(r - r0)^2/2 sigma^2)  (6.11, with its
- * minus; breaks irreversibly when |r - r0| > break_at) angle          E = -K cos(theta -
- * theta0)            (6.12), theta at the middle particle
+ *   harmonic       E = K/2 (r - l)^2                        (6.4, 6.9; l = 0: Hookean)
+ *   fene           E = -K r0^2/2 log(1 - (r/r0)^2)          (6.1, physical sign)
+ *   bending        E = K/2 |t_ij - t_jk|^2, t_ij = (X_i - X_j)/r_ij       (6.5, 6.10)
+ *   gaussian_well  E = -sigma^2 K exp(-(r - r0)^2/2 sigma^2)  (6.11, with its minus;
+ *                  breaks irreversibly when r - r0 > break_at)
+ *   angle          E = -K cos(theta - theta0), theta at the middle particle     (6.12)
  *
  * The virial of an interaction is W = sum_m (x_m - x_ref) (x) f_m over its members with
  * image-consistent positions; the polymer stress is -W/V (tension positive; §8). */
@@ -61,6 +61,18 @@ typedef struct {
 int selm_ix_forces(const selm_ix_list *l, const selm_lattice *lat, double s,
                    const double *X, double *F, double *energy, double W[9],
                    selm_ix_violation *viol);
+
+/* The image-consistent positions x (3 per member) of interaction n of l at strain s:
+ * the sheared minimum images of the members relative to the first member of a pair
+ * or the middle member of a triple, which keeps its lab position. */
+void selm_ix_members(const selm_ix_list *l, size_t n, const selm_lattice *lat, double s,
+                     const double *X, double *x);
+
+/* One interaction of the kind with parameters p on its members at image-consistent
+ * positions x: forces f (3 per member, summing to zero) and *energy. False where it
+ * is not defined (a FENE bond at r >= r0). */
+bool selm_ix_eval(selm_ix_kind kind, const double *p, const double *x, double *f,
+                  double *energy);
 
 /* Break the gaussian_well bonds of l stretched beyond break_at; calls on_break for
  * each and returns how many broke. */

@@ -66,3 +66,7 @@ set_tests_properties(test_tracer_diffusion PROPERTIES ENVIRONMENT OMP_NUM_THREAD
 add_test(NAME test_dimer_equilibrium_overdamped COMMAND test_dimer_equilibrium overdamped)
 set_tests_properties(test_dimer_equilibrium_overdamped PROPERTIES LABELS "overdamped;heavy"
                      ENVIRONMENT OMP_NUM_THREADS=1)
+
+# Rheology (label rheology)
+selm_test(test_stress rheology)
+selm_test(test_rheology_fit rheology)

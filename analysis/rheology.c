@@ -1,0 +1,219 @@
+/* Rheology from stress time series: see rheology.h for the estimators and
+ * DESIGN.md §8 for the definitions. */
+#include "rheology.h"
+
+#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_statistics_double.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "error.h"
+#include "stats.h"
+
+enum { MIN_BLOCKS = 5, MAX_BLOCKS = 50, MSER_BATCH = 5 };
+
+size_t selm_rheo_mser5(const double *x, size_t n) {
+  const size_t nb = n / MSER_BATCH;
+  if (nb < 2) return 0;
+  double *b = malloc(sizeof *b * nb);
+  if (!b) return 0;
+  for (size_t j = 0; j < nb; j++)
+    b[j] = gsl_stats_mean(x + j * MSER_BATCH, 1, MSER_BATCH);
+  /* statistic(d) = sum_{j >= d} (b_j - mean_d)^2 / (nb - d)^2 over d <= nb / 2 */
+  size_t best = 0;
+  double best_stat = INFINITY;
+  for (size_t d = 0; d <= nb / 2; d++) {
+    const size_t m = nb - d;
+    const double mean = gsl_stats_mean(b + d, 1, m);
+    double ss = 0;
+    for (size_t j = d; j < nb; j++) ss += (b[j] - mean) * (b[j] - mean);
+    const double stat = ss / ((double)m * (double)m);
+    if (stat < best_stat) {
+      best_stat = stat;
+      best = d;
+    }
+  }
+  free(b);
+  return best * MSER_BATCH;
+}
+
+/* Mean and sd/sqrt(B) of the means of B consecutive blocks of len values of x. */
+static selm_estimate block_estimate(const double *x, size_t len, int blocks) {
+  double means[MAX_BLOCKS];
+  for (int j = 0; j < blocks; j++) means[j] = gsl_stats_mean(x + (size_t)j * len, 1, len);
+  const double mean = gsl_stats_mean(means, 1, (size_t)blocks);
+  return (selm_estimate){mean,
+                         gsl_stats_sd_m(means, 1, (size_t)blocks, mean) / sqrt(blocks)};
+}
+
+/* Block layout for a series with integrated autocorrelation time tau (samples):
+ * blocks of at least 10 tau, at most MAX_BLOCKS of them. */
+static int block_layout(size_t n, double tau, size_t *len, int *blocks) {
+  size_t l = (size_t)ceil(10.0 * tau);
+  if (l < 1) l = 1;
+  size_t b = n / l;
+  if (b > MAX_BLOCKS) b = MAX_BLOCKS;
+  if (b < MIN_BLOCKS) return 0;
+  *len = n / b;
+  *blocks = (int)b;
+  return 1;
+}
+
+static size_t first_at(const double *t, size_t n, double t0) {
+  size_t i = 0;
+  while (i < n && t[i] < t0) i++;
+  return i;
+}
+
+int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const double *txx,
+                         const double *tzz, const double *const M[6], double rate,
+                         double t_transient, selm_rheo_steady *out) {
+  if (n < 16) return selm_fail(SELM_EINVAL, "steady-shear fit: %zu rows are too few", n);
+  const size_t i0 =
+      t_transient < 0 ? selm_rheo_mser5(txz, n) : first_at(t, n, t_transient);
+  out->detected = t_transient < 0;
+  if (i0 + 16 > n)
+    return selm_fail(SELM_EINVAL, "steady-shear fit: too few rows after t = %g",
+                     t_transient);
+  out->t_transient = t[i0];
+  const size_t m = n - i0;
+  selm_stats_summary s;
+  SELM_TRY(selm_stats_summarize(txz + i0, m, &s));
+  out->tau = s.tau;
+  size_t len;
+  if (!block_layout(m, s.tau, &len, &out->blocks))
+    return selm_fail(
+        SELM_EINVAL,
+        "steady-shear fit: %zu rows after t = %g are fewer than %d blocks of "
+        "10 autocorrelation times (%.3g rows): run longer",
+        m, t[i0], MIN_BLOCKS, s.tau);
+  out->samples = len * (size_t)out->blocks;
+  double *n1 = malloc(sizeof *n1 * m);
+  if (!n1) return selm_fail(SELM_ENOMEM, "out of memory");
+  for (size_t i = 0; i < m; i++) n1[i] = txx[i0 + i] - tzz[i0 + i];
+  out->tau_xz = block_estimate(txz + i0, len, out->blocks);
+  out->n1 = block_estimate(n1, len, out->blocks);
+  out->have_M = M != NULL;
+  if (M) {
+    for (int c = 0; c < 6; c++) out->M[c] = block_estimate(M[c] + i0, len, out->blocks);
+    for (size_t i = 0; i < m; i++) n1[i] = M[0][i0 + i] + M[1][i0 + i] + M[2][i0 + i];
+    out->trM = block_estimate(n1, len, out->blocks);
+  }
+  free(n1);
+  /* eta_p = tau_xz / rate, Psi_1 = N_1 / rate^2 (DESIGN §8); undefined at rate 0 */
+  const double r = fabs(rate) > 0 ? rate : NAN;
+  out->eta_p = (selm_estimate){out->tau_xz.value / r, out->tau_xz.se / fabs(r)};
+  out->psi1 = (selm_estimate){out->n1.value / (r * r), out->n1.se / (r * r)};
+  return SELM_OK;
+}
+
+/* Least squares of tau_xz(t) = g0 [G' sin wt + G'' cos wt] + c over rows [a, b). */
+static int fit_period(const double *t, const double *txz, size_t a, size_t b,
+                      double omega, double gamma0, double coef[3]) {
+  const size_t m = b - a;
+  gsl_matrix *X = gsl_matrix_alloc(m, 3);
+  gsl_vector *y = gsl_vector_alloc(m), *c = gsl_vector_alloc(3);
+  gsl_matrix *cov = gsl_matrix_alloc(3, 3);
+  gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(m, 3);
+  int rc = SELM_OK;
+  if (!X || !y || !c || !cov || !w) {
+    rc = selm_fail(SELM_ENOMEM, "out of memory");
+  } else {
+    for (size_t i = 0; i < m; i++) {
+      gsl_matrix_set(X, i, 0, gamma0 * sin(omega * t[a + i]));
+      gsl_matrix_set(X, i, 1, gamma0 * cos(omega * t[a + i]));
+      gsl_matrix_set(X, i, 2, 1.0);
+      gsl_vector_set(y, i, txz[a + i]);
+    }
+    double chisq;
+    if (gsl_multifit_linear(X, y, c, cov, &chisq, w))
+      rc = selm_fail(SELM_ENUMERIC, "oscillatory fit: least squares failed");
+    for (int k = 0; k < 3; k++) coef[k] = gsl_vector_get(c, (size_t)k);
+  }
+  gsl_multifit_linear_free(w);
+  gsl_matrix_free(cov);
+  gsl_vector_free(c);
+  gsl_vector_free(y);
+  gsl_matrix_free(X);
+  return rc;
+}
+
+int selm_rheo_oscillatory_fit(const double *t, size_t n, const double *txz, double omega,
+                              double gamma0, double t_transient,
+                              selm_rheo_oscillatory *out) {
+  if (!(omega > 0) || !(gamma0 != 0) || n < 2)
+    return selm_fail(SELM_EINVAL,
+                     "oscillatory fit: needs omega > 0, gamma0 != 0 and rows");
+  const double period = 2 * M_PI / omega;
+  const double dt = (t[n - 1] - t[0]) / (double)(n - 1);
+  if (period < 8 * dt)
+    return selm_fail(SELM_EINVAL,
+                     "oscillatory fit: %.3g rows per period are too few (at least 8): "
+                     "write rows more often",
+                     period / dt);
+  /* every whole period from the first row (or the given transient) on */
+  const size_t start = t_transient < 0 ? 0 : first_at(t, n, t_transient);
+  if (start >= n)
+    return selm_fail(SELM_EINVAL, "oscillatory fit: nothing after t = %g", t_transient);
+  const double t0 = t[start];
+  const int K = (int)floor((t[n - 1] - t0 + 0.5 * dt) / period);
+  if (K < 1) return selm_fail(SELM_EINVAL, "oscillatory fit: less than one whole period");
+  double *g = malloc(sizeof *g * 3 * (size_t)K); /* G', G'', c per period */
+  if (!g) return selm_fail(SELM_ENOMEM, "out of memory");
+  int rc = SELM_OK;
+  size_t a = start;
+  for (int k = 0; k < K && !rc; k++) {
+    size_t b = first_at(t, n, t0 + (k + 1) * period - 0.5 * dt);
+    double coef[3];
+    rc = fit_period(t, txz, a, b, omega, gamma0, coef);
+    g[k] = coef[0];
+    g[K + k] = coef[1];
+    g[2 * K + k] = coef[2];
+    a = b;
+  }
+  if (rc) {
+    free(g);
+    return rc;
+  }
+  /* transient: the later of the MSER-5 cut points of the per-period G' and G'' */
+  int k0 = 0;
+  if (t_transient < 0) {
+    const size_t c1 = selm_rheo_mser5(g, (size_t)K),
+                 c2 = selm_rheo_mser5(g + K, (size_t)K);
+    k0 = (int)(c1 > c2 ? c1 : c2);
+  }
+  out->detected = t_transient < 0;
+  out->t_transient = t0 + k0 * period;
+  const int P = K - k0;
+  /* blocks of round(2 tau) whole periods, 2 tau the statistical inefficiency of the
+   * per-period fits (Geyer; taken as 1 below 16 periods): one period each while the
+   * periods are uncorrelated */
+  size_t len = 1;
+  if (P >= 16) {
+    selm_stats_summary s1, s2;
+    rc = selm_stats_summarize(g + k0, (size_t)P, &s1);
+    if (!rc) rc = selm_stats_summarize(g + K + k0, (size_t)P, &s2);
+    if (!rc) len = (size_t)fmax(1.0, round(2 * fmax(s1.tau, s2.tau)));
+  }
+  int B = (int)((size_t)P / len);
+  if (B > MAX_BLOCKS) {
+    B = MAX_BLOCKS;
+    len = (size_t)P / MAX_BLOCKS;
+  }
+  if (rc || B < 2) {
+    free(g);
+    return rc ? rc
+              : selm_fail(
+                    SELM_EINVAL,
+                    "oscillatory fit: %d whole periods after the transient are fewer "
+                    "than 2 blocks: run longer",
+                    P);
+  }
+  out->periods = B * (int)len;
+  out->blocks = B;
+  out->G1 = block_estimate(g + k0, len, B);
+  out->G2 = block_estimate(g + K + k0, len, B);
+  out->offset = block_estimate(g + 2 * K + k0, len, B);
+  free(g);
+  return SELM_OK;
+}

@@ -1,0 +1,227 @@
+/* Benchmark: the time of one step in each regime beside the time of the FFTs and
+ * normal variates that step needs, both measured in the same process, so the ratio
+ * says how much of a step is work other than FFTs and random numbers (ratios, not
+ * absolute times, compare across machines).
+ *
+ * Cases: grid N in {27, 36, 64, 128} (or the sizes given as arguments) times the
+ * regimes fluid (no structures), dimers (1000 particles as 500 FENE dimers in the
+ * fluid) and overdamped (the same dimers, regime: overdamped), each at T = 0 and at
+ * T = 300 K (paper units, noise scheme exp for the fluid regimes).
+ *
+ * One line per case, stable for comparison across commits:
+ *   bench regimes N=<n> regime=<fluid|dimers|overdamped> T=<T> threads=<t>
+ *     method=<integrator> steps=<timed steps> step_ms=<median step>
+ *     ffts_per_step=<component transforms> variates_per_step=<normals>
+ *     fft_ms=<one component transform> fft_pair3_ms=<r2c + c2r of 3 components>
+ *     variate_ns=<one normal> model_ms=<ffts*fft_ms + variates*variate_ns>
+ *     ratio=<step_ms / model_ms, inf if the step does neither>
+ *     state_B_per_pt=<state N_Vector> fft_B_per_pt=<FFT work arrays>
+ *     heap_B_per_pt=<all heap selm_sim_create allocated>
+ * fft_ms is a third of the 3-component pair on the simulation's own plans, halved
+ * (the statistics count component transforms in either direction); variate_ns is
+ * selm_rng_normals drawing 4 at a time as the noise layer does, in an OpenMP loop
+ * like the layer's. Bytes are per grid point (N^3): state is the integrator's state
+ * vector (the positions alone in the overdamped regime), fft the plan's real and
+ * spectral arrays, heap everything malloc'ed while building the simulation (state,
+ * the integrator's work vectors, noise layer, coupling, FFTW plans). Times are
+ * medians of individually timed calls, robust to other load on the machine. */
+#include <malloc.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "progress.h"
+#include "rng.h"
+#include "sim.h"
+
+enum { REGIME_FLUID, REGIME_DIMERS, REGIME_OVERDAMPED };
+static const char *const regime_names[3] = {"fluid", "dimers", "overdamped"};
+
+static int cmp_double(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double median(double *v, int n) {
+  qsort(v, (size_t)n, sizeof *v, cmp_double);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+enum { MAX_SAMPLES = 4096 };
+
+/* Median seconds of one r2c + c2r pair of 3 components on the simulation's plans. */
+static double fft_pair3(selm_fft *fft, double budget) {
+  static double t[MAX_SAMPLES];
+  for (size_t i = 0; i < 3 * fft->lat->nreal; i++) fft->real[i] = (double)(i % 17) - 8;
+  selm_fft_forward(fft, 3); /* warm the caches */
+  selm_fft_backward(fft, fft->spec, 3);
+  int n = 0;
+  const double start = selm_wall_seconds();
+  do {
+    const double t0 = selm_wall_seconds();
+    selm_fft_forward(fft, 3);
+    selm_fft_backward(fft, fft->spec, 3);
+    t[n++] = selm_wall_seconds() - t0;
+  } while (n < MAX_SAMPLES && (n < 5 || selm_wall_seconds() - start < budget));
+  return median(t, n);
+}
+
+/* Median seconds per normal variate of the project's generator, drawn 4 at a time
+ * (as the noise layer draws a mode's) in an OpenMP loop (as the layer's slabs). */
+static double variate_seconds(void) {
+  enum { BATCH = 1 << 14, SAMPLES = 31 };
+  double t[SAMPLES], acc = 0;
+  for (int k = 0; k < SAMPLES; k++) {
+    const double t0 = selm_wall_seconds();
+#pragma omp parallel for schedule(static) reduction(+ : acc)
+    for (int i = 0; i < BATCH; i++) {
+      double x[4];
+      selm_rng_normals(1, SELM_STREAM_TEST, (uint64_t)k, (uint64_t)i, 4, x);
+      acc += x[0] + x[1] + x[2] + x[3];
+    }
+    t[k] = (selm_wall_seconds() - t0) / (4.0 * BATCH);
+  }
+  if (acc == 1e300) puts(""); /* keep the loop */
+  return median(t, SAMPLES);
+}
+
+static size_t heap_in_use(void) {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+/* The scene of a case as YAML text. */
+static void scene_text(char *text, size_t size, int n, int regime, double T) {
+  const bool od = regime == REGIME_OVERDAMPED, thermal = T > 0;
+  char noise[64] = "", initial[256] = "", structures[256] = "";
+  if (thermal)
+    snprintf(noise, sizeof noise, "noise: {%sseed: 1}\n", od ? "" : "scheme: exp, ");
+  if (!od)
+    snprintf(initial, sizeof initial, "%s",
+             thermal ? "initial: {type: zero, thermal: true}\n"
+                     : "initial:\n  type: modes\n  modes:\n"
+                       "    - {m: [1, 0, 1], amplitude: [0.1, 0.0, -0.1]}\n");
+  /* scenes/dimers.yaml's dimers; overdamped, a FENE bond this soft (K r0^2 / 2kT =
+   * 0.07) puts many of 500 bonds within one step's Brownian displacement of r0 and
+   * the explicit predictor fails within a few steps, so there the bond is a Hookean
+   * one of the same K (same relaxation time, same work per step) */
+  if (regime != REGIME_FLUID)
+    snprintf(structures, sizeof structures,
+             "structures: [{type: dimers, count: 500, seed: 2, bond: {type: %s, "
+             "K: 8.9796e3%s}}]\n",
+             od ? "harmonic" : "fene", od ? "" : ", r0: 200");
+  snprintf(text, size,
+           "units: paper\n%sgrid: {N: %d, dx: 11.25}\n"
+           "fluid: {viscosity: 6.0221e5%s}\ntemperature: %g\n"
+           "shear: {protocol: steady, rate: 0.05}\n"
+           "integrator: {%s}\n%srun: {steps: 1000000}\n%s%sfft: {planner: measure}\n",
+           od ? "regime: overdamped\n" : "", n, od ? "" : ", density: 6.0221e2", T,
+           od ? "method: trapezoidal, step: 200"
+              : "method: imex, table: ARK324L2SA, step: 0.1",
+           noise, structures, initial);
+}
+
+static int bench(int n, int regime, double T) {
+  char text[2048];
+  scene_text(text, sizeof text, n, regime, T);
+  selm_scene sc;
+  selm_sim sim;
+  if (selm_scene_parse("bench", text, strlen(text), &sc)) {
+    fprintf(stderr, "bench: %s\n", selm_last_error());
+    return 1;
+  }
+  const size_t heap0 = heap_in_use();
+  if (selm_sim_create(&sc, 0, &sim)) {
+    fprintf(stderr, "bench: %s\n", selm_last_error());
+    selm_scene_free(&sc);
+    return 1;
+  }
+  const size_t heap = heap_in_use() - heap0;
+  /* N = 128: a few steps only; smaller grids: at least 5 steps and 1 s */
+  const int warm = n >= 128 ? 1 : 2, min_steps = n >= 128 ? 3 : 5;
+  const double budget = n >= 128 ? 0.0 : 1.0;
+  int rc = 0;
+  for (int i = 0; i < warm && !rc; i++) rc = selm_sim_step(&sim, INFINITY);
+  static double t[MAX_SAMPLES];
+  const long *vp = selm_sim_variates(&sim);
+  const long f0 = sim.fft.count, v0 = vp ? *vp : 0;
+  int steps = 0;
+  const double start = selm_wall_seconds();
+  while (!rc && steps < MAX_SAMPLES &&
+         (steps < min_steps || selm_wall_seconds() - start < budget)) {
+    const double t0 = selm_wall_seconds();
+    rc = selm_sim_step(&sim, INFINITY);
+    t[steps++] = selm_wall_seconds() - t0;
+  }
+  if (rc) {
+    fprintf(stderr, "bench: %s\n", selm_last_error());
+    selm_sim_free(&sim);
+    selm_scene_free(&sc);
+    return 1;
+  }
+  const double ffts = (double)(sim.fft.count - f0) / steps;
+  const double vars = (double)((vp ? *vp : 0) - v0) / steps;
+  const double step = median(t, steps);
+  const double pair = fft_pair3(&sim.fft, n >= 128 ? 0.5 : 0.3);
+  const double tf = pair / 6, tv = variate_seconds();
+  const double model = ffts * tf + vars * tv;
+  const double pts = (double)sim.fluid.lat.nreal;
+  const double state = sim.overdamped ? sizeof(double) * 3.0 * sim.structures.np
+                                      : sizeof(double) * (double)N_VGetLength(sim.y);
+  const double fftb = sizeof(double) * 3.0 * sim.fluid.lat.nreal +
+                      sizeof(double complex) * 3.0 * sim.fluid.lat.nspec;
+  char method[96];
+  snprintf(method, sizeof method, "%s", selm_sim_method(&sim));
+  for (char *p = method; *p; p++)
+    if (*p == ' ') *p = '-';
+  char ratio[32];
+  if (model > 0)
+    snprintf(ratio, sizeof ratio, "%.3f", step / model);
+  else
+    snprintf(ratio, sizeof ratio, "inf");
+  printf("bench regimes N=%d regime=%s T=%g threads=%d method=%s steps=%d step_ms=%.4f "
+         "ffts_per_step=%.1f variates_per_step=%.0f fft_ms=%.5f fft_pair3_ms=%.4f "
+         "variate_ns=%.2f model_ms=%.4f ratio=%s state_B_per_pt=%.1f fft_B_per_pt=%.1f "
+         "heap_B_per_pt=%.1f\n",
+         n, regime_names[regime], T, omp_get_max_threads(), method, steps, 1e3 * step,
+         ffts, vars, 1e3 * tf, 1e3 * pair, 1e9 * tv, 1e3 * model, ratio, state / pts,
+         fftb / pts, (double)heap / pts);
+  fflush(stdout);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  /* arguments (optional, any order): grid sizes, regime names, T=<temperature> */
+  int sizes[8] = {27, 36, 64, 128}, nsizes = 0, regimes[3], nregimes = 0;
+  double temps[2] = {0, 300};
+  int ntemps = 0;
+  for (int i = 1; i < argc; i++) {
+    int r = 0;
+    while (r < 3 && strcmp(argv[i], regime_names[r])) r++;
+    if (r < 3 && nregimes < 3)
+      regimes[nregimes++] = r;
+    else if (!strncmp(argv[i], "T=", 2) && ntemps < 2)
+      temps[ntemps++] = atof(argv[i] + 2);
+    else if (atoi(argv[i]) > 0 && nsizes < 8)
+      sizes[nsizes++] = atoi(argv[i]);
+    else {
+      fprintf(stderr, "usage: bench_regimes [N ...] [fluid|dimers|overdamped ...] "
+                      "[T=<temperature> ...]\n");
+      return 2;
+    }
+  }
+  if (!nsizes) nsizes = 4;
+  if (!nregimes)
+    for (; nregimes < 3; nregimes++) regimes[nregimes] = nregimes;
+  if (!ntemps) ntemps = 2;
+  for (int i = 0; i < nsizes; i++)
+    for (int r = 0; r < nregimes; r++)
+      for (int k = 0; k < ntemps; k++)
+        if (bench(sizes[i], regimes[r], temps[k])) return 1;
+  return 0;
+}
