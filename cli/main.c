@@ -2,6 +2,8 @@
  *
  *   selm run SCENE [-o OUT.h5] [--force] [-q] [--resume CHECKPOINT]
  *   selm check SCENE      validate and build a scene, run nothing
+ *   selm sweep SCENE [-o DIR] [--force] [-q]   run every point of the scene's sweep
+ *   selm rheology OUT.h5 [--transient T]        fit the rheology of an output
  *   selm demo [-o OUT.h5] [--force] [-q]   run the built-in demo scene
  *   selm --version | selm help | selm run --help
  *
@@ -16,10 +18,12 @@
 
 #include "demo_scene.h"
 #include "error.h"
+#include "output_fit.h"
 #include "run.h"
 #include "scene.h"
 #include "sim.h"
 #include "selm_version.h"
+#include "sweep.h"
 
 enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2, EXIT_NUMERIC = 3, EXIT_INTERRUPTED = 130 };
 
@@ -48,12 +52,20 @@ static const char usage_text[] =
     "                 output.file, else SCENE.h5 in the current directory)\n"
     "  check SCENE.yaml\n"
     "                 parse and validate the scene, run nothing\n"
+    "  sweep SCENE.yaml [-o DIR] [--force] [-q]\n"
+    "                 run the scene at every value of its sweep section, each point\n"
+    "                 to DIR/point_<i>.h5 (default DIR: sweep.directory, else\n"
+    "                 SCENE_sweep), then DIR/summary.h5 and DIR/summary.csv; run again,\n"
+    "                 it completes only the points not yet done (--force: all)\n"
+    "  rheology OUT.h5 [--transient T]\n"
+    "                 fit an output: steady eta_p, Psi_1, M; oscillatory G', G''\n"
+    "                 (transient: averaging starts at time T; default detected)\n"
     "  demo [-o OUT.h5] [--force] [-q]\n"
     "                 run the built-in demo scene (scenes/demo.yaml) to demo.h5\n"
     "  help           this text\n"
     "\n"
     "options:\n"
-    "  -o, --output FILE  output file\n"
+    "  -o, --output FILE  output file (sweep: the directory)\n"
     "  --force            overwrite an existing output file\n"
     "  --resume FILE      continue from a checkpoint (scene key checkpoint)\n"
     "  -q, --quiet        no progress line and no statistics\n"
@@ -114,13 +126,24 @@ typedef struct {
   const char *scene;
   const char *output;
   const char *resume;
+  double transient; /* rheology: < 0 detect */
   bool force, quiet, help;
 } cli_args;
 
 static int parse_args(int argc, char **argv, bool want_scene, cli_args *a) {
   memset(a, 0, sizeof *a);
+  a->transient = -1;
   for (int i = 0; i < argc; i++) {
     const char *s = argv[i];
+    if (!strcmp(s, "--transient")) {
+      char *end = NULL;
+      if (++i < argc) a->transient = strtod(argv[i], &end);
+      if (i >= argc || end == argv[i] || *end || !(a->transient >= 0)) {
+        fprintf(stderr, "selm: --transient needs a time >= 0\n");
+        return EXIT_USAGE;
+      }
+      continue;
+    }
     if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
       if (++i >= argc) {
         fprintf(stderr, "selm: %s needs a file name\n", s);
@@ -191,6 +214,30 @@ static int check_scene(selm_scene *sc, const char *path) {
   return 0;
 }
 
+static int sweep_scene(const selm_scene *sc, const cli_args *a) {
+  selm_sweep_options opt = {.directory = a->output,
+                            .force = a->force,
+                            .quiet = a->quiet,
+                            .progress = !a->quiet && isatty(fileno(stderr)),
+                            .stop = &stop_requested};
+  install_signal_handlers();
+  const int rc = selm_sweep_run(sc, &opt, NULL);
+  if (rc) fprintf(stderr, "selm: %s\n", selm_last_error());
+  return exit_code(rc);
+}
+
+static int rheology(const cli_args *a) {
+  selm_rheo_output r;
+  const int rc = selm_rheo_output_fit(a->scene, a->transient, &r);
+  if (rc) {
+    fprintf(stderr, "selm: %s\n", selm_last_error());
+    return exit_code(rc);
+  }
+  printf("%s:\n", a->scene);
+  selm_rheo_output_print(&r, stdout);
+  return r.fit_rc ? EXIT_RUNTIME : 0;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) return usage(stderr, EXIT_USAGE);
   const char *cmd = argv[1];
@@ -201,8 +248,9 @@ int main(int argc, char **argv) {
   if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h"))
     return usage(stdout, 0);
   const bool is_run = !strcmp(cmd, "run"), is_check = !strcmp(cmd, "check"),
-             is_demo = !strcmp(cmd, "demo");
-  if (!is_run && !is_check && !is_demo) {
+             is_demo = !strcmp(cmd, "demo"), is_sweep = !strcmp(cmd, "sweep"),
+             is_rheology = !strcmp(cmd, "rheology");
+  if (!is_run && !is_check && !is_demo && !is_sweep && !is_rheology) {
     fprintf(stderr, "selm: unknown command '%s'\n", cmd);
     return usage(stderr, EXIT_USAGE);
   }
@@ -210,6 +258,11 @@ int main(int argc, char **argv) {
   int code = parse_args(argc - 2, argv + 2, !is_demo, &a);
   if (code) return code;
   if (a.help) return usage(stdout, 0);
+  if (a.transient >= 0 && !is_rheology) {
+    fprintf(stderr, "selm: --transient is an option of selm rheology\n");
+    return EXIT_USAGE;
+  }
+  if (is_rheology) return rheology(&a);
   selm_scene sc;
   const int rc = is_demo ? selm_scene_parse("demo.yaml (built in)", selm_demo_scene,
                                             strlen(selm_demo_scene), &sc)
@@ -218,9 +271,12 @@ int main(int argc, char **argv) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
     return exit_code(rc);
   }
-  if (is_check && a.resume) {
-    fprintf(stderr, "selm: check takes no --resume\n");
+  if ((is_check || is_sweep) && a.resume) {
+    fprintf(stderr, "selm: %s takes no --resume (a sweep resumes its points itself)\n",
+            cmd);
     code = EXIT_USAGE;
+  } else if (is_sweep) {
+    code = sweep_scene(&sc, &a);
   } else if (is_check) {
     code = check_scene(&sc, a.scene);
   } else {

@@ -378,6 +378,61 @@ int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *
   return read_attr(file, obj, name, H5T_NATIVE_LONG, v);
 }
 
+int selm_h5_read_string(hid_t file, const char *path, char **v) {
+  *v = NULL;
+  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+  if (d < 0) return selm_fail(SELM_EIO, "no dataset %s", path);
+  hid_t t = H5Dget_type(d);
+  const size_t n = H5Tget_size(t);
+  int rc = SELM_OK;
+  if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) > 0)
+    rc = selm_fail(SELM_EIO, "dataset %s is not a fixed-length string", path);
+  else if (!(*v = calloc(n + 1, 1)))
+    rc = selm_fail(SELM_ENOMEM, "out of memory");
+  else if (H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, *v) < 0)
+    rc = selm_fail(SELM_EIO, "cannot read dataset %s", path);
+  H5Tclose(t);
+  H5Dclose(d);
+  return rc;
+}
+
+bool selm_h5_exists(hid_t file, const char *path) {
+  char part[1024];
+  snprintf(part, sizeof part, "%s", path);
+  for (char *p = strchr(part + 1, '/');; p = strchr(p + 1, '/')) {
+    if (p) *p = '\0';
+    if (H5Lexists(file, part, H5P_DEFAULT) <= 0) return false;
+    if (!p) return true;
+    *p = '/';
+  }
+}
+
+int selm_h5_read_column(hid_t file, const char *path, double **v, size_t *n) {
+  *v = NULL;
+  *n = 0;
+  hid_t d = H5Dopen2(file, path, H5P_DEFAULT);
+  if (d < 0) return selm_fail(SELM_EIO, "cannot open dataset %s", path);
+  hid_t sp = H5Dget_space(d);
+  const hssize_t have = H5Sget_simple_extent_npoints(sp);
+  int rc = SELM_OK;
+  if (have < 0 || H5Sget_simple_extent_ndims(sp) != 1)
+    rc = selm_fail(SELM_EIO, "dataset %s is not one column", path);
+  else if (have > 0 && !(*v = malloc((size_t)have * sizeof **v)))
+    rc = selm_fail(SELM_ENOMEM, "out of memory");
+  else if (have > 0 &&
+           H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, *v) < 0)
+    rc = selm_fail(SELM_EIO, "cannot read dataset %s", path);
+  if (rc) {
+    free(*v);
+    *v = NULL;
+  } else {
+    *n = (size_t)have;
+  }
+  H5Sclose(sp);
+  H5Dclose(d);
+  return rc;
+}
+
 int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char **v) {
   hid_t a = H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) return selm_fail(SELM_EIO, "no attribute %s on %s", name, obj);

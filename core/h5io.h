@@ -87,6 +87,12 @@ int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, doub
 int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *v);
 /* *v is malloc'd; the caller frees it. */
 int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char **v);
+/* A scalar string dataset (as selm_h5_dataset_string writes); *v malloc'd. */
+int selm_h5_read_string(hid_t file, const char *path, char **v);
+/* Does the object at path exist (its parent groups too)? */
+bool selm_h5_exists(hid_t file, const char *path);
+/* A whole 1-D double dataset of any length; *v malloc'd (NULL when empty). */
+int selm_h5_read_column(hid_t file, const char *path, double **v, size_t *n);
 
 /* Read the last frame of dataset dset in file path; its frame dims must equal dims.
  * frame receives prod(dims) doubles. */

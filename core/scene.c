@@ -697,11 +697,91 @@ static int parse_fft(const selm_ynode *root, selm_scene *s) {
   return SELM_OK;
 }
 
+/* sweep: the parameter must already be in the scene (its base value, which also
+ * fixes where the value goes in the text), and the values are a list or a range. */
+static int parse_sweep_values(const selm_ynode *sw, selm_scene *s) {
+  static const char *const spacings[] = {"log", "linear", NULL};
+  const bool list = selm_yaml_has(sw, "values");
+  const bool range = selm_yaml_has(sw, "from") || selm_yaml_has(sw, "to") ||
+                     selm_yaml_has(sw, "points") || selm_yaml_has(sw, "spacing");
+  if (list == range)
+    return selm_yaml_error(sw, "values",
+                           "give either values (a list) or from, to and points");
+  if (list) {
+    selm_ynode seq;
+    SELM_YAML_TRY(selm_yaml_child(sw, "values", YAML_SEQUENCE_NODE, &seq));
+    const size_t n = selm_yaml_seq_len(&seq);
+    if (n < 1 || n > 10000)
+      return selm_yaml_error(sw, "values", "must hold 1 to 10000 numbers (got %zu)", n);
+    if (!(s->sweep.values = malloc(n * sizeof(double))))
+      return selm_fail(SELM_ENOMEM, "out of memory");
+    s->sweep.nvalues = (int)n;
+    for (size_t i = 0; i < n; i++) {
+      selm_ynode it;
+      selm_yaml_seq_item(&seq, i, &it);
+      SELM_YAML_TRY(selm_yaml_item_double(&it, &s->sweep.values[i]));
+    }
+    return SELM_OK;
+  }
+  double from, to;
+  long points;
+  int spacing = 0;
+  NEED(sw, "from", selm_yaml_double(sw, "from", &from));
+  NEED(sw, "to", selm_yaml_double(sw, "to", &to));
+  NEED(sw, "points", selm_yaml_long(sw, "points", 2, 10000, &points));
+  SELM_YAML_TRY(selm_yaml_enum(sw, "spacing", spacings, &spacing));
+  if (spacing == 0) {
+    SELM_YAML_TRY(positive(sw, "from", from));
+    SELM_YAML_TRY(positive(sw, "to", to));
+  }
+  if (!(s->sweep.values = malloc((size_t)points * sizeof(double))))
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  s->sweep.nvalues = (int)points;
+  for (long i = 0; i < points; i++) {
+    const double u = (double)i / (double)(points - 1);
+    s->sweep.values[i] = i == points - 1 ? to
+                         : spacing == 0  ? from * pow(to / from, u)
+                                         : from + u * (to - from);
+  }
+  return SELM_OK;
+}
+
+static int parse_sweep(const selm_ynode *root, selm_scene *s) {
+  static const char *const keys[] = {"parameter", "from",      "to",
+                                     "points",    "spacing",   "values",
+                                     "directory", "transient", NULL};
+  selm_ynode sw, at;
+  s->sweep.transient = -1;
+  int rc = section(root, "sweep", keys, &sw);
+  if (rc) return rc;
+  NEED(&sw, "parameter", selm_yaml_string(&sw, "parameter", &s->sweep.parameter));
+  const char *p = s->sweep.parameter;
+  if (!strncmp(p, "sweep", 5) && (p[5] == '.' || p[5] == '\0'))
+    return selm_yaml_error(&sw, "parameter", "cannot sweep the sweep section itself");
+  if (selm_yaml_locate(root, p, &at))
+    return selm_yaml_error(&sw, "parameter",
+                           "'%s' is not in the scene: give it its base value there", p);
+  if (at.node->type != YAML_SCALAR_NODE ||
+      at.node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+    return selm_yaml_error(&sw, "parameter", "'%s' is not a number in the scene", p);
+  double base;
+  SELM_YAML_TRY(selm_yaml_item_double(&at, &base));
+  s->sweep.span[0] = at.node->start_mark.index;
+  s->sweep.span[1] = at.node->end_mark.index;
+  SELM_YAML_TRY(parse_sweep_values(&sw, s));
+  SELM_YAML_TRY(selm_yaml_string(&sw, "directory", &s->sweep.directory));
+  rc = selm_yaml_double(&sw, "transient", &s->sweep.transient);
+  if (rc == SELM_OK && !(s->sweep.transient >= 0))
+    return selm_yaml_error(&sw, "transient",
+                           "must be >= 0 (a time), or left out to detect it");
+  return rc == SELM_YAML_ABSENT ? SELM_OK : rc;
+}
+
 static int parse_document(selm_yaml *y, selm_scene *s) {
   static const char *const keys[] = {
       "name",       "units",      "regime",   "grid", "fluid",  "temperature",
       "shear",      "integrator", "noise",    "run",  "output", "initial",
-      "checkpoint", "structures", "coupling", "fft",  NULL};
+      "checkpoint", "structures", "coupling", "fft",  "sweep",  NULL};
   selm_ynode root;
   SELM_YAML_TRY(selm_yaml_root(y, &root));
   SELM_YAML_TRY(selm_yaml_keys(&root, keys));
@@ -721,6 +801,7 @@ static int parse_document(selm_yaml *y, selm_scene *s) {
   SELM_YAML_TRY(parse_structures(&root, s));
   SELM_YAML_TRY(parse_coupling(&root, s));
   SELM_YAML_TRY(parse_fft(&root, s));
+  SELM_YAML_TRY(parse_sweep(&root, s));
   return SELM_OK;
 }
 
@@ -793,6 +874,9 @@ void selm_scene_free(selm_scene *s) {
     free(s->structures[i].path);
   }
   free(s->structures);
+  free(s->sweep.parameter);
+  free(s->sweep.values);
+  free(s->sweep.directory);
   free(s->lines);
   memset(s, 0, sizeof *s);
 }
@@ -817,4 +901,33 @@ int selm_scene_error(const selm_scene *s, const char *key, const char *fmt, ...)
   va_end(ap);
   return selm_fail(SELM_EINVAL, "%s:%d: %s: %s", s->file, selm_scene_line(s, key), key,
                    reason);
+}
+
+void selm_scene_format_number(double x, char *buf, size_t cap) {
+  for (int prec = 1; prec <= 17; prec++) {
+    snprintf(buf, cap, "%.*g", prec, x);
+    if (strtod(buf, NULL) == x) return;
+  }
+}
+
+int selm_scene_sweep_point(const selm_scene *base, int i, selm_scene *point) {
+  memset(point, 0, sizeof *point);
+  if (!base->sweep.parameter || i < 0 || i >= base->sweep.nvalues)
+    return selm_fail(SELM_EINVAL, "%s: no sweep point %d", base->file, i);
+  char value[32];
+  selm_scene_format_number(base->sweep.values[i], value, sizeof value);
+  const size_t a = base->sweep.span[0], b = base->sweep.span[1], len = strlen(base->text);
+  const size_t n = a + strlen(value) + (len - b);
+  char *text = malloc(n + 1);
+  if (!text) return selm_fail(SELM_ENOMEM, "out of memory");
+  snprintf(text, n + 1, "%.*s%s%s", (int)a, base->text, value, base->text + b);
+  int rc = selm_scene_parse(base->file, text, n, point);
+  free(text);
+  if (rc == SELM_EINVAL) {
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", selm_last_error());
+    rc = selm_fail(SELM_EINVAL, "%s (sweep point %d: %s = %s)", msg, i,
+                   base->sweep.parameter, value);
+  }
+  return rc;
 }

@@ -138,6 +138,17 @@ typedef struct {
 
   selm_fft_planner fft_planner;
 
+  /* sweep: one scalar of the scene varied over a list of values (selm sweep;
+   * docs/scene-format.md). selm run ignores it and runs the scene as written. */
+  struct {
+    char *parameter; /* dotted path of the swept scalar; NULL: not a sweep */
+    double *values;
+    int nvalues;
+    size_t span[2];   /* the scalar's bytes [start, end) in text */
+    char *directory;  /* NULL: <scene stem>_sweep in the current directory */
+    double transient; /* for the summary's fits; < 0: detected */
+  } sweep;
+
   selm_scene_keyline *lines;
   int nlines;
 } selm_scene;
@@ -149,6 +160,13 @@ int selm_scene_load(const char *path, selm_scene *scene);
 int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene *scene);
 
 void selm_scene_free(selm_scene *scene);
+
+/* Point i of a sweep: the scene text with the swept scalar replaced by value i,
+ * parsed and validated like any scene (a failure names the point and the value). */
+int selm_scene_sweep_point(const selm_scene *base, int i, selm_scene *point);
+
+/* The shortest %g text of x that reads back as x. */
+void selm_scene_format_number(double x, char *buf, size_t cap);
 
 /* The line of key (dotted path), or of its nearest recorded parent; 0 if none. */
 int selm_scene_line(const selm_scene *scene, const char *key);

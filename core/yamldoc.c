@@ -220,6 +220,40 @@ int selm_yaml_child(const selm_ynode *map, const char *key, yaml_node_type_t kin
   return SELM_OK;
 }
 
+int selm_yaml_locate(const selm_ynode *map, const char *path, selm_ynode *out) {
+  *out = *map;
+  const char *p = path;
+  while (*p) {
+    const size_t n = strcspn(p, ".[");
+    char key[64];
+    if (n == 0 || n >= sizeof key || out->node->type != YAML_MAPPING_NODE)
+      return SELM_YAML_ABSENT;
+    memcpy(key, p, n);
+    key[n] = '\0';
+    selm_ynode v;
+    if (value_of(out, key, &v)) return SELM_YAML_ABSENT;
+    *out = v;
+    p += n;
+    while (*p == '[') { /* key[i][j]... */
+      char *end;
+      const long i = strtol(p + 1, &end, 10);
+      if (end == p + 1 || *end != ']' || out->node->type != YAML_SEQUENCE_NODE || i < 0 ||
+          (size_t)i >= selm_yaml_seq_len(out))
+        return SELM_YAML_ABSENT;
+      selm_ynode item;
+      selm_yaml_seq_item(out, (size_t)i, &item);
+      *out = item;
+      p = end + 1;
+    }
+    if (*p == '.') {
+      if (!*++p) return SELM_YAML_ABSENT;
+    } else if (*p) {
+      return SELM_YAML_ABSENT;
+    }
+  }
+  return p == path ? SELM_YAML_ABSENT : SELM_OK;
+}
+
 /* A plain (unquoted), non-null scalar's text, or an error. */
 static int plain_text(const selm_ynode *v, const char *what, const char **text) {
   const yaml_node_t *n = v->node;

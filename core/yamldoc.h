@@ -60,6 +60,10 @@ int selm_yaml_string(const selm_ynode *map, const char *key, char **out);
 int selm_yaml_enum(const selm_ynode *map, const char *key, const char *const names[],
                    int *out);
 
+/* The node at a dotted path below map, with list items as key[i] (for example
+ * "structures[0].bond.K"); SELM_YAML_ABSENT, nothing recorded, if there is none. */
+int selm_yaml_locate(const selm_ynode *map, const char *path, selm_ynode *out);
+
 /* Scalar node access for sequence items: item i of seq (path "key[i]"). */
 size_t selm_yaml_seq_len(const selm_ynode *seq);
 void selm_yaml_seq_item(const selm_ynode *seq, size_t i, selm_ynode *item);

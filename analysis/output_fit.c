@@ -1,0 +1,141 @@
+/* Rheology of one output file: see output_fit.h. */
+#include "output_fit.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "h5io.h"
+
+enum { COL_T, COL_XZ, COL_XX, COL_ZZ, COL_SOLVENT, COL_M0, NCOL = COL_M0 + 6 };
+
+static const char *const column_names[NCOL] = {"t",
+                                               "stress_xz",
+                                               "stress_xx",
+                                               "stress_zz",
+                                               "solvent_stress_xz",
+                                               "orientation_xx",
+                                               "orientation_yy",
+                                               "orientation_zz",
+                                               "orientation_xy",
+                                               "orientation_xz",
+                                               "orientation_yz"};
+
+static int read_shear(hid_t f, selm_shear *sh) {
+  char *name = NULL;
+  SELM_TRY(selm_h5_read_attr_string(f, "/shear", "protocol", &name));
+  sh->kind = SELM_SHEAR_NONE;
+  for (int k = SELM_SHEAR_NONE; k <= SELM_SHEAR_OSCILLATORY; k++)
+    if (!strcmp(name, selm_shear_kind_name((selm_shear_kind)k)))
+      sh->kind = (selm_shear_kind)k;
+  free(name);
+  SELM_TRY(selm_h5_read_attr_double(f, "/shear", "rate", &sh->rate));
+  SELM_TRY(selm_h5_read_attr_double(f, "/shear", "amplitude", &sh->amplitude));
+  return selm_h5_read_attr_double(f, "/shear", "omega", &sh->omega);
+}
+
+/* The fits the protocol allows, on columns col (absent ones NULL) of n rows. */
+static int fit(selm_rheo_output *r, double *const col[NCOL], size_t n, double transient) {
+  const selm_shear *sh = &r->shear;
+  if (sh->kind == SELM_SHEAR_NONE)
+    return selm_fail(SELM_EINVAL, "no shear: there is nothing to fit");
+  if (sh->kind == SELM_SHEAR_STEADY) {
+    if (!r->has_polymer)
+      return selm_fail(SELM_EINVAL, "no structures: no polymer stress");
+    const double *const *M = col[COL_M0] ? (const double *const *)&col[COL_M0] : NULL;
+    return selm_rheo_steady_fit(col[COL_T], n, col[COL_XZ], col[COL_XX], col[COL_ZZ], M,
+                                sh->rate, transient, &r->steady);
+  }
+  double t_solvent = transient < 0 ? 0 : transient;
+  if (r->has_polymer) {
+    SELM_TRY(selm_rheo_oscillatory_fit(col[COL_T], n, col[COL_XZ], sh->omega,
+                                       sh->amplitude, transient, &r->polymer));
+    t_solvent = r->polymer.t_transient; /* the same periods for both parts */
+  }
+  return selm_rheo_oscillatory_fit(col[COL_T], n, col[COL_SOLVENT], sh->omega,
+                                   sh->amplitude, t_solvent, &r->solvent);
+}
+
+int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r) {
+  memset(r, 0, sizeof *r);
+  hid_t f;
+  SELM_TRY(selm_h5_open_read(path, &f));
+  double *col[NCOL] = {0};
+  size_t n = 0;
+  char *status = NULL;
+  int rc = read_shear(f, &r->shear);
+  if (!rc && !(rc = selm_h5_read_attr_string(f, "/", "status", &status)))
+    snprintf(r->status, sizeof r->status, "%s", status);
+  for (int c = 0; c < NCOL && !rc; c++) {
+    char name[64];
+    size_t m;
+    snprintf(name, sizeof name, "/timeseries/%s", column_names[c]);
+    const bool optional = c == COL_XZ || c == COL_XX || c == COL_ZZ || c >= COL_M0;
+    if (optional && !selm_h5_exists(f, name)) continue; /* no structures, no dimers */
+    if ((rc = selm_h5_read_column(f, name, &col[c], &m))) break;
+    if (c == COL_T)
+      n = m;
+    else if (m != n)
+      rc = selm_fail(SELM_EIO, "%s: column %s has %zu rows, t has %zu", path, name, m, n);
+  }
+  H5Fclose(f);
+  free(status);
+  if (rc) {
+    for (int c = 0; c < NCOL; c++) free(col[c]);
+    return selm_fail_context(rc, "%s: ", path);
+  }
+  bool all_m = true;
+  for (int c = COL_M0; c < NCOL; c++) all_m = all_m && col[c];
+  if (!all_m)
+    for (int c = COL_M0; c < NCOL; c++) {
+      free(col[c]);
+      col[c] = NULL;
+    }
+  r->has_polymer = col[COL_XZ] && col[COL_XX] && col[COL_ZZ];
+  r->fit_rc = fit(r, col, n, transient);
+  if (r->fit_rc) snprintf(r->fit_error, sizeof r->fit_error, "%s", selm_last_error());
+  for (int c = 0; c < NCOL; c++) free(col[c]);
+  return SELM_OK;
+}
+
+static void line(FILE *to, const char *name, selm_estimate e) {
+  fprintf(to, "  %-22s %.6g +- %.2g\n", name, e.value, e.se);
+}
+
+void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
+  fprintf(to, "  run status             %s\n", r->status);
+  if (r->fit_rc) {
+    fprintf(to, "  no fit: %s\n", r->fit_error);
+    return;
+  }
+  if (r->shear.kind == SELM_SHEAR_STEADY) {
+    const selm_rheo_steady *s = &r->steady;
+    fprintf(to,
+            "  steady shear, rate %g; averaged from t = %g (%s), %zu rows, %d blocks\n",
+            r->shear.rate, s->t_transient, s->detected ? "detected" : "given", s->samples,
+            s->blocks);
+    line(to, "eta_p", s->eta_p);
+    line(to, "Psi_1", s->psi1);
+    line(to, "tau_xz", s->tau_xz);
+    line(to, "N_1", s->n1);
+    if (s->have_M) {
+      static const char *const m[6] = {"M_xx", "M_yy", "M_zz", "M_xy", "M_xz", "M_yz"};
+      for (int k = 0; k < 6; k++) line(to, m[k], s->M[k]);
+      line(to, "tr M", s->trM);
+    }
+    return;
+  }
+  fprintf(to, "  oscillatory shear, amplitude %g, omega %g\n", r->shear.amplitude,
+          r->shear.omega);
+  if (r->has_polymer) {
+    const selm_rheo_oscillatory *p = &r->polymer;
+    fprintf(to, "  polymer: from t = %g (%s), %d periods, %d blocks\n", p->t_transient,
+            p->detected ? "detected" : "given", p->periods, p->blocks);
+    line(to, "G'", p->G1);
+    line(to, "G''", p->G2);
+  }
+  fprintf(to, "  solvent: %d periods\n", r->solvent.periods);
+  line(to, "G'_solvent", r->solvent.G1);
+  line(to, "G''_solvent", r->solvent.G2);
+}

@@ -1,0 +1,314 @@
+/* Sweeps: see sweep.h. */
+#include "sweep.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "error.h"
+#include "h5io.h"
+#include "output_fit.h"
+#include "run.h"
+#include "selm_version.h"
+#include "sim.h"
+
+enum { PATH_CAP = 4096 };
+
+typedef enum { POINT_NEW, POINT_KEEP, POINT_RESUME, POINT_RESTART } point_action;
+
+static const char *action_name[] = {"run", "kept (done earlier)", "resumed", "restarted"};
+
+/* <scene stem>_sweep in the current directory. */
+static void default_directory(const char *scene_path, char *dir, size_t cap) {
+  const char *base = strrchr(scene_path, '/');
+  base = base ? base + 1 : scene_path;
+  const char *dot = strrchr(base, '.');
+  const int n = dot && dot != base ? (int)(dot - base) : (int)strlen(base);
+  snprintf(dir, cap, "%.*s_sweep", n, base);
+}
+
+static int make_directory(const char *dir) {
+  struct stat st;
+  if (stat(dir, &st) == 0)
+    return S_ISDIR(st.st_mode)
+               ? SELM_OK
+               : selm_fail(SELM_EIO, "%s: exists and is not a directory", dir);
+  if (mkdir(dir, 0777) && errno != EEXIST)
+    return selm_fail(SELM_EIO, "%s: cannot create the sweep directory: %s", dir,
+                     strerror(errno));
+  return SELM_OK;
+}
+
+/* Every point parses and builds: a value the scene cannot take stops the sweep
+ * before any work (the builders check what parsing cannot, such as stability). */
+static int prepare_points(const selm_scene *base, selm_scene *pts) {
+  for (int i = 0; i < base->sweep.nvalues; i++) {
+    SELM_TRY(selm_scene_sweep_point(base, i, &pts[i]));
+    const selm_fft_planner planner = pts[i].fft_planner;
+    pts[i].fft_planner = SELM_FFT_ESTIMATE; /* plans are thrown away here */
+    selm_sim sim;
+    int rc = selm_sim_create(&pts[i], 0.0, &sim);
+    if (rc) {
+      char value[32];
+      selm_scene_format_number(base->sweep.values[i], value, sizeof value);
+      return selm_fail_context(rc, "sweep point %d (%s = %s): ", i, base->sweep.parameter,
+                               value);
+    }
+    selm_sim_free(&sim);
+    pts[i].fft_planner = planner;
+    /* Each point checkpoints beside its output (selm_run's default). */
+    free(pts[i].checkpoint.file);
+    pts[i].checkpoint.file = NULL;
+  }
+  return SELM_OK;
+}
+
+/* What to do with point output `out` of scene `pt`, from what an earlier run of the
+ * sweep left: the output's status and scene text, its .part and its checkpoint. */
+static int classify(const selm_scene *pt, const char *out, bool force,
+                    point_action *act) {
+  char part[PATH_CAP + 8], ckpt[PATH_CAP + 8];
+  snprintf(part, sizeof part, "%s.part", out);
+  snprintf(ckpt, sizeof ckpt, "%s.ckpt", out);
+  const bool have_out = access(out, F_OK) == 0, have_part = access(part, F_OK) == 0,
+             have_ckpt = access(ckpt, F_OK) == 0;
+  *act = POINT_NEW;
+  if (!have_out && !have_part) return SELM_OK;
+  if (force) {
+    *act = POINT_RESTART;
+    return SELM_OK;
+  }
+  if (!have_out) { /* killed while running: the .part holds the rows so far */
+    *act = have_ckpt ? POINT_RESUME : POINT_RESTART;
+    return SELM_OK;
+  }
+  hid_t f;
+  SELM_TRY(selm_h5_open_read(out, &f));
+  char *text = NULL, *status = NULL;
+  int rc = selm_h5_read_string(f, "/scene", &text);
+  if (!rc) rc = selm_h5_read_attr_string(f, "/", "status", &status);
+  H5Fclose(f);
+  if (!rc && strcmp(text, pt->text))
+    rc = selm_fail(SELM_EINVAL,
+                   "%s was written by a different scene (its /scene differs from this "
+                   "point's): use another sweep directory, or --force to run every point "
+                   "again",
+                   out);
+  if (!rc) {
+    if (!strcmp(status, "completed") || !strncmp(status, "failed", 6))
+      *act = POINT_KEEP;
+    else
+      *act = have_ckpt ? POINT_RESUME : POINT_RESTART;
+  }
+  free(text);
+  free(status);
+  return rc;
+}
+
+static int run_point(const selm_sweep_options *opt, const selm_scene *pt, const char *out,
+                     point_action act) {
+  char ckpt[PATH_CAP + 8];
+  snprintf(ckpt, sizeof ckpt, "%s.ckpt", out);
+  selm_run_options ro = {.output = out,
+                         .force = act == POINT_RESTART,
+                         .progress = opt->progress,
+                         .print_stats = false,
+                         .resume = act == POINT_RESUME ? ckpt : NULL,
+                         .stop = opt->stop};
+  return selm_run(pt, &ro, NULL);
+}
+
+/* The summary's columns for the protocol: parameter first, then the fits. */
+static int summary_columns(selm_shear_kind kind, const char *const **names) {
+  static const char *const none[] = {"value", "completed"};
+  static const char *const osc[] = {
+      "value",      "completed",     "G1",          "G1_se",
+      "G2",         "G2_se",         "G1_solvent",  "G1_solvent_se",
+      "G2_solvent", "G2_solvent_se", "t_transient", "periods",
+      "blocks"};
+  static const char *const steady[] = {
+      "value", "completed", "eta_p",       "eta_p_se", "psi1",   "psi1_se",
+      "M13",   "M13_se",    "trM",         "trM_se",   "tau_xz", "tau_xz_se",
+      "N1",    "N1_se",     "t_transient", "samples",  "blocks"};
+  if (kind == SELM_SHEAR_OSCILLATORY) {
+    *names = osc;
+    return (int)(sizeof osc / sizeof *osc);
+  }
+  if (kind == SELM_SHEAR_STEADY) {
+    *names = steady;
+    return (int)(sizeof steady / sizeof *steady);
+  }
+  *names = none;
+  return 2;
+}
+
+/* One summary row: NaN where there is no fit. */
+static void summary_row(const selm_rheo_output *r, bool have, double value, int ncol,
+                        double *row) {
+  for (int c = 0; c < ncol; c++) row[c] = NAN;
+  row[0] = value;
+  row[1] = have && !strcmp(r->status, "completed");
+  if (!have || r->fit_rc) return;
+  if (r->shear.kind == SELM_SHEAR_OSCILLATORY) {
+    const selm_rheo_oscillatory *p = &r->polymer, *s = &r->solvent;
+    const double v[] = {p->G1.value,
+                        p->G1.se,
+                        p->G2.value,
+                        p->G2.se,
+                        s->G1.value,
+                        s->G1.se,
+                        s->G2.value,
+                        s->G2.se,
+                        r->has_polymer ? p->t_transient : s->t_transient,
+                        r->has_polymer ? p->periods : s->periods,
+                        r->has_polymer ? p->blocks : s->blocks};
+    for (int c = 0; c < 11; c++) row[2 + c] = v[c];
+    if (!r->has_polymer)
+      for (int c = 0; c < 4; c++) row[2 + c] = NAN;
+  } else if (r->shear.kind == SELM_SHEAR_STEADY) {
+    const selm_rheo_steady *s = &r->steady;
+    const double v[] = {s->eta_p.value,
+                        s->eta_p.se,
+                        s->psi1.value,
+                        s->psi1.se,
+                        s->have_M ? s->M[4].value : NAN,
+                        s->have_M ? s->M[4].se : NAN,
+                        s->have_M ? s->trM.value : NAN,
+                        s->have_M ? s->trM.se : NAN,
+                        s->tau_xz.value,
+                        s->tau_xz.se,
+                        s->n1.value,
+                        s->n1.se,
+                        s->t_transient,
+                        (double)s->samples,
+                        s->blocks};
+    for (int c = 0; c < 15; c++) row[2 + c] = v[c];
+  }
+}
+
+static int write_summary(const selm_scene *base, const char *dir,
+                         const char *const *outs) {
+  const int n = base->sweep.nvalues;
+  const char *const *names;
+  const int ncol = summary_columns(base->shear.kind, &names);
+  char h5path[PATH_CAP + 16], csv[PATH_CAP + 16], csv_part[PATH_CAP + 24];
+  snprintf(h5path, sizeof h5path, "%s/summary.h5", dir);
+  snprintf(csv, sizeof csv, "%s/summary.csv", dir);
+  snprintf(csv_part, sizeof csv_part, "%s.part", csv);
+  selm_h5 h;
+  SELM_TRY(selm_h5_create(&h, h5path, true));
+  FILE *fc = fopen(csv_part, "w");
+  selm_h5_series series = {0};
+  int rc = fc ? SELM_OK : selm_fail(SELM_EIO, "%s: cannot write", csv_part);
+  if (!rc) rc = selm_h5_attr_string(&h, "/", "selm_version", SELM_VERSION);
+  if (!rc) rc = selm_h5_attr_string(&h, "/", "scene_file", base->file);
+  if (!rc) rc = selm_h5_attr_string(&h, "/", "parameter", base->sweep.parameter);
+  if (!rc)
+    rc = selm_h5_attr_string(&h, "/", "protocol", selm_shear_kind_name(base->shear.kind));
+  if (!rc)
+    rc =
+        selm_h5_attr_string(&h, "/", "points", "point_<i>.h5 in this directory, i = row");
+  if (!rc) rc = selm_h5_dataset_string(&h, "/scene", base->text);
+  if (!rc) rc = selm_h5_series_open(&h, "/summary", ncol, names, NULL, &series);
+  if (!rc) {
+    fprintf(fc, "point,%s", base->sweep.parameter);
+    for (int c = 1; c < ncol; c++) fprintf(fc, ",%s", names[c]);
+    fprintf(fc, ",status,file\n");
+  }
+  for (int i = 0; i < n && !rc; i++) {
+    selm_rheo_output r;
+    const bool have = access(outs[i], F_OK) == 0;
+    if (have && (rc = selm_rheo_output_fit(outs[i], base->sweep.transient, &r))) break;
+    double row[32];
+    summary_row(&r, have, base->sweep.values[i], ncol, row);
+    rc = selm_h5_series_append(&series, row);
+    fprintf(fc, "%d", i);
+    for (int c = 0; c < ncol; c++) fprintf(fc, ",%.10g", row[c]);
+    const char *base_name = strrchr(outs[i], '/');
+    fprintf(fc, ",\"%s\",%s\n", have ? r.status : "not run",
+            base_name ? base_name + 1 : outs[i]);
+  }
+  selm_h5_series_close(&series);
+  if (fc && fclose(fc) && !rc) rc = selm_fail(SELM_EIO, "%s: write error", csv_part);
+  const int rc_close = selm_h5_close(&h, !rc);
+  if (!rc && rename(csv_part, csv))
+    rc = selm_fail(SELM_EIO, "%s: cannot rename to %s", csv_part, csv);
+  if (rc) remove(csv_part);
+  return rc ? rc : rc_close;
+}
+
+int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
+                   selm_sweep_stats *stats) {
+  if (!base->sweep.parameter)
+    return selm_fail(SELM_EINVAL, "%s: the scene has no sweep section", base->file);
+  const int n = base->sweep.nvalues;
+  char dir[PATH_CAP];
+  if (opt->directory)
+    snprintf(dir, sizeof dir, "%s", opt->directory);
+  else if (base->sweep.directory)
+    snprintf(dir, sizeof dir, "%s", base->sweep.directory);
+  else
+    default_directory(base->file, dir, sizeof dir);
+  selm_sweep_stats st = {.points = n};
+  selm_scene *pts = calloc((size_t)n, sizeof *pts);
+  char **outs = calloc((size_t)n, sizeof *outs);
+  point_action *acts = calloc((size_t)n, sizeof *acts);
+  int rc = pts && outs && acts ? SELM_OK : selm_fail(SELM_ENOMEM, "out of memory");
+  for (int i = 0; i < n && !rc; i++) {
+    if (!(outs[i] = malloc(PATH_CAP)))
+      rc = selm_fail(SELM_ENOMEM, "out of memory");
+    else
+      snprintf(outs[i], PATH_CAP, "%s/point_%03d.h5", dir, i);
+  }
+  if (!rc) rc = prepare_points(base, pts);
+  if (!rc) rc = make_directory(dir);
+  for (int i = 0; i < n && !rc; i++)
+    rc = classify(&pts[i], outs[i], opt->force, &acts[i]);
+  for (int i = 0; i < n && !rc; i++) {
+    char value[32];
+    selm_scene_format_number(base->sweep.values[i], value, sizeof value);
+    if (!opt->quiet)
+      fprintf(stderr, "selm sweep: point %d/%d, %s = %s: %s\n", i + 1, n,
+              base->sweep.parameter, value, action_name[acts[i]]);
+    if (acts[i] == POINT_KEEP) {
+      st.kept++;
+      continue;
+    }
+    rc = run_point(opt, &pts[i], outs[i], acts[i]);
+    if (rc == SELM_ENUMERIC) { /* the point's output says why; the sweep goes on */
+      if (!opt->quiet) fprintf(stderr, "selm sweep: %s\n", selm_last_error());
+      st.failed++;
+      rc = SELM_OK;
+    } else if (!rc) {
+      acts[i] == POINT_RESUME ? st.resumed++ : st.ran++;
+    }
+  }
+  /* The summary covers what is done, also after an interruption. */
+  if (!rc || rc == SELM_EINTR) {
+    char msg[2048];
+    snprintf(msg, sizeof msg, "%s", selm_last_error());
+    const int rc_sum = write_summary(base, dir, (const char *const *)outs);
+    if (rc_sum)
+      rc = rc_sum;
+    else if (rc)
+      selm_fail(rc, "%s", msg);
+  }
+  if (!rc && !opt->quiet)
+    fprintf(stderr,
+            "selm sweep: %d points (%d kept, %d resumed, %d run, %d failed); "
+            "summary in %s/summary.h5 and %s/summary.csv\n",
+            n, st.kept, st.resumed, st.ran, st.failed, dir, dir);
+  for (int i = 0; i < n; i++) {
+    if (pts) selm_scene_free(&pts[i]);
+    if (outs) free(outs[i]);
+  }
+  free(pts);
+  free(outs);
+  free(acts);
+  if (stats) *stats = st;
+  return rc;
+}
