@@ -60,6 +60,17 @@ static int prepare_points(const selm_scene *base, selm_scene *pts) {
     }
     selm_sim_free(&sim);
     pts[i].fft_planner = planner;
+    const selm_shear *sh = &pts[i].shear;
+    if (sh->kind == SELM_SHEAR_OSCILLATORY &&
+        pts[i].output.every > 2 * M_PI / sh->omega / 8 * (1 + 1e-12)) {
+      char value[32];
+      selm_scene_format_number(base->sweep.values[i], value, sizeof value);
+      return selm_scene_error(
+          &pts[i], "output.every",
+          "%g gives fewer than the 8 rows per period the fit of G', G'' "
+          "needs at omega = %g (sweep point %d, %s = %s)",
+          pts[i].output.every, sh->omega, i, base->sweep.parameter, value);
+    }
     /* Each point checkpoints beside its output (selm_run's default). */
     free(pts[i].checkpoint.file);
     pts[i].checkpoint.file = NULL;
@@ -217,7 +228,7 @@ static int write_summary(const selm_scene *base, const char *dir,
   if (!rc) {
     fprintf(fc, "point,%s", base->sweep.parameter);
     for (int c = 1; c < ncol; c++) fprintf(fc, ",%s", names[c]);
-    fprintf(fc, ",status,file\n");
+    fprintf(fc, ",status,file,note\n");
   }
   for (int i = 0; i < n && !rc; i++) {
     selm_rheo_output r;

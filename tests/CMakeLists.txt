@@ -70,3 +70,6 @@ set_tests_properties(test_dimer_equilibrium_overdamped PROPERTIES LABELS "overda
 # Rheology (label rheology)
 selm_test(test_stress rheology)
 selm_test(test_rheology_fit rheology)
+# Hookean dumbbells against the dumbbell model (overdamped; about 3 minutes)
+selm_test(test_hookean rheology heavy)
+set_tests_properties(test_hookean PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)

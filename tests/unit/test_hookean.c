@@ -1,0 +1,184 @@
+/* Hookean dumbbells in the overdamped regime against the dumbbell model's rheology
+ * (DESIGN.md §8; Bird et al., Dynamics of Polymeric Liquids vol. 2, ch. 13):
+ *   eta_p = n kT lambda,  Psi_1 = 2 n kT lambda^2,  M_xz = (kT/K) lambda rate,
+ *   G' = n kT (w lambda)^2 / (1 + (w lambda)^2),  G'' = n kT w lambda / (1 + (w
+ * lambda)^2), with lambda = zeta / 4K the stress relaxation time, half the relaxation
+ * time tau_R of the extension R: <R(t).R(0)> = <R^2> exp(-t / tau_R).
+ *
+ * lambda is measured independently of any sheared run, from an equilibrium run's
+ * extension autocorrelation (a log-linear fit while it is above 0.2; its standard error
+ * from 8 groups of dumbbells). Hydrodynamic interactions make the one-time model
+ * approximate: the beads (radius a = 1.25 dx) are not small beside the dumbbell (rms
+ * R = 3.5 dx; h* = a sqrt(K / pi kT) = 0.35), so the relative mobility depends on R and
+ * the stress relaxes faster than one exponential with tau_R / 2. The deviation grows
+ * with h*: measured at K = 1 (h* = 0.71) eta_p is 31% and G' up to 33% below the model,
+ * here (K = 0.25) 13% and up to 24%. The tolerance is therefore 25% of the model value
+ * plus 3 standard errors (statistical, from block averages). The signs (eta_p, Psi_1,
+ * G', G'' > 0, Psi_1 by more than 3 SE) and the solvent's G'' = mu w, G'_s = 0 (exact,
+ * to 1e-9) are checked outright.
+ *
+ * Steady shear runs at Weissenberg number lambda * rate ~ 0.2 (at Wi ~ 1.8 eta_p has
+ * thinned by half, which is a result the notes report, not a model this checks);
+ * oscillatory shear is a sweep (selm sweep) over three frequencies w lambda ~ 0.5, 1,
+ * 2 with strain amplitude 1. Reduced units mu = kT = dx = 1, K = 0.25, a 16^3 box
+ * (|R_x| < L/2 = 4 sigma: minimum images are unambiguous), 256 dumbbells (n = 1/16),
+ * trapezoidal steps h = 1 (lambda / h ~ 60), runs of 8000 (~130 lambda). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "h5io.h"
+#include "output_fit.h"
+#include "run.h"
+#include "sweep.h"
+#include "testing.h"
+
+enum { NDIMERS = 256, NPART = 2 * NDIMERS, GROUPS = 8 };
+static const double L = 16, NKT = NDIMERS / (16.0 * 16 * 16), MU = 1;
+
+static const char scene_head[] =
+    "units: reduced\nregime: overdamped\ngrid: {N: 16, dx: 1}\nfluid: {viscosity: 1}\n"
+    "temperature: 1\nintegrator: {method: trapezoidal, step: 1}\n"
+    "structures: [{type: dimers, count: 256, seed: 3, bond: {type: harmonic, K: 0.25, "
+    "rest: 0}}]\nfft: {planner: estimate}\n";
+
+static int run_text(const char *label, const char *extra, const char *out) {
+  char text[4096];
+  snprintf(text, sizeof text, "%s%s", scene_head, extra);
+  selm_scene sc;
+  SELM_TRY(selm_scene_parse(label, text, strlen(text), &sc));
+  const selm_run_options opt = {.output = out, .force = true};
+  const int rc = selm_run(&sc, &opt, NULL);
+  selm_scene_free(&sc);
+  return rc;
+}
+
+/* tau_R of the dimers in groups [g0, g1) of the equilibrium run: log-linear fit of the
+ * normalized extension autocorrelation while it is above 0.2. */
+static double relaxation_time(const double *X, size_t rows, double dt, int g0, int g1) {
+  const int d0 = g0 * NDIMERS / GROUPS, d1 = g1 * NDIMERS / GROUPS;
+  const size_t maxlag = rows / 4;
+  double c0 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int m = 0;
+  for (size_t k = 0; k < maxlag; k++) {
+    double c = 0;
+    for (size_t t = 0; t + k < rows; t++)
+      for (int d = d0; d < d1; d++) {
+        const double *a = X + (t * NPART + 2 * d) * 3,
+                     *b = X + ((t + k) * NPART + 2 * d) * 3;
+        for (int j = 0; j < 3; j++) {
+          double ra = a[3 + j] - a[j], rb = b[3 + j] - b[j];
+          ra -= L * round(ra / L);
+          rb -= L * round(rb / L);
+          c += ra * rb;
+        }
+      }
+    c /= (double)(rows - k);
+    if (k == 0) c0 = c;
+    if (c / c0 < 0.2) break;
+    const double x = k * dt, y = log(c / c0);
+    sx += x, sy += y, sxx += x * x, sxy += x * y, m++;
+  }
+  const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+  return -1 / slope;
+}
+
+static int equilibrium_lambda(const char *out, double *lambda, double *se) {
+  hid_t f;
+  SELM_TRY(selm_h5_open_read(out, &f));
+  double *t;
+  size_t rows;
+  SELM_TRY(selm_h5_read_column(f, "/timeseries/t", &t, &rows));
+  double *X = malloc(sizeof *X * rows * NPART * 3);
+  int rc = X ? selm_h5_read_doubles(f, "/particles/positions", X, rows * NPART * 3)
+             : SELM_ENOMEM;
+  H5Fclose(f);
+  if (!rc) {
+    const double dt = t[1] - t[0];
+    *lambda = relaxation_time(X, rows, dt, 0, GROUPS) / 2;
+    double s = 0, s2 = 0;
+    for (int g = 0; g < GROUPS; g++) {
+      const double l = relaxation_time(X, rows, dt, g, g + 1) / 2;
+      s += l, s2 += l * l;
+    }
+    *se = sqrt((s2 - s * s / GROUPS) / (GROUPS - 1) / GROUPS);
+  }
+  free(X);
+  free(t);
+  return rc;
+}
+
+/* |value - model| <= 25% model + 3 SE (the HI tolerance of the header). */
+static void near_model(const char *what, selm_estimate e, double model) {
+  const double tol = 0.25 * fabs(model) + 3 * e.se;
+  printf("  %-28s %.5g +- %.2g   model %.5g   (%+.1f%%, tolerance %.3g)\n", what, e.value,
+         e.se, model, 100 * (e.value / model - 1), tol);
+  CHECK(e.value > 0, "%s = %g is not positive", what, e.value);
+  CHECK(fabs(e.value - model) <= tol, "%s = %g +- %g, model %g", what, e.value, e.se,
+        model);
+}
+
+int main(void) {
+  /* 1. lambda from the equilibrium extension autocorrelation */
+  REQUIRE_OK(run_text("hookean equilibrium",
+                      "noise: {seed: 21}\nrun: {duration: 8000}\noutput: {every: 2}\n",
+                      "hookean_equilibrium.h5"));
+  double lambda, lambda_se;
+  REQUIRE_OK(equilibrium_lambda("hookean_equilibrium.h5", &lambda, &lambda_se));
+  printf("lambda = tau_R / 2 = %.3f +- %.2f (equilibrium extension autocorrelation; "
+         "zeta/4K without HI and images: %.2f)\n",
+         lambda, lambda_se, 6 * M_PI * 1.2522 / (4 * 0.25));
+  CHECK(lambda > 0 && lambda_se < 0.1 * lambda, "lambda = %g +- %g", lambda, lambda_se);
+
+  /* 2. steady shear at Weissenberg number ~ 0.2 */
+  const double rate = 0.003;
+  REQUIRE_OK(run_text("hookean steady",
+                      "shear: {protocol: steady, rate: 0.003}\nnoise: {seed: 22}\n"
+                      "run: {duration: 8000}\noutput: {every: 2}\n",
+                      "hookean_steady.h5"));
+  selm_rheo_output st;
+  REQUIRE_OK(selm_rheo_output_fit("hookean_steady.h5", -1, &st));
+  REQUIRE_OK(st.fit_rc);
+  printf("steady shear, rate %g (Wi = %.2f): transient %g, %d blocks\n", rate,
+         rate * lambda, st.steady.t_transient, st.steady.blocks);
+  near_model("eta_p vs n kT lambda", st.steady.eta_p, NKT * lambda);
+  near_model("Psi_1 vs 2 n kT lambda^2", st.steady.psi1, 2 * NKT * lambda * lambda);
+  near_model("M_xz vs (kT/K) lambda rate", st.steady.M[4], 4 * lambda * rate);
+  CHECK(st.steady.psi1.value > 3 * st.steady.psi1.se, "Psi_1 = %g +- %g not > 0",
+        st.steady.psi1.value, st.steady.psi1.se);
+
+  /* 3. oscillatory shear: a sweep over three frequencies */
+  static const char sweep_scene[] =
+      "shear: {protocol: oscillatory, amplitude: 1, omega: 0.017}\nnoise: {seed: 23}\n"
+      "run: {duration: 8000}\noutput: {every: 2}\n"
+      "sweep: {parameter: shear.omega, values: [0.008, 0.017, 0.033], "
+      "directory: hookean_sweep}\n";
+  char text[4096];
+  snprintf(text, sizeof text, "%s%s", scene_head, sweep_scene);
+  selm_scene sc;
+  REQUIRE_OK(selm_scene_parse("hookean oscillatory", text, strlen(text), &sc));
+  const selm_sweep_options so = {.force = true, .quiet = true};
+  REQUIRE_OK(selm_sweep_run(&sc, &so, NULL));
+  for (int i = 0; i < sc.sweep.nvalues; i++) {
+    char out[64];
+    snprintf(out, sizeof out, "hookean_sweep/point_%03d.h5", i);
+    selm_rheo_output r;
+    REQUIRE_OK(selm_rheo_output_fit(out, -1, &r));
+    REQUIRE_OK(r.fit_rc);
+    const double w = sc.sweep.values[i], wl = w * lambda, d = 1 + wl * wl;
+    printf("oscillatory, omega %g (omega lambda = %.2f): %d periods, %d blocks\n", w, wl,
+           r.polymer.periods, r.polymer.blocks);
+    near_model("G' vs Maxwell", r.polymer.G1, NKT * wl * wl / d);
+    near_model("G'' vs Maxwell", r.polymer.G2, NKT * wl / d);
+    printf("  solvent G' %.2g, G'' %.9g (mu omega %.9g)\n", r.solvent.G1.value,
+           r.solvent.G2.value, MU * w);
+    CHECK(fabs(r.solvent.G1.value) < 1e-9 * MU * w, "solvent G' = %g",
+          r.solvent.G1.value);
+    CHECK(fabs(r.solvent.G2.value - MU * w) < 1e-9 * MU * w, "solvent G'' = %g",
+          r.solvent.G2.value);
+  }
+  selm_scene_free(&sc);
+  TEST_END();
+}
