@@ -201,6 +201,16 @@ static void summary_row(const selm_rheo_output *r, bool have, double value, int 
   }
 }
 
+/* A CSV field in quotes, inner quotes doubled (RFC 4180). */
+static void csv_quoted(FILE *f, const char *s) {
+  fputc('"', f);
+  for (; *s; s++) {
+    if (*s == '"') fputc('"', f);
+    fputc(*s, f);
+  }
+  fputc('"', f);
+}
+
 static int write_summary(const selm_scene *base, const char *dir,
                          const char *const *outs) {
   const int n = base->sweep.nvalues;
@@ -240,8 +250,11 @@ static int write_summary(const selm_scene *base, const char *dir,
     fprintf(fc, "%d", i);
     for (int c = 0; c < ncol; c++) fprintf(fc, ",%.10g", row[c]);
     const char *base_name = strrchr(outs[i], '/');
-    fprintf(fc, ",\"%s\",%s\n", have ? r.status : "not run",
-            base_name ? base_name + 1 : outs[i]);
+    fprintf(fc, ",");
+    csv_quoted(fc, have ? r.status : "not run");
+    fprintf(fc, ",%s,", base_name ? base_name + 1 : outs[i]);
+    csv_quoted(fc, have ? r.fit_error : "");
+    fputc('\n', fc);
   }
   selm_h5_series_close(&series);
   if (fc && fclose(fc) && !rc) rc = selm_fail(SELM_EIO, "%s: write error", csv_part);

@@ -18,3 +18,9 @@ if(VALGRIND AND NOT SELM_SANITIZE AND NOT SELM_FUZZ)
                          ENVIRONMENT OMP_NUM_THREADS=1)
   endforeach()
 endif()
+
+# A sweep killed midway (SIGTERM, SIGKILL) and re-run completes only the missing points.
+add_test(NAME sweep_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:selm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scene.yaml)
+set_tests_properties(sweep_resume PROPERTIES LABELS "rheology;trust" ENVIRONMENT OMP_NUM_THREADS=1)

@@ -1,0 +1,16 @@
+# expect: 15 sweep.parameter
+# expect-text: is not a number
+# a sweep over a section
+units: reduced
+regime: overdamped
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1}
+temperature: 1
+shear: {protocol: steady, rate: 0.1}
+integrator: {method: em, step: 0.5}
+run: {duration: 10}
+structures:
+  - {type: dimers, count: 2, bond: {type: harmonic, K: 1, rest: 0}}
+sweep:
+  parameter: grid  # <--
+  values: [1, 2]

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# A sweep killed midway and re-run completes only the missing points: SIGTERM while
+# point 1 runs (a clean stop: point 1 checkpointed, exit 130), then SIGKILL while
+# point 2 runs (after its first periodic checkpoint). Each re-run must keep the
+# points done before it untouched (same bytes, same modification time), continue the
+# interrupted point from its checkpoint, and end with every point's output and the
+# summary equal, bit for bit, to an uninterrupted sweep's. A third re-run does nothing,
+# and a changed scene is refused in a directory of another scene's points.
+#   sweep_resume.sh SELM SCENE
+set -euo pipefail
+selm=$1
+scene=$2
+py=/usr/bin/python3
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$selm" sweep "$scene" -o ref -q
+
+# wait_for FILE: until FILE exists (at most 60 s)
+wait_for() {
+  for _ in $(seq 600); do [ -e "$1" ] && return 0; sleep 0.1; done
+  fail "timed out waiting for $1"
+}
+stamp() { stat -c '%Y.%y %s' "$1"; md5sum < "$1"; }
+
+# 1. SIGTERM while point 1 runs
+"$selm" sweep "$scene" -o run -q &
+pid=$!
+wait_for run/point_001.h5.part
+sleep 0.3
+kill -TERM $pid
+set +e; wait $pid; code=$?; set -e
+[ $code -eq 130 ] || fail "SIGTERM: exit code $code, expected 130"
+[ -f run/point_000.h5 ] || fail "point 0 is not complete after the stop"
+[ -f run/point_001.h5 ] && [ -f run/point_001.h5.ckpt ] ||
+  fail "point 1 was not stopped with an output and a checkpoint"
+[ ! -e run/point_002.h5 ] || fail "point 2 was started"
+grep -q '"completed",point_000.h5' run/summary.csv || fail "the summary after a stop misses point 0"
+before=$(stamp run/point_000.h5)
+sleep 1.1 # a rewrite would change the modification time
+
+# 2. re-run, SIGKILL while point 2 runs
+"$selm" sweep "$scene" -o run 2> rerun1.txt &
+pid=$!
+wait_for run/point_002.h5.ckpt
+kill -KILL $pid
+set +e; wait $pid; set -e
+grep -q "point 1/3.*kept" rerun1.txt || fail "re-run 1 did not keep point 0: $(cat rerun1.txt)"
+grep -q "point 2/3.*resumed" rerun1.txt || fail "re-run 1 did not resume point 1: $(cat rerun1.txt)"
+[ "$(stamp run/point_000.h5)" = "$before" ] || fail "re-run 1 rewrote point 0"
+[ -f run/point_002.h5.part ] || fail "SIGKILL left no partial output of point 2"
+before1=$(stamp run/point_001.h5)
+
+# 3. re-run to the end
+"$selm" sweep "$scene" -o run 2> rerun2.txt
+grep -q "point 1/3.*kept" rerun2.txt && grep -q "point 2/3.*kept" rerun2.txt ||
+  fail "re-run 2 did not keep points 0 and 1: $(cat rerun2.txt)"
+grep -q "point 3/3.*resumed" rerun2.txt || fail "re-run 2 did not resume point 2: $(cat rerun2.txt)"
+[ "$(stamp run/point_000.h5)" = "$before" ] && [ "$(stamp run/point_001.h5)" = "$before1" ] ||
+  fail "re-run 2 rewrote a finished point"
+for i in 000 001 002; do
+  "$py" "$here/same_output.py" ref/point_$i.h5 run/point_$i.h5 ||
+    fail "point $i differs from the uninterrupted sweep's"
+done
+cmp ref/summary.csv run/summary.csv || fail "the summaries differ"
+echo "killed twice (SIGTERM in point 1, SIGKILL in point 2): outputs and summary identical"
+
+# 4. nothing left to do
+"$selm" sweep "$scene" -o run 2> rerun3.txt
+[ "$(grep -c "kept (done earlier)" rerun3.txt)" -eq 3 ] || fail "re-run 3 ran something: $(cat rerun3.txt)"
+
+# 5. another scene's points are not mistaken for this one's
+sed 's/seed: 5}/seed: 6}/' "$scene" > other.yaml
+set +e; "$selm" sweep other.yaml -o run -q 2> other.txt; code=$?; set -e
+[ $code -eq 2 ] && grep -q -- "--force" other.txt ||
+  fail "a different scene reused the points (exit $code): $(cat other.txt)"
+echo "a different scene is refused: $(cat other.txt)"
+
+# 6. a value the scene cannot take is rejected before any work, naming the point
+sed 's/values: \[0.05, 0.1, 0.2\]/values: [0.05, -0.1]/' "$scene" > negative.yaml
+set +e; "$selm" sweep negative.yaml -o neg -q 2> neg.txt; code=$?; set -e
+[ $code -eq 2 ] && grep -q "shear.omega: must be positive.*sweep point 1" neg.txt ||
+  fail "a negative omega was not rejected as point 1 (exit $code): $(cat neg.txt)"
+[ ! -e neg ] || fail "a rejected sweep created its directory"
+echo "an invalid value is rejected: $(cat neg.txt)"
