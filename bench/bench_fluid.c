@@ -11,14 +11,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "bench_common.h"
 #include "progress.h"
-#include "sim.h"
 
 /* Seconds per call of a forward + backward transform of ncomp components. */
 static double time_fft_pair(selm_fft *fft, int ncomp) {
-  for (size_t i = 0; i < ncomp * fft->lat->nreal; i++)
-    fft->real[i] = (double)(i % 17) - 8;
+  bench_fft_fill(fft, ncomp);
   long reps = 0;
   const double t0 = selm_wall_seconds();
   double el;
@@ -44,11 +42,7 @@ static int bench(int n, const char *table) {
            n, table);
   selm_scene sc;
   selm_sim sim;
-  if (selm_scene_parse("bench", text, strlen(text), &sc) ||
-      selm_sim_create(&sc, 0, &sim)) {
-    fprintf(stderr, "bench: %s\n", selm_last_error());
-    return 1;
-  }
+  if (bench_sim_open(text, &sc, &sim, NULL)) return 1;
   for (int i = 0; i < 3; i++) selm_sim_step(&sim, INFINITY); /* warm up */
   const long ffts0 = sim.fft.count, s0 = sim.step;
   const double t0 = selm_wall_seconds();
@@ -67,8 +61,7 @@ static int bench(int n, const char *table) {
       "ratio_step_to_pair3=%.3f ffts_per_step=%.2f\n",
       n, table, sc.integrator.step, 1e3 * step, 1e3 * pair3, 1e3 * pair1, step / pair3,
       ffts);
-  selm_sim_free(&sim);
-  selm_scene_free(&sc);
+  bench_sim_close(&sim, &sc);
   return 0;
 }
 

@@ -12,6 +12,7 @@
  *   bench regimes N=<n> regime=<fluid|dimers|overdamped> T=<T> threads=<t>
  *     method=<integrator> steps=<timed steps> step_ms=<median step>
  *     ffts_per_step=<component transforms> variates_per_step=<normals>
+ *     remaps_per_step=<strain remaps>
  *     fft_ms=<one component transform> fft_pair3_ms=<r2c + c2r of 3 components>
  *     variate_ns=<one normal> model_ms=<ffts*fft_ms + variates*variate_ns>
  *     ratio=<step_ms / model_ms, inf if the step does neither>
@@ -25,37 +26,25 @@
  * spectral arrays, heap everything malloc'ed while building the simulation (state,
  * the integrator's work vectors, noise layer, coupling, FFTW plans). Times are
  * medians of individually timed calls, robust to other load on the machine. */
-#include <malloc.h>
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "bench_common.h"
 #include "progress.h"
 #include "rng.h"
-#include "sim.h"
 
 enum { REGIME_FLUID, REGIME_DIMERS, REGIME_OVERDAMPED };
 static const char *const regime_names[3] = {"fluid", "dimers", "overdamped"};
-
-static int cmp_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 enum { MAX_SAMPLES = 4096 };
 
 /* Median seconds of one r2c + c2r pair of 3 components on the simulation's plans. */
 static double fft_pair3(selm_fft *fft, double budget) {
   static double t[MAX_SAMPLES];
-  for (size_t i = 0; i < 3 * fft->lat->nreal; i++) fft->real[i] = (double)(i % 17) - 8;
+  bench_fft_fill(fft, 3);
   selm_fft_forward(fft, 3); /* warm the caches */
   selm_fft_backward(fft, fft->spec, 3);
   int n = 0;
@@ -66,7 +55,7 @@ static double fft_pair3(selm_fft *fft, double budget) {
     selm_fft_backward(fft, fft->spec, 3);
     t[n++] = selm_wall_seconds() - t0;
   } while (n < MAX_SAMPLES && (n < 5 || selm_wall_seconds() - start < budget));
-  return median(t, n);
+  return bench_median(t, n);
 }
 
 /* Median seconds per normal variate of the project's generator, drawn 4 at a time
@@ -85,12 +74,7 @@ static double variate_seconds(void) {
     t[k] = (selm_wall_seconds() - t0) / (4.0 * BATCH);
   }
   if (acc == 1e300) puts(""); /* keep the loop */
-  return median(t, SAMPLES);
-}
-
-static size_t heap_in_use(void) {
-  const struct mallinfo2 m = mallinfo2();
-  return m.uordblks + m.hblkhd;
+  return bench_median(t, SAMPLES);
 }
 
 /* The scene of a case as YAML text. */
@@ -106,8 +90,9 @@ static void scene_text(char *text, size_t size, int n, int regime, double T) {
                        "    - {m: [1, 0, 1], amplitude: [0.1, 0.0, -0.1]}\n");
   /* scenes/dimers.yaml's dimers; overdamped, a FENE bond this soft (K r0^2 / 2kT =
    * 0.07) puts many of 500 bonds within one step's Brownian displacement of r0 and
-   * the explicit predictor fails within a few steps, so there the bond is a Hookean
-   * one of the same K (same relaxation time, same work per step) */
+   * the trapezoidal predictor fails in the first step at h = 200 (bond past r0), so
+   * there the bond is a Hookean one of the same K (same relaxation time, same work
+   * per step) */
   if (regime != REGIME_FLUID)
     snprintf(structures, sizeof structures,
              "structures: [{type: dimers, count: 500, seed: 2, bond: {type: %s, "
@@ -129,17 +114,8 @@ static int bench(int n, int regime, double T) {
   scene_text(text, sizeof text, n, regime, T);
   selm_scene sc;
   selm_sim sim;
-  if (selm_scene_parse("bench", text, strlen(text), &sc)) {
-    fprintf(stderr, "bench: %s\n", selm_last_error());
-    return 1;
-  }
-  const size_t heap0 = heap_in_use();
-  if (selm_sim_create(&sc, 0, &sim)) {
-    fprintf(stderr, "bench: %s\n", selm_last_error());
-    selm_scene_free(&sc);
-    return 1;
-  }
-  const size_t heap = heap_in_use() - heap0;
+  double heap;
+  if (bench_sim_open(text, &sc, &sim, &heap)) return 1;
   /* N = 128: a few steps only; smaller grids: at least 5 steps and 1 s */
   const int warm = n >= 128 ? 1 : 2, min_steps = n >= 128 ? 3 : 5;
   const double budget = n >= 128 ? 0.0 : 1.0;
@@ -147,7 +123,7 @@ static int bench(int n, int regime, double T) {
   for (int i = 0; i < warm && !rc; i++) rc = selm_sim_step(&sim, INFINITY);
   static double t[MAX_SAMPLES];
   const long *vp = selm_sim_variates(&sim);
-  const long f0 = sim.fft.count, v0 = vp ? *vp : 0;
+  const long f0 = sim.fft.count, v0 = vp ? *vp : 0, r0 = sim.remaps;
   int steps = 0;
   const double start = selm_wall_seconds();
   while (!rc && steps < MAX_SAMPLES &&
@@ -157,14 +133,15 @@ static int bench(int n, int regime, double T) {
     t[steps++] = selm_wall_seconds() - t0;
   }
   if (rc) {
-    fprintf(stderr, "bench: %s\n", selm_last_error());
-    selm_sim_free(&sim);
-    selm_scene_free(&sc);
+    fprintf(stderr, "bench: N=%d regime=%s T=%g: %s\n", n, regime_names[regime], T,
+            selm_last_error());
+    bench_sim_close(&sim, &sc);
     return 1;
   }
   const double ffts = (double)(sim.fft.count - f0) / steps;
   const double vars = (double)((vp ? *vp : 0) - v0) / steps;
-  const double step = median(t, steps);
+  const double remaps = (double)(sim.remaps - r0) / steps;
+  const double step = bench_median(t, steps);
   const double pair = fft_pair3(&sim.fft, n >= 128 ? 0.5 : 0.3);
   const double tf = pair / 6, tv = variate_seconds();
   const double model = ffts * tf + vars * tv;
@@ -183,15 +160,14 @@ static int bench(int n, int regime, double T) {
   else
     snprintf(ratio, sizeof ratio, "inf");
   printf("bench regimes N=%d regime=%s T=%g threads=%d method=%s steps=%d step_ms=%.4f "
-         "ffts_per_step=%.1f variates_per_step=%.0f fft_ms=%.5f fft_pair3_ms=%.4f "
-         "variate_ns=%.2f model_ms=%.4f ratio=%s state_B_per_pt=%.1f fft_B_per_pt=%.1f "
-         "heap_B_per_pt=%.1f\n",
+         "ffts_per_step=%.1f variates_per_step=%.0f remaps_per_step=%.3f fft_ms=%.5f fft_pair3_ms=%.4f "
+         "variate_ns=%.2f model_ms=%.4f ratio=%s state_B_per_pt=%.3g fft_B_per_pt=%.3g "
+         "heap_B_per_pt=%.3g\n",
          n, regime_names[regime], T, omp_get_max_threads(), method, steps, 1e3 * step,
-         ffts, vars, 1e3 * tf, 1e3 * pair, 1e9 * tv, 1e3 * model, ratio, state / pts,
-         fftb / pts, (double)heap / pts);
+         ffts, vars, remaps, 1e3 * tf, 1e3 * pair, 1e9 * tv, 1e3 * model, ratio, state / pts,
+         fftb / pts, heap / pts);
   fflush(stdout);
-  selm_sim_free(&sim);
-  selm_scene_free(&sc);
+  bench_sim_close(&sim, &sc);
   return 0;
 }
 

@@ -11,9 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
+#include "bench_common.h"
 #include "progress.h"
-#include "sim.h"
 
 static double best_of(selm_sim *sim, int trials, double seconds, long *steps_out) {
   double best = INFINITY;
@@ -67,11 +66,7 @@ int main(void) {
              structures);
     selm_scene sc;
     selm_sim sim;
-    if (selm_scene_parse("bench", text, strlen(text), &sc) ||
-        selm_sim_create(&sc, 0, &sim)) {
-      fprintf(stderr, "bench: %s\n", selm_last_error());
-      return 1;
-    }
+    if (bench_sim_open(text, &sc, &sim, NULL)) return 1;
     for (int i = 0; i < 3; i++) selm_sim_step(&sim, INFINITY);
     const long f0 = sim.fft.count, v0 = sim.noise.th.variates;
     long steps = 1;
@@ -83,8 +78,7 @@ int main(void) {
            "ratio_step_to_pair3=%.2f ffts_per_step=%.1f variates_per_step=%.0f\n",
            counts[c], omp_get_max_threads(), 1e3 * step, 1e3 * pair, step / pair, ffts,
            vars);
-    selm_sim_free(&sim);
-    selm_scene_free(&sc);
+    bench_sim_close(&sim, &sc);
   }
   return 0;
 }
