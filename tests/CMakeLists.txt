@@ -73,3 +73,6 @@ selm_test(test_rheology_fit rheology)
 # Hookean dumbbells against the dumbbell model (overdamped; about 3 minutes)
 selm_test(test_hookean rheology heavy)
 set_tests_properties(test_hookean PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+# A vesicle's configurational temperature in the overdamped regime
+selm_test(test_vesicle_equipartition overdamped heavy)
+set_tests_properties(test_vesicle_equipartition PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
