@@ -30,10 +30,9 @@ void selm_coupling_free(selm_coupling *c) {
   c->stencil = NULL;
 }
 
-/* The field (3 components of a half spectrum) on the nodes, then at the particles. */
-static void interpolate(selm_coupling *c, const selm_fluid *f, double s,
-                        const double complex *field, const double *X, double *V) {
-  selm_fft_backward(c->fft, field, 3);
+/* V = the node field c->fft->real (3 components) interpolated at X. */
+static void gather(selm_coupling *c, const selm_fluid *f, double s, const double *X,
+                   double *V) {
   const size_t np = c->st->np;
 #pragma omp parallel for schedule(static) if (np > 256)
   for (size_t j = 0; j < np; j++) {
@@ -45,9 +44,21 @@ static void interpolate(selm_coupling *c, const selm_fluid *f, double s,
   }
 }
 
+/* The field (3 components of a half spectrum) on the nodes, then at the particles. */
+static void interpolate(selm_coupling *c, const selm_fluid *f, double s,
+                        const double complex *field, const double *X, double *V) {
+  selm_fft_backward(c->fft, field, 3);
+  gather(c, f, s, X, V);
+}
+
 void selm_coupling_interpolate(selm_coupling *c, const selm_fluid *f, double s,
                                const double complex *field, const double *X, double *V) {
   interpolate(c, f, s, field, X, V);
+}
+
+void selm_coupling_interpolate_again(selm_coupling *c, const selm_fluid *f, double s,
+                                     const double *X, double *V) {
+  gather(c, f, s, X, V);
 }
 
 int selm_coupling_forces(selm_coupling *c, const selm_fluid *f, double s,

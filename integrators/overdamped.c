@@ -201,11 +201,12 @@ static int step_trapezoidal(selm_overdamped *od, double t, uint64_t n) {
     memset(od->D, 0, sizeof *od->D * m);
   }
   for (size_t i = 0; i < m; i++) Xt[i] = X[i] + h * A[i] + od->D[i];
+  /* the same field at the predicted point, at the same strain: still on the nodes,
+   * so without another transform (before the drift at Xt reuses them) */
+  if (od->kT > 0) selm_coupling_interpolate_again(od->c, od->fluid, s, Xt, od->B);
   if ((rc = drift(od, t + h, Xt, At))) return rc;
   for (size_t i = 0; i < m; i++) X[i] += 0.5 * h * (A[i] + At[i]);
   if (od->kT > 0) {
-    /* the same field, interpolated at the predicted point at the same strain */
-    selm_coupling_interpolate(od->c, od->fluid, s, od->noise, Xt, od->B);
     spreading_drift(od, s, n, od->keep, od->R);
     for (size_t i = 0; i < m; i++) X[i] += 0.5 * (od->D[i] + od->B[i]) + od->R[i];
   }

@@ -147,7 +147,10 @@ static int overdamped_step(selm_sim *sim) {
   for (size_t i = 0; i < m; i++) norm += od->X[i] * od->X[i];
   selm_ix_violation v = {0};
   if (rc == SELM_ENUMERIC && sim->coupling.violation.hit)
-    rc = fene_message(sim, &sim->coupling.violation, "at the predictor");
+    rc = fene_message(sim, &sim->coupling.violation,
+                      od->scheme == SELM_METHOD_TRAPEZOIDAL
+                          ? "where the forces were evaluated (start or predictor)"
+                          : "at the start of the step");
   else if (!rc && !isfinite(norm))
     rc =
         selm_fail(SELM_ENUMERIC,
