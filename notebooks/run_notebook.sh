@@ -6,7 +6,8 @@
 # PYTHON must be the interpreter that has nbconvert, ipykernel, numpy, h5py and
 # matplotlib (/usr/bin/python3 on Debian). The executed copy is written to
 # OUTPUT_DIR/<name>.out.ipynb and the figures to OUTPUT_DIR; the notebook reads
-# SELM_OUTPUT.h5. The directory of this script (where selmio.py lives) is put on
+# SELM_OUTPUT.h5 (an output file, or for rheology.ipynb a sweep directory), which
+# it finds in the environment variable SELM_OUTPUT. The directory of this script (where selmio.py lives) is put on
 # PYTHONPATH. Any failing cell makes nbconvert, and so this script, fail.
 set -eu
 if [ $# -ne 4 ]; then

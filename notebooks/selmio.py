@@ -28,7 +28,18 @@ Example::
         print(out.status, out.grid["N"])
         ts = out.timeseries()                 # dict of numpy arrays
         z, ux = out.profile_ux()              # u_x(z) at every snapshot
+
+A sweep directory (``selm sweep``) is read with ``sweep_summary``::
+
+    s = selmio.sweep_summary("hookean_sweep")  # dict: columns and attributes
+    w, G1, G1_se = s["value"], s["G1"], s["G1_se"]
+    with selmio.open(s["files"][0]) as point:  # one point's output
+        ts = point.timeseries()
 """
+
+import csv
+import io
+import os
 
 import h5py
 import numpy as np
@@ -39,6 +50,7 @@ __all__ = [
     "background_velocity",
     "shear_rate",
     "strain",
+    "sweep_summary",
 ]
 
 
@@ -375,3 +387,65 @@ def open(path):  # noqa: A001 - selmio.open(path), like h5py.File; not in __all_
     """Open a selm output file; returns a SelmOutput (use it with ``with``)."""
     return SelmOutput(path)
 
+
+
+# --- sweep directories ----------------------------------------------------------
+
+
+def sweep_summary(directory):
+    """The summary of a sweep directory (``selm sweep``; docs/output-format.md).
+
+    Reads ``DIR/summary.h5`` and, if present, ``DIR/summary.csv``. Returns a dict:
+
+    * every ``/summary/<column>`` as a 1-D float64 array, one entry per point
+      (row i is point i): ``value`` (the swept parameter), then the fits of the
+      protocol: oscillatory ``G1``, ``G1_se``, ``G2``, ``G2_se``,
+      ``G1_solvent`` ... ``G2_solvent_se``, ``t_transient``, ``periods``,
+      ``blocks``; steady ``eta_p``, ``psi1``, ``M13``, ``trM``, ``tau_xz``,
+      ``N1`` (each with ``_se``), ``t_transient``, ``samples``, ``blocks``. NaN
+      where a point has no fit. ``completed`` is a bool array;
+    * ``parameter`` (e.g. ``"shear.omega"``), ``protocol`` (``"none"``,
+      ``"steady"``, ``"oscillatory"``), ``scene_file``, ``selm_version`` and
+      ``scene`` (the sweep scene's text), and ``attrs``, all root attributes;
+    * ``columns``: the column names in the file's order (``value`` first);
+    * ``files``: the path of each point's output (``DIR/point_<iii>.h5``, which
+      may not exist for a point not run); ``status`` and ``note``: from the CSV,
+      each point's status (``"completed"``, ``"not run"``, ...) and why it has no
+      fit (empty if it has one), as arrays of str (empty strings without a CSV).
+    """
+    directory = str(directory)
+    out = {}
+    with h5py.File(os.path.join(directory, "summary.h5"), "r") as f:
+        attrs = _attrs(f)
+        g = f["summary"]
+        names = list(g.keys())
+        for name in names:
+            out[name] = np.asarray(g[name][()], dtype=float)
+        out["scene"] = _value(f["scene"][()]) if "scene" in f else ""
+    n = len(out["value"])
+    # the CSV has the columns in their order: point, <parameter>, the rest, status,
+    # file, note
+    status, note, files, order = [""] * n, [""] * n, None, None
+    csv_path = os.path.join(directory, "summary.csv")
+    if os.path.exists(csv_path):
+        with io.open(csv_path, newline="", encoding="utf-8") as fc:
+            rows = list(csv.reader(fc))
+        header, body = rows[0], rows[1:]
+        order = ["value"] + header[2:-3]
+        files = [""] * n
+        for r in body:
+            i = int(r[0])
+            status[i], files[i], note[i] = r[-3], r[-2], r[-1]
+    if order is None or set(order) != set(names):
+        order = ["value", "completed"] + sorted(set(names) - {"value", "completed"})
+    if not files or not all(files):
+        files = [f"point_{i:03d}.h5" for i in range(n)]
+    out["completed"] = out["completed"] == 1
+    out["columns"] = order
+    out["files"] = [os.path.join(directory, name) for name in files]
+    out["status"] = np.array(status, dtype=str)
+    out["note"] = np.array(note, dtype=str)
+    out["attrs"] = attrs
+    for key in ("parameter", "protocol", "scene_file", "selm_version"):
+        out[key] = attrs.get(key, "")
+    return out

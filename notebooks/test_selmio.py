@@ -1,6 +1,8 @@
-"""Unit test of selmio on a selm output file (the demo run by ctest).
+"""Unit test of selmio on a selm output file (the demo run by ctest), and of
+selmio.sweep_summary on a sweep directory (the notebook's small sweep).
 
     /usr/bin/python3 test_selmio.py OUT.h5
+    /usr/bin/python3 test_selmio.py --sweep SWEEP_DIR
 
 Checks the metadata and units, the shapes, that the helpers agree with the raw file
 (u = w + U, node coordinates, profiles), and, for the start-up problem, that the
@@ -8,6 +10,8 @@ fluid is at rest in the lab at t = 0 (which fixes the sign and origin of U).
 Exits non-zero on the first failure.
 """
 
+import csv
+import io
 import os
 import sys
 
@@ -145,7 +149,76 @@ def main(path):
     print("selmio_unit: all checks passed")
 
 
+OSC_COLUMNS = ["value", "completed", "G1", "G1_se", "G2", "G2_se", "G1_solvent",
+               "G1_solvent_se", "G2_solvent", "G2_solvent_se", "t_transient",
+               "periods", "blocks"]
+
+
+def period_fits(t, y, w, g0, t_start, periods):
+    """G', G'' as the mean of per-period least-squares fits (rheology.c's rule:
+    period k holds the rows from t_start + k P - dt/2 on, P = 2 pi / w)."""
+    P, dt = 2 * np.pi / w, (t[-1] - t[0]) / (len(t) - 1)
+    fits = []
+    for k in range(periods):
+        m = (t >= t_start + k * P - dt / 2) & (t < t_start + (k + 1) * P - dt / 2)
+        A = np.c_[g0 * np.sin(w * t[m]), g0 * np.cos(w * t[m]), np.ones(m.sum())]
+        fits.append(np.linalg.lstsq(A, y[m], rcond=None)[0])
+    return np.array(fits)[:, :2].mean(axis=0)
+
+
+def main_sweep(directory):
+    s = selmio.sweep_summary(directory)
+    n = len(s["value"])
+    check(s["protocol"] == "oscillatory" and s["parameter"] == "shear.omega",
+          f"protocol {s['protocol']!r}, parameter {s['parameter']!r}")
+    check(s["columns"] == OSC_COLUMNS, "oscillatory columns in the file's order")
+    check(all(len(s[c]) == n for c in OSC_COLUMNS) and n >= 2, f"{n} points")
+    check(s["completed"].dtype == bool and s["completed"].all()
+          and list(s["status"]) == ["completed"] * n and not any(s["note"]),
+          "every point completed and fitted")
+    check(bool(s["selm_version"]) and "sweep:" in s["scene"]
+          and s["scene_file"].endswith(".yaml"), "attributes and scene text")
+    check([os.path.basename(f) for f in s["files"]]
+          == [f"point_{i:03d}.h5" for i in range(n)]
+          and all(os.path.exists(f) for f in s["files"]), "point files")
+    check(np.all(np.isfinite(s["G1"])) and np.all(s["G2"] > 0)
+          and np.all(s["G1_se"] > 0) and np.all(s["G2_se"] > 0), "moduli and errors")
+    # the CSV and the HDF5 summary agree (the CSV has 10 significant digits)
+    with io.open(os.path.join(directory, "summary.csv"), newline="") as fc:
+        rows = list(csv.reader(fc))
+    check(rows[0][:2] == ["point", "shear.omega"]
+          and rows[0][2:-3] == OSC_COLUMNS[1:]
+          and rows[0][-3:] == ["status", "file", "note"] and len(rows) == n + 1,
+          "CSV header")
+    csv_num = np.array([[float(x) for x in r[1:-3]] for r in rows[1:]])
+    h5_num = np.array([s[c] for c in OSC_COLUMNS]).T
+    check(np.allclose(csv_num, h5_num, rtol=1e-9, atol=0), "CSV = summary.h5")
+    for i, path in enumerate(s["files"]):
+        with selmio.open(path) as out:
+            w, g0 = out.shear["omega"], out.shear["amplitude"]
+            mu = out.fluid["viscosity"]
+            ts = out.timeseries()
+            if w != s["value"][i] or out.status != "completed":
+                check(False, f"point {i}: omega {w}, status {out.status!r}")
+            G1, G2 = period_fits(ts["t"], ts["stress_xz"], w, g0, s["t_transient"][i],
+                                 int(s["periods"][i]))
+        if not (np.isclose(G1, s["G1"][i], rtol=1e-8, atol=1e-12)
+                and np.isclose(G2, s["G2"][i], rtol=1e-8, atol=1e-12)):
+            check(False, f"point {i}: numpy fit G' {G1}, G'' {G2} vs the summary's "
+                  f"{s['G1'][i]}, {s['G2'][i]}")
+        if not (abs(s["G1_solvent"][i]) < 1e-9 * mu * w
+                and abs(s["G2_solvent"][i] - mu * w) < 1e-9 * mu * w):
+            check(False, f"point {i}: solvent G' {s['G1_solvent'][i]}, "
+                  f"G'' {s['G2_solvent'][i]} vs mu w = {mu * w}")
+    check(True, "each point: omega, status, G' and G'' refitted with numpy, "
+          "solvent G'' = mu w")
+    print("selmio_sweep: all checks passed")
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit("usage: test_selmio.py OUT.h5")
-    main(sys.argv[1])
+    if len(sys.argv) == 3 and sys.argv[1] == "--sweep":
+        main_sweep(sys.argv[2])
+    elif len(sys.argv) == 2:
+        main(sys.argv[1])
+    else:
+        sys.exit("usage: test_selmio.py OUT.h5 | test_selmio.py --sweep SWEEP_DIR")

@@ -1,0 +1,46 @@
+# Hookean dumbbells under oscillatory shear: a frequency sweep (selm sweep) in the
+# overdamped regime, in reduced units (mu = kT = dx = 1). 256 dimers with harmonic
+# bonds of stiffness K = 0.25 and rest length 0 in a 16^3 box (n = 1/16 per unit
+# volume), strain amplitude 1, at four frequencies spaced log from 0.008 to 0.033.
+# The dumbbell model (Bird et al. vol. 2, ch. 13) has G' = n kT (w l)^2 / (1 + (w l)^2),
+# G'' = n kT w l / (1 + (w l)^2) with l = zeta / 4K the stress relaxation time; the
+# equilibrium run of tests/unit/test_hookean.c measures l ~ 60 (= 60 steps), so the
+# sweep spans w l ~ 0.5 to 2, across the crossover G' = G''. Hydrodynamic
+# interactions (h* = 0.35) put G' up to about a quarter below the model. Each point
+# runs 8000 (about 130 l and 10 to 42 periods), with a row every 4 (at least 47 per
+# period; 25 MB per point) and a checkpoint every 2000. Measured: G' = 0.0101 +-
+# 0.0008 ... 0.0387 +- 0.0006, G'' = 0.0220 +- 0.0008 ... 0.0251 +- 0.0005, crossing
+# near w = 0.018 (n kT = 0.0625).
+#
+#   OMP_NUM_THREADS=1 selm sweep scenes/hookean_sweep.yaml    # -> hookean_sweep/
+#
+# Wall time: about 25 s per point on one core (OMP_NUM_THREADS=1), under two
+# minutes for the four points (measured 98 s).
+# Re-running completes only the missing points; the summary is
+# hookean_sweep/summary.h5 and summary.csv (docs/output-format.md).
+name: hookean_sweep
+units: reduced
+regime: overdamped
+grid: {N: 16, dx: 1}
+fluid: {viscosity: 1}
+temperature: 1
+shear: {protocol: oscillatory, amplitude: 1, omega: 0.016}
+integrator: {method: trapezoidal, step: 1}
+noise: {seed: 23}
+run: {duration: 8000}
+output: {every: 4}
+checkpoint: {every: 2000}
+structures:
+  - type: dimers
+    count: 256
+    seed: 3
+    bond: {type: harmonic, K: 0.25, rest: 0}
+fft: {planner: estimate}
+sweep:
+  parameter: shear.omega
+  from: 0.008
+  to: 0.033
+  points: 4
+  spacing: log
+  directory: hookean_sweep
+  transient: 500            # MSER-5 would cut up to half of the 10 periods at w = 0.008
