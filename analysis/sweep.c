@@ -133,8 +133,11 @@ static int run_point(const selm_sweep_options *opt, const selm_scene *pt, const 
   return selm_run(pt, &ro, NULL);
 }
 
-/* The summary's columns for the protocol: parameter first, then the fits. */
-static int summary_columns(selm_shear_kind kind, const char *const **names) {
+/* The summary's columns for the protocol, parameter first, then the fits; kinds[c]
+ * says each one's unit: '-' the parameter's own, '1' none, 'S' stress, 'V'
+ * viscosity, 'P' Psi_1, 'A' area, 'T' time. */
+static int summary_columns(selm_shear_kind kind, const char *const **names,
+                           const char **kinds) {
   static const char *const none[] = {"value", "completed"};
   static const char *const osc[] = {
       "value",      "completed",     "G1",          "G1_se",
@@ -147,14 +150,41 @@ static int summary_columns(selm_shear_kind kind, const char *const **names) {
       "N1",    "N1_se",     "t_transient", "samples",  "blocks"};
   if (kind == SELM_SHEAR_OSCILLATORY) {
     *names = osc;
+    *kinds = "-1SSSSSSSST11";
     return (int)(sizeof osc / sizeof *osc);
   }
   if (kind == SELM_SHEAR_STEADY) {
     *names = steady;
+    *kinds = "-1VVPPAAAASSSST11";
     return (int)(sizeof steady / sizeof *steady);
   }
   *names = none;
+  *kinds = "-1";
   return 2;
+}
+
+/* The unit text of kind k in units u (buf holds it). */
+static const char *unit_of(char k, const selm_units *u, char *buf, size_t cap) {
+  switch (k) {
+  case 'S':
+    snprintf(buf, cap, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
+    return buf;
+  case 'V':
+    snprintf(buf, cap, "%s %s^-1 %s^-1", u->mass, u->length, u->time);
+    return buf;
+  case 'P':
+    snprintf(buf, cap, "%s %s^-1", u->mass, u->length);
+    return buf;
+  case 'A':
+    snprintf(buf, cap, "%s^2", u->length);
+    return buf;
+  case 'T':
+    return u->time;
+  case '1':
+    return "1";
+  default:
+    return "the unit of the swept key (docs/scene-format.md)";
+  }
 }
 
 /* One summary row: NaN where there is no fit. */
@@ -215,7 +245,12 @@ static int write_summary(const selm_scene *base, const char *dir,
                          const char *const *outs) {
   const int n = base->sweep.nvalues;
   const char *const *names;
-  const int ncol = summary_columns(base->shear.kind, &names);
+  const char *kinds;
+  const int ncol = summary_columns(base->shear.kind, &names, &kinds);
+  char unit_text[32][64];
+  const char *units[32];
+  for (int c = 0; c < ncol; c++)
+    units[c] = unit_of(kinds[c], &base->units, unit_text[c], sizeof unit_text[c]);
   char h5path[PATH_CAP + 16], csv[PATH_CAP + 16], csv_part[PATH_CAP + 24];
   snprintf(h5path, sizeof h5path, "%s/summary.h5", dir);
   snprintf(csv, sizeof csv, "%s/summary.csv", dir);
@@ -234,7 +269,7 @@ static int write_summary(const selm_scene *base, const char *dir,
     rc =
         selm_h5_attr_string(&h, "/", "points", "point_<i>.h5 in this directory, i = row");
   if (!rc) rc = selm_h5_dataset_string(&h, "/scene", base->text);
-  if (!rc) rc = selm_h5_series_open(&h, "/summary", ncol, names, NULL, &series);
+  if (!rc) rc = selm_h5_series_open(&h, "/summary", ncol, names, units, &series);
   if (!rc) {
     fprintf(fc, "point,%s", base->sweep.parameter);
     for (int c = 1; c < ncol; c++) fprintf(fc, ",%s", names[c]);
@@ -263,6 +298,16 @@ static int write_summary(const selm_scene *base, const char *dir,
     rc = selm_fail(SELM_EIO, "%s: cannot rename to %s", csv_part, csv);
   if (rc) remove(csv_part);
   return rc ? rc : rc_close;
+}
+
+int selm_sweep_check(const selm_scene *base) {
+  const int n = base->sweep.nvalues;
+  selm_scene *pts = calloc((size_t)n, sizeof *pts);
+  if (!pts) return selm_fail(SELM_ENOMEM, "out of memory");
+  const int rc = prepare_points(base, pts);
+  for (int i = 0; i < n; i++) selm_scene_free(&pts[i]);
+  free(pts);
+  return rc;
 }
 
 int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,

@@ -39,6 +39,10 @@ typedef struct {
   int failed;  /* numerical failures in this run (the sweep goes on) */
 } selm_sweep_stats;
 
+/* Parse and build every point as selm_sweep_run does first, run nothing (selm check
+ * of a sweep scene). */
+int selm_sweep_check(const selm_scene *base);
+
 /* Run the sweep; SELM_EINTR when stopped by a signal (the summary then lists what is
  * done), SELM_EINVAL for an invalid point. stats may be NULL. */
 int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,

@@ -51,7 +51,7 @@ static const char usage_text[] =
     "                 integrate the scene; writes OUT.h5 (default: the scene's\n"
     "                 output.file, else SCENE.h5 in the current directory)\n"
     "  check SCENE.yaml\n"
-    "                 parse and validate the scene, run nothing\n"
+    "                 parse and validate the scene (and its sweep points), run nothing\n"
     "  sweep SCENE.yaml [-o DIR] [--force] [-q]\n"
     "                 run the scene at every value of its sweep section, each point\n"
     "                 to DIR/point_<i>.h5 (default DIR: sweep.directory, else\n"
@@ -208,9 +208,20 @@ static int check_scene(selm_scene *sc, const char *path) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
     return exit_code(rc);
   }
+  if (sc->sweep.parameter) {
+    const int rc_sweep = selm_sweep_check(sc);
+    if (rc_sweep) {
+      fprintf(stderr, "selm: %s\n", selm_last_error());
+      selm_sim_free(&sim);
+      return exit_code(rc_sweep);
+    }
+  }
   printf("%s: ok (%s, %d x %d x %d, %.6g %s)\n", path, selm_sim_method(&sim), sc->n[0],
          sc->n[1], sc->n[2], sc->duration, sc->units.time);
   selm_sim_free(&sim);
+  if (sc->sweep.parameter)
+    printf("%s: its %d sweep points (%s) are ok too\n", path, sc->sweep.nvalues,
+           sc->sweep.parameter);
   return 0;
 }
 
@@ -260,6 +271,10 @@ int main(int argc, char **argv) {
   if (a.help) return usage(stdout, 0);
   if (a.transient >= 0 && !is_rheology) {
     fprintf(stderr, "selm: --transient is an option of selm rheology\n");
+    return EXIT_USAGE;
+  }
+  if (is_rheology && (a.output || a.force || a.quiet || a.resume)) {
+    fprintf(stderr, "selm: rheology takes only OUT.h5 and --transient\n");
     return EXIT_USAGE;
   }
   if (is_rheology) return rheology(&a);

@@ -768,6 +768,8 @@ static int parse_sweep(const selm_ynode *root, selm_scene *s) {
   SELM_YAML_TRY(selm_yaml_item_double(&at, &base));
   s->sweep.span[0] = at.node->start_mark.index;
   s->sweep.span[1] = at.node->end_mark.index;
+  SELM_YAML_TRY(
+      selm_yaml_pair_span(root, "sweep", &s->sweep.section[0], &s->sweep.section[1]));
   SELM_YAML_TRY(parse_sweep_values(&sw, s));
   SELM_YAML_TRY(selm_yaml_string(&sw, "directory", &s->sweep.directory));
   rc = selm_yaml_double(&sw, "transient", &s->sweep.transient);
@@ -904,6 +906,10 @@ int selm_scene_error(const selm_scene *s, const char *key, const char *fmt, ...)
 }
 
 void selm_scene_format_number(double x, char *buf, size_t cap) {
+  if (x == floor(x) && fabs(x) < 1e15) {
+    snprintf(buf, cap, "%.0f", x);
+    return;
+  }
   for (int prec = 1; prec <= 17; prec++) {
     snprintf(buf, cap, "%.*g", prec, x);
     if (strtod(buf, NULL) == x) return;
@@ -921,6 +927,10 @@ int selm_scene_sweep_point(const selm_scene *base, int i, selm_scene *point) {
   char *text = malloc(n + 1);
   if (!text) return selm_fail(SELM_ENOMEM, "out of memory");
   snprintf(text, n + 1, "%.*s%s%s", (int)a, base->text, value, base->text + b);
+  /* blank the sweep section (which never holds the value: it cannot be swept) */
+  const long shift = a < base->sweep.section[0] ? (long)(n - len) : 0;
+  for (size_t k = base->sweep.section[0]; k < base->sweep.section[1]; k++)
+    if (text[k + shift] != '\n') text[k + shift] = ' ';
   int rc = selm_scene_parse(base->file, text, n, point);
   free(text);
   if (rc == SELM_EINVAL) {

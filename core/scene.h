@@ -144,9 +144,10 @@ typedef struct {
     char *parameter; /* dotted path of the swept scalar; NULL: not a sweep */
     double *values;
     int nvalues;
-    size_t span[2];   /* the scalar's bytes [start, end) in text */
-    char *directory;  /* NULL: <scene stem>_sweep in the current directory */
-    double transient; /* for the summary's fits; < 0: detected */
+    size_t span[2];    /* the scalar's bytes [start, end) in text */
+    size_t section[2]; /* the sweep section's bytes (key to end of value) */
+    char *directory;   /* NULL: <scene stem>_sweep in the current directory */
+    double transient;  /* for the summary's fits; < 0: detected */
   } sweep;
 
   selm_scene_keyline *lines;
@@ -161,11 +162,14 @@ int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene
 
 void selm_scene_free(selm_scene *scene);
 
-/* Point i of a sweep: the scene text with the swept scalar replaced by value i,
- * parsed and validated like any scene (a failure names the point and the value). */
+/* Point i of a sweep: the scene text with the swept scalar replaced by value i and
+ * the sweep section blanked (spaces, its newlines kept, so lines keep their numbers
+ * and the point is a plain scene), parsed and validated like any scene (a failure
+ * names the point and the value). */
 int selm_scene_sweep_point(const selm_scene *base, int i, selm_scene *point);
 
-/* The shortest %g text of x that reads back as x. */
+/* x as text that reads back as x: an integer below 1e15 without exponent (so that
+ * integer keys take it), else the shortest %g form. */
 void selm_scene_format_number(double x, char *buf, size_t cap);
 
 /* The line of key (dotted path), or of its nearest recorded parent; 0 if none. */

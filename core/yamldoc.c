@@ -254,6 +254,15 @@ int selm_yaml_locate(const selm_ynode *map, const char *path, selm_ynode *out) {
   return p == path ? SELM_YAML_ABSENT : SELM_OK;
 }
 
+int selm_yaml_pair_span(const selm_ynode *map, const char *key, size_t *start,
+                        size_t *end) {
+  yaml_node_pair_t *p = find_pair(map, key);
+  if (!p) return SELM_YAML_ABSENT;
+  *start = yaml_document_get_node(&map->y->doc, p->key)->start_mark.index;
+  *end = yaml_document_get_node(&map->y->doc, p->value)->end_mark.index;
+  return SELM_OK;
+}
+
 /* A plain (unquoted), non-null scalar's text, or an error. */
 static int plain_text(const selm_ynode *v, const char *what, const char **text) {
   const yaml_node_t *n = v->node;

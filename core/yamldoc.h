@@ -64,6 +64,11 @@ int selm_yaml_enum(const selm_ynode *map, const char *key, const char *const nam
  * "structures[0].bond.K"); SELM_YAML_ABSENT, nothing recorded, if there is none. */
 int selm_yaml_locate(const selm_ynode *map, const char *path, selm_ynode *out);
 
+/* The bytes [start, end) of map's pair key: value in the text (key to value's end);
+ * SELM_YAML_ABSENT if there is no such key. */
+int selm_yaml_pair_span(const selm_ynode *map, const char *key, size_t *start,
+                        size_t *end);
+
 /* Scalar node access for sequence items: item i of seq (path "key[i]"). */
 size_t selm_yaml_seq_len(const selm_ynode *seq);
 void selm_yaml_seq_item(const selm_ynode *seq, size_t i, selm_ynode *item);

@@ -76,3 +76,4 @@ set_tests_properties(test_hookean PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 # A vesicle's configurational temperature in the overdamped regime
 selm_test(test_vesicle_equipartition overdamped heavy)
 set_tests_properties(test_vesicle_equipartition PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+selm_test(test_sweep_points rheology)
