@@ -246,6 +246,7 @@ static int reopen_tables(selm_record *r, selm_sim *sim, const columns *c) {
 int selm_record_open(selm_record *r, const char *path, bool force, bool append,
                      selm_sim *sim) {
   memset(r, 0, sizeof *r);
+  r->last_row_step = -1;
   r->xyz = malloc(sizeof *r->xyz * 3 * sim->fluid.lat.nreal);
   if (!r->xyz) return selm_fail(SELM_ENOMEM, "out of memory");
   if (dimer_structures(sim->scene, NULL)) {
@@ -275,6 +276,16 @@ int selm_record_open(selm_record *r, const char *path, bool force, bool append,
     selm_record_close(r, NULL, NULL, append);
     return rc;
   }
+  return SELM_OK;
+}
+
+static int append_events(selm_record *r, selm_sim *sim) {
+  for (size_t b = 0; b < sim->nbreaks; b++) {
+    const selm_break_event *e = &sim->breaks[b];
+    const double ev[5] = {e->t, (double)e->step, e->i, e->j, e->r};
+    SELM_TRY(selm_h5_series_append(&r->breaks, ev));
+  }
+  sim->nbreaks = 0;
   return SELM_OK;
 }
 
@@ -313,14 +324,16 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
       for (int q = 0; q < 6; q++) row[k++] = M[3 * ij[q][0] + ij[q][1]];
     }
     SELM_TRY(selm_h5_frames_append(&r->positions, X));
-    for (size_t b = 0; b < sim->nbreaks; b++) {
-      const selm_break_event *e = &sim->breaks[b];
-      const double ev[5] = {e->t, (double)e->step, e->i, e->j, e->r};
-      SELM_TRY(selm_h5_series_append(&r->breaks, ev));
-    }
-    sim->nbreaks = 0;
+    SELM_TRY(append_events(r, sim));
   }
   SELM_TRY(selm_h5_series_append(&r->series, row));
+  r->last_row_step = sim->step;
+  return selm_h5_flush(&r->h5);
+}
+
+int selm_record_events(selm_record *r, selm_sim *sim) {
+  if (!sim->have_structures || sim->nbreaks == 0) return SELM_OK;
+  SELM_TRY(append_events(r, sim));
   return selm_h5_flush(&r->h5);
 }
 

@@ -22,6 +22,7 @@ typedef struct {
   int ncol;                 /* time-series columns */
   bool append;              /* an earlier output continued: never deleted */
   long ffts;                /* FFTs spent on output */
+  long last_row_step;       /* the step of the last row written by this run, or -1 */
 } selm_record;
 
 /* A new output file, or (append) an earlier output continued at the simulation's
@@ -30,6 +31,9 @@ int selm_record_open(selm_record *r, const char *path, bool force, bool append,
                      selm_sim *sim);
 /* A time-series row (and particle positions, and any new bond breaks). */
 int selm_record_row(selm_record *r, selm_sim *sim);
+/* The bond breaks not yet written (before a checkpoint, so that a resumed run, which
+ * keeps the events up to its checkpoint's step, loses none). */
+int selm_record_events(selm_record *r, selm_sim *sim);
 int selm_record_snapshot(selm_record *r, selm_sim *sim);
 /* Write statistics and status ("completed" or the failure), close; keep the file
  * unless keep is false (then it is deleted). */

@@ -78,6 +78,15 @@ static bool due(const selm_scene *sc, long n, double t, cadence *c) {
   return hit;
 }
 
+/* A checkpoint, with the bond breaks so far written to the output first: a run
+ * resumed from it keeps the output's events up to its step. */
+static int checkpoint(selm_record *rec, selm_sim *sim, const char *path, long *count) {
+  SELM_TRY(selm_record_events(rec, sim));
+  SELM_TRY(selm_checkpoint_write(sim, path));
+  ++*count;
+  return SELM_OK;
+}
+
 int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *out) {
   const char *path = opt->output ? opt->output : sc->output.file;
   /* A resumed run continues the earlier output (PATH, or PATH.part after a kill)
@@ -142,9 +151,8 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
       rc = selm_record_snapshot(&rec, &sim);
       snap_step = sim.step;
     }
-    if (!rc && due(sc, sim.step, sim.t, &ckpts) &&
-        !(rc = selm_checkpoint_write(&sim, ckpt)))
-      checkpoints++;
+    if (!rc && due(sc, sim.step, sim.t, &ckpts))
+      rc = checkpoint(&rec, &sim, ckpt, &checkpoints);
     selm_progress_update(&prog, sim.step, sim.t);
   }
   selm_progress_finish(&prog);
@@ -152,7 +160,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   char status[2100] = "completed";
   if (interrupted && !rc) {
     /* Stopped by a signal: the state goes to a checkpoint, and the output says so. */
-    if (!(rc = selm_checkpoint_write(&sim, ckpt))) checkpoints++;
+    rc = checkpoint(&rec, &sim, ckpt, &checkpoints);
     snprintf(status, sizeof status,
              "interrupted at step %ld, t = %.9g; continue with --resume %s", sim.step,
              sim.t, ckpt);
@@ -166,8 +174,15 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   }
   /* A finished run that checkpoints leaves its final state to be continued. */
   if (!rc && !numerical && !interrupted && sc->checkpoint.every > 0 &&
-      ckpts.last != sim.step && !(rc = selm_checkpoint_write(&sim, ckpt)))
-    checkpoints++;
+      ckpts.last != sim.step)
+    rc = checkpoint(&rec, &sim, ckpt, &checkpoints);
+  /* The last state (the last good one after a failure) ends the time series, off
+   * the cadence if need be, so its positions and bond breaks are not lost (a resumed
+   * run drops rows from its checkpoint's step on, so this stays bit-identical). */
+  if ((!rc || numerical) && rec.last_row_step != sim.step) {
+    const int rc_row = selm_record_row(&rec, &sim);
+    if (!rc) rc = rc_row;
+  }
   selm_run_stats st = {0};
   collect(&sim, &rec, &st);
   st.checkpoints = checkpoints;

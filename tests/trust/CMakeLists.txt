@@ -3,6 +3,11 @@ add_test(NAME kill_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
                  ${CMAKE_CURRENT_SOURCE_DIR}/kill_scene.yaml)
 set_tests_properties(kill_resume PROPERTIES LABELS trust)
+# The same with bonds breaking between rows and checkpoints: no event may be lost.
+add_test(NAME kill_resume_breaks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/breaks_scene.yaml)
+set_tests_properties(kill_resume_breaks PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
 
 # valgrind memcheck of a short run with every structure kind (definite leaks and
 # memory errors fail; the OpenMP runtime's pool is left out with one thread).
