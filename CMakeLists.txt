@@ -68,7 +68,10 @@ add_subdirectory(models)
 add_subdirectory(integrators)
 add_subdirectory(analysis)
 add_subdirectory(cli)
-add_subdirectory(bench)
+# The benchmarks measure thread counts and so need OpenMP (the fuzz build has none).
+if(SELM_OPENMP)
+  add_subdirectory(bench)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

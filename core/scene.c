@@ -928,7 +928,7 @@ int selm_scene_sweep_point(const selm_scene *base, int i, selm_scene *point) {
   if (!text) return selm_fail(SELM_ENOMEM, "out of memory");
   snprintf(text, n + 1, "%.*s%s%s", (int)a, base->text, value, base->text + b);
   /* blank the sweep section (which never holds the value: it cannot be swept) */
-  const long shift = a < base->sweep.section[0] ? (long)(n - len) : 0;
+  const long shift = a < base->sweep.section[0] ? (long)n - (long)len : 0;
   for (size_t k = base->sweep.section[0]; k < base->sweep.section[1]; k++)
     if (text[k + shift] != '\n') text[k + shift] = ' ';
   int rc = selm_scene_parse(base->file, text, n, point);
