@@ -34,7 +34,10 @@ set_tests_properties(test_noise_equilibrium_fdt test_noise_equilibrium_exp PROPE
                      ENVIRONMENT OMP_NUM_THREADS=1)
 selm_test(test_noise_em noise)
 selm_test(test_noise_spectrum noise)
-selm_test(test_noise_repro noise)
+# Bit-identical output whatever the thread count: needs OpenMP (not in the fuzz build).
+if(SELM_OPENMP)
+  selm_test(test_noise_repro noise)
+endif()
 set_tests_properties(test_noise_em test_noise_spectrum PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Structures (label structures)
