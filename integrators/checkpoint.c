@@ -1,6 +1,7 @@
 #include "checkpoint.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,7 +16,34 @@ typedef struct {
   double value;
 } fp_entry;
 
-enum { FP_ENTRIES = 21 };
+enum { FP_ENTRIES = 22 };
+
+/* FNV-1a over n bytes, continuing from h. */
+static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
+  const unsigned char *b = data;
+  for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 0x100000001b3ULL;
+  return h;
+}
+
+/* The structures' make-up: interaction members and parameters of every kind, the
+ * owners and the external forces, hashed to 52 bits (exact as a double), so that a
+ * checkpoint is not continued with other structures of the same particle count. */
+static double structures_hash(const selm_structures *st) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (int k = 0; k < SELM_IX_KINDS; k++) {
+    const selm_ix_list *l = &st->ix[k];
+    const size_t n = l->n;
+    h = fnv1a(h, &n, sizeof n);
+    if (n == 0) continue;
+    h = fnv1a(h, l->idx, sizeof *l->idx * n * (size_t)selm_ix_arity(l->kind));
+    h = fnv1a(h, l->par, sizeof *l->par * n * (size_t)selm_ix_nparams(l->kind));
+  }
+  if (st->np > 0) {
+    h = fnv1a(h, st->owner, sizeof *st->owner * st->np);
+    h = fnv1a(h, st->fext, sizeof *st->fext * 3 * st->np);
+  }
+  return (double)(h >> 12);
+}
 
 static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
   const selm_scene *sc = sim->scene;
@@ -26,7 +54,7 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
       {"grid.N3", sc->n[2]},
       {"grid.dx", sc->dx},
       {"fluid.viscosity", sc->viscosity},
-      {"fluid.density", sc->density},
+      {"fluid.density", sc->overdamped ? 1.0 : sc->density}, /* unused there */
       {"temperature", sc->temperature},
       {"shear.protocol", sc->shear.kind},
       {"shear.rate", sc->shear.rate},
@@ -40,6 +68,7 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
       {"noise.seed.high", (double)(sc->noise.seed >> 32)},
       {"noise.base_step", sc->noise.base_step},
       {"structures", (double)sim->structures.np},
+      {"structures.make_up", structures_hash(&sim->structures)},
       {"coupling.kernel_width", sc->kernel_width},
   };
   memcpy(fp, v, sizeof v);
@@ -125,7 +154,15 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
   for (int i = 0; i < FP_ENTRIES; i++) {
     double have;
     if (selm_h5_read_attr_double(f, "/checkpoint/fingerprint", fp[i].key, &have))
-      return selm_fail(SELM_EINVAL, "%s: not a selm checkpoint (no %s)", path, fp[i].key);
+      return selm_fail(
+          SELM_EINVAL,
+          "%s: not a checkpoint of this selm version (no %s in its fingerprint)", path,
+          fp[i].key);
+    if (have != fp[i].value && !strcmp(fp[i].key, "structures.make_up"))
+      return selm_scene_error(sim->scene, "structures",
+                              "differ from those of the run that wrote the checkpoint %s "
+                              "(their interactions, parameters or external forces)",
+                              path);
     if (have != fp[i].value)
       return selm_scene_error(
           sim->scene, fp[i].key,

@@ -8,6 +8,11 @@ add_test(NAME kill_resume_breaks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
                  ${CMAKE_CURRENT_SOURCE_DIR}/breaks_scene.yaml)
 set_tests_properties(kill_resume_breaks PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
+# A checkpoint is refused by another scene (other structures, another temperature).
+add_test(NAME resume_mismatch
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume_mismatch.sh $<TARGET_FILE:selm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/breaks_scene.yaml)
+set_tests_properties(resume_mismatch PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
 
 # valgrind memcheck of a short run with every structure kind (definite leaks and
 # memory errors fail; the OpenMP runtime's pool is left out with one thread).
