@@ -164,8 +164,10 @@ class SelmOutput:
         #: Scene name and the scene file it came from.
         self.name = root.get("name", "")
         self.scene_file = root.get("scene_file", "")
-        #: "completed", or "failed: <reason>" (then the last snapshot is the last
-        #: good state); "running" only in a file whose run did not end.
+        #: "completed"; "failed: <reason>" (the time series ends with the last good
+        #: state, as does the last snapshot); "interrupted at step N, ...; continue
+        #: with --resume CKPT" after SIGINT/SIGTERM; "running" only in a file whose
+        #: run did not end.
         self.status = root.get("status", "")
         #: Full text of the scene (YAML).
         self.scene_text = _value(f["scene"][()]) if "scene" in f else ""
@@ -179,6 +181,9 @@ class SelmOutput:
         self.fluid = _attrs(f["fluid"])
         #: Shear protocol: protocol, rate, amplitude, omega, start, background.
         self.shear = _attrs(f["shear"])
+        #: Noise: scheme ("fdt", "em", "exp"; "brownian" overdamped), seed,
+        #: base_step, C0; empty at temperature 0.
+        self.noise = _attrs(f["noise"]) if "noise" in f else {}
         #: Integrator: method, step (0 = adaptive), rtol, atol.
         self.integrator = _attrs(f["integrator"]) if "integrator" in f else {}
         #: Run statistics (empty if the run did not end).

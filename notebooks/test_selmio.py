@@ -56,6 +56,10 @@ def main(path):
         check({"protocol", "rate", "amplitude", "omega", "start"} <= set(out.shear),
               "shear keys")
         check(STATS <= set(out.run_statistics), "run statistics keys")
+        check((out.fluid["temperature"] > 0) == bool(out.noise),
+              "noise attributes exactly at temperature > 0")
+        if "noise" in raw:
+            check(out.noise["scheme"] in ("fdt", "em", "exp", "brownian"), "noise scheme")
         meta = out.metadata()
         check(meta["grid"]["N"] == g["N"] and meta["status"] == out.status, "metadata")
 
