@@ -167,19 +167,15 @@ static int summary_columns(selm_shear_kind kind, const char *const **names,
 static const char *unit_of(char k, const selm_units *u, char *buf, size_t cap) {
   switch (k) {
   case 'S':
-    snprintf(buf, cap, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
-    return buf;
+    return selm_units_text(u, 1, -1, -2, buf, cap);
   case 'V':
-    snprintf(buf, cap, "%s %s^-1 %s^-1", u->mass, u->length, u->time);
-    return buf;
+    return selm_units_text(u, 1, -1, -1, buf, cap);
   case 'P':
-    snprintf(buf, cap, "%s %s^-1", u->mass, u->length);
-    return buf;
+    return selm_units_text(u, 1, -1, 0, buf, cap);
   case 'A':
-    snprintf(buf, cap, "%s^2", u->length);
-    return buf;
+    return selm_units_text(u, 0, 2, 0, buf, cap);
   case 'T':
-    return u->time;
+    return selm_units_text(u, 0, 0, 1, buf, cap);
   case '1':
     return "1";
   default:
@@ -187,7 +183,6 @@ static const char *unit_of(char k, const selm_units *u, char *buf, size_t cap) {
   }
 }
 
-/* One summary row: NaN where there is no fit. */
 static void summary_row(const selm_rheo_output *r, bool have, double value, int ncol,
                         double *row) {
   for (int c = 0; c < ncol; c++) row[c] = NAN;
@@ -195,39 +190,23 @@ static void summary_row(const selm_rheo_output *r, bool have, double value, int 
   row[1] = have && !strcmp(r->status, "completed");
   if (!have || r->fit_rc) return;
   if (r->shear.kind == SELM_SHEAR_OSCILLATORY) {
-    const selm_rheo_oscillatory *p = &r->polymer, *s = &r->solvent;
-    const double v[] = {p->G1.value,
-                        p->G1.se,
-                        p->G2.value,
-                        p->G2.se,
-                        s->G1.value,
-                        s->G1.se,
-                        s->G2.value,
-                        s->G2.se,
-                        r->has_polymer ? p->t_transient : s->t_transient,
-                        r->has_polymer ? p->periods : s->periods,
-                        r->has_polymer ? p->blocks : s->blocks};
-    for (int c = 0; c < 11; c++) row[2 + c] = v[c];
-    if (!r->has_polymer)
-      for (int c = 0; c < 4; c++) row[2 + c] = NAN;
+    /* without structures only the solvent is fitted: its periods and blocks */
+    const bool P = r->has_polymer;
+    const selm_rheo_oscillatory *p = &r->polymer, *s = &r->solvent, *used = P ? p : s;
+    const double v[] = {P ? p->G1.value : NAN, P ? p->G1.se : NAN, P ? p->G2.value : NAN,
+                        P ? p->G2.se : NAN,    s->G1.value,        s->G1.se,
+                        s->G2.value,           s->G2.se,           used->t_transient,
+                        used->periods,         used->blocks};
+    memcpy(row + 2, v, sizeof v);
   } else if (r->shear.kind == SELM_SHEAR_STEADY) {
     const selm_rheo_steady *s = &r->steady;
-    const double v[] = {s->eta_p.value,
-                        s->eta_p.se,
-                        s->psi1.value,
-                        s->psi1.se,
-                        s->have_M ? s->M[4].value : NAN,
-                        s->have_M ? s->M[4].se : NAN,
-                        s->have_M ? s->trM.value : NAN,
-                        s->have_M ? s->trM.se : NAN,
-                        s->tau_xz.value,
-                        s->tau_xz.se,
-                        s->n1.value,
-                        s->n1.se,
-                        s->t_transient,
-                        (double)s->samples,
-                        s->blocks};
-    for (int c = 0; c < 15; c++) row[2 + c] = v[c];
+    const double m = s->have_M ? 1.0 : NAN; /* NaN without dimers */
+    const double v[] = {s->eta_p.value,   s->eta_p.se,        s->psi1.value,
+                        s->psi1.se,       m * s->M[4].value,  m * s->M[4].se,
+                        m * s->trM.value, m * s->trM.se,      s->tau_xz.value,
+                        s->tau_xz.se,     s->n1.value,        s->n1.se,
+                        s->t_transient,   (double)s->samples, s->blocks};
+    memcpy(row + 2, v, sizeof v);
   }
 }
 

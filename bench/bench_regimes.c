@@ -160,12 +160,13 @@ static int bench(int n, int regime, double T) {
   else
     snprintf(ratio, sizeof ratio, "inf");
   printf("bench regimes N=%d regime=%s T=%g threads=%d method=%s steps=%d step_ms=%.4f "
-         "ffts_per_step=%.1f variates_per_step=%.0f remaps_per_step=%.3f fft_ms=%.5f fft_pair3_ms=%.4f "
+         "ffts_per_step=%.1f variates_per_step=%.0f remaps_per_step=%.3f fft_ms=%.5f "
+         "fft_pair3_ms=%.4f "
          "variate_ns=%.2f model_ms=%.4f ratio=%s state_B_per_pt=%.3g fft_B_per_pt=%.3g "
          "heap_B_per_pt=%.3g\n",
          n, regime_names[regime], T, omp_get_max_threads(), method, steps, 1e3 * step,
-         ffts, vars, remaps, 1e3 * tf, 1e3 * pair, 1e9 * tv, 1e3 * model, ratio, state / pts,
-         fftb / pts, heap / pts);
+         ffts, vars, remaps, 1e3 * tf, 1e3 * pair, 1e9 * tv, 1e3 * model, ratio,
+         state / pts, fftb / pts, heap / pts);
   fflush(stdout);
   bench_sim_close(&sim, &sc);
   return 0;

@@ -1,5 +1,7 @@
 #include "units.h"
 
+#include <stdio.h>
+
 #include <string.h>
 
 #include "error.h"
@@ -18,4 +20,22 @@ int selm_units_lookup(const char *name, selm_units *units) {
       return SELM_OK;
     }
   return SELM_EINVAL;
+}
+
+const char *selm_units_text(const selm_units *u, int m, int l, int t, char *buf,
+                            size_t cap) {
+  const char *name[3] = {u->mass, u->length, u->time};
+  const int power[3] = {m, l, t};
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int k = 0; k < 3; k++) {
+    if (power[k] == 0 || used >= cap) continue;
+    const char *sep = used ? " " : "";
+    used +=
+        (size_t)(power[k] == 1 ? snprintf(buf + used, cap - used, "%s%s", sep, name[k])
+                               : snprintf(buf + used, cap - used, "%s%s^%d", sep, name[k],
+                                          power[k]));
+  }
+  if (!used) snprintf(buf, cap, "1");
+  return buf;
 }

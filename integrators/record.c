@@ -124,10 +124,10 @@ typedef struct {
 
 static void make_columns(const selm_sim *sim, columns *c) {
   const selm_units *u = &sim->scene->units;
-  snprintf(c->energy, sizeof c->energy, "%s %s^2 %s^-2", u->mass, u->length, u->time);
-  snprintf(c->rate, sizeof c->rate, "%s^-1", u->time);
-  snprintf(c->stress, sizeof c->stress, "%s %s^-1 %s^-2", u->mass, u->length, u->time);
-  snprintf(c->area, sizeof c->area, "%s^2", u->length);
+  selm_units_text(u, 1, 2, -2, c->energy, sizeof c->energy);
+  selm_units_text(u, 0, 0, -1, c->rate, sizeof c->rate);
+  selm_units_text(u, 1, -1, -2, c->stress, sizeof c->stress);
+  selm_units_text(u, 0, 2, 0, c->area, sizeof c->area);
   static const char *const base[BASE_COLS] = {"step",           "t",
                                               "strain",         "strain_lattice",
                                               "shear_rate",     "kinetic_energy",
@@ -173,7 +173,7 @@ static int create_tables(selm_record *r, selm_sim *sim, const columns *c) {
   const selm_units *u = &sim->scene->units;
   const selm_fluid *f = &sim->fluid;
   char vel[48], len[16];
-  snprintf(vel, sizeof vel, "%s %s^-1", u->length, u->time);
+  selm_units_text(u, 0, 1, -1, vel, sizeof vel);
   snprintf(len, sizeof len, "%s", u->length);
   SELM_TRY(write_metadata(r, sim));
   SELM_TRY(

@@ -17,49 +17,34 @@ if(NOT _selm_nb_python_rc EQUAL 0)
 endif()
 
 set(_nb_dir ${CMAKE_CURRENT_BINARY_DIR})
-set(_nb_demo ${_nb_dir}/demo.h5)
 
-add_test(NAME notebook_demo_output
-         COMMAND $<TARGET_FILE:selm> demo --force -q -o ${_nb_demo})
-set_tests_properties(notebook_demo_output PROPERTIES
-  LABELS notebooks FIXTURES_SETUP selm_notebook_demo TIMEOUT 300)
+# selm_notebook_case(FIXTURE OUTPUT SELMIO_TEST NOTEBOOK SELMIO_ARGS... COMMAND ...):
+# the fixture test FIXTURE_output runs the selm command that writes OUTPUT; then
+# test_selmio.py with SELMIO_ARGS checks it (test SELMIO_TEST) and NOTEBOOK is
+# executed headless on it (test notebook_<name>).
+function(selm_notebook_case fixture output selmio_test notebook)
+  cmake_parse_arguments(NB "" "" "SELMIO_ARGS;COMMAND" ${ARGN})
+  get_filename_component(nb_name ${notebook} NAME_WE)
+  add_test(NAME ${fixture}_output COMMAND ${NB_COMMAND})
+  set_tests_properties(${fixture}_output PROPERTIES
+    LABELS notebooks FIXTURES_SETUP ${fixture} TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+  add_test(NAME ${selmio_test}
+           COMMAND ${SELM_NOTEBOOK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_selmio.py
+                   ${NB_SELMIO_ARGS} ${output})
+  add_test(NAME notebook_${nb_name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh ${SELM_NOTEBOOK_PYTHON}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${notebook} ${_nb_dir} ${output})
+  set_tests_properties(${selmio_test} notebook_${nb_name} PROPERTIES
+    LABELS notebooks FIXTURES_REQUIRED ${fixture} TIMEOUT 900
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  if(NOT _selm_nb_python_rc EQUAL 0)
+    set_tests_properties(${selmio_test} notebook_${nb_name} PROPERTIES DISABLED TRUE)
+  endif()
+endfunction()
 
-add_test(NAME selmio_unit
-         COMMAND ${SELM_NOTEBOOK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_selmio.py
-                 ${_nb_demo})
-set_tests_properties(selmio_unit PROPERTIES
-  LABELS notebooks FIXTURES_REQUIRED selm_notebook_demo TIMEOUT 300
-  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
-
-add_test(NAME notebook_quickstart
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh ${SELM_NOTEBOOK_PYTHON}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/quickstart.ipynb ${_nb_dir} ${_nb_demo})
-set_tests_properties(notebook_quickstart PROPERTIES
-  LABELS notebooks FIXTURES_REQUIRED selm_notebook_demo TIMEOUT 900)
-
-set(_nb_sweep ${_nb_dir}/rheology_sweep)
-
-add_test(NAME notebook_sweep_output
-         COMMAND $<TARGET_FILE:selm> sweep ${CMAKE_CURRENT_SOURCE_DIR}/rheology_sweep.yaml
-                 --force -q -o ${_nb_sweep})
-set_tests_properties(notebook_sweep_output PROPERTIES
-  LABELS notebooks FIXTURES_SETUP selm_notebook_sweep TIMEOUT 300
-  ENVIRONMENT OMP_NUM_THREADS=1)
-
-add_test(NAME selmio_sweep
-         COMMAND ${SELM_NOTEBOOK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_selmio.py
-                 --sweep ${_nb_sweep})
-set_tests_properties(selmio_sweep PROPERTIES
-  LABELS notebooks FIXTURES_REQUIRED selm_notebook_sweep TIMEOUT 300
-  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
-
-add_test(NAME notebook_rheology
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh ${SELM_NOTEBOOK_PYTHON}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/rheology.ipynb ${_nb_dir} ${_nb_sweep})
-set_tests_properties(notebook_rheology PROPERTIES
-  LABELS notebooks FIXTURES_REQUIRED selm_notebook_sweep TIMEOUT 900)
-
-if(NOT _selm_nb_python_rc EQUAL 0)
-  set_tests_properties(selmio_unit notebook_quickstart selmio_sweep notebook_rheology
-                       PROPERTIES DISABLED TRUE)
-endif()
+selm_notebook_case(notebook_demo ${_nb_dir}/demo.h5 selmio_unit quickstart.ipynb
+  COMMAND $<TARGET_FILE:selm> demo --force -q -o ${_nb_dir}/demo.h5)
+selm_notebook_case(notebook_sweep ${_nb_dir}/rheology_sweep selmio_sweep rheology.ipynb
+  SELMIO_ARGS --sweep
+  COMMAND $<TARGET_FILE:selm> sweep ${CMAKE_CURRENT_SOURCE_DIR}/rheology_sweep.yaml
+          --force -q -o ${_nb_dir}/rheology_sweep)
