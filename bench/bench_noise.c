@@ -4,7 +4,10 @@
  *
  * Output, one line per lattice, stable for comparison across commits:
  *   bench noise N=<n> threads=<t> inject_ms=<t> fft_pair3_ms=<t> ratio=<r>
- *     variates=<k> ns_per_variate=<t> rng_only_ns_per_variate=<t> */
+ *     variates=<k> ns_per_variate=<t> rng_only_ns_per_variate=<t>
+ *     single_call_ns_per_variate=<t>
+ * rng_only draws rows of N/2 + 1 modes with selm_rng_normals4, as the noise layer
+ * does; single_call draws one index (4 normals) per selm_rng_normals call. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -53,14 +56,27 @@ static void fft_pair(void *p) {
   selm_fft_backward(c->fft, c->fft->spec, 3);
 }
 
-static void rng_only(void *p) {
+enum { RNG_INDICES = 1 << 16 };
+
+static void rng_rows(void *p) {
   ctx_t *c = p;
-  double x[4], acc = 0;
-  for (int i = 0; i < 1 << 16; i++) {
-    selm_rng_normals(1, 1, c->step, (uint64_t)i, 4, x);
+  const size_t row = c->f->lat.n2h;
+  double x[4 * row], acc = 0;
+  for (size_t i = 0; i + row <= RNG_INDICES; i += row) {
+    selm_rng_normals4(1, 1, c->step, i, row, x);
     acc += x[0];
   }
   c->step += acc > 1e300; /* keep the loop */
+}
+
+static void rng_single(void *p) {
+  ctx_t *c = p;
+  double x[4], acc = 0;
+  for (int i = 0; i < RNG_INDICES; i++) {
+    selm_rng_normals(1, 1, c->step, (uint64_t)i, 4, x);
+    acc += x[0];
+  }
+  c->step += acc > 1e300;
 }
 
 int main(int argc, char **argv) {
@@ -79,11 +95,15 @@ int main(int argc, char **argv) {
     inject(&c);
     const long per = th.variates - v0;
     const double ti = seconds_per(inject, &c), tf = seconds_per(fft_pair, &c);
-    const double tr = seconds_per(rng_only, &c) / (4.0 * (1 << 16));
+    const size_t row = f.lat.n2h;
+    const double tr =
+        seconds_per(rng_rows, &c) / (4.0 * (double)(RNG_INDICES / row * row));
+    const double ts = seconds_per(rng_single, &c) / (4.0 * RNG_INDICES);
     printf("bench noise N=%d threads=%d inject_ms=%.4f fft_pair3_ms=%.4f ratio=%.3f "
-           "variates=%ld ns_per_variate=%.2f rng_only_ns_per_variate=%.2f\n",
+           "variates=%ld ns_per_variate=%.2f rng_only_ns_per_variate=%.2f "
+           "single_call_ns_per_variate=%.2f\n",
            sizes[k], omp_get_max_threads(), 1e3 * ti, 1e3 * tf, ti / tf, per,
-           1e9 * ti / per, 1e9 * tr);
+           1e9 * ti / per, 1e9 * tr, 1e9 * ts);
     free(c.w);
     selm_fft_free(&fft);
     selm_fluid_free(&f);

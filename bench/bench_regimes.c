@@ -20,12 +20,12 @@
  *     heap_B_per_pt=<all heap selm_sim_create allocated>
  * fft_ms is a third of the 3-component pair on the simulation's own plans, halved
  * (the statistics count component transforms in either direction); variate_ns is
- * selm_rng_normals drawing 4 at a time as the noise layer does, in an OpenMP loop
- * like the layer's. Bytes are per grid point (N^3): state is the integrator's state
- * vector (the positions alone in the overdamped regime), fft the plan's real and
- * spectral arrays, heap everything malloc'ed while building the simulation (state,
- * the integrator's work vectors, noise layer, coupling, FFTW plans). Times are
- * medians of individually timed calls, robust to other load on the machine. */
+ * selm_rng_normals4 drawing rows of N/2 + 1 modes, 4 normals each, as the noise
+ * layer does, in an OpenMP loop like the layer's. Bytes are per grid point (N^3): state
+ * is the integrator's state vector (the positions alone in the overdamped regime), fft
+ * the plan's real and spectral arrays, heap everything malloc'ed while building the
+ * simulation (state, the integrator's work vectors, noise layer, coupling, FFTW plans).
+ * Times are medians of individually timed calls, robust to other load on the machine. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -58,20 +58,22 @@ static double fft_pair3(selm_fft *fft, double budget) {
   return bench_median(t, n);
 }
 
-/* Median seconds per normal variate of the project's generator, drawn 4 at a time
- * (as the noise layer draws a mode's) in an OpenMP loop (as the layer's slabs). */
-static double variate_seconds(void) {
-  enum { BATCH = 1 << 14, SAMPLES = 31 };
+/* Median seconds per normal variate of the project's generator, drawn as the noise
+ * layer draws them: rows of `row` modes (N/2 + 1), 4 normals each, in an OpenMP loop
+ * over rows (as the layer's over slabs). */
+static double variate_seconds(int row) {
+  enum { ROWS = 512, SAMPLES = 31 };
   double t[SAMPLES], acc = 0;
   for (int k = 0; k < SAMPLES; k++) {
     const double t0 = selm_wall_seconds();
 #pragma omp parallel for schedule(static) reduction(+ : acc)
-    for (int i = 0; i < BATCH; i++) {
-      double x[4];
-      selm_rng_normals(1, SELM_STREAM_TEST, (uint64_t)k, (uint64_t)i, 4, x);
-      acc += x[0] + x[1] + x[2] + x[3];
+    for (int i = 0; i < ROWS; i++) {
+      double x[4 * row];
+      selm_rng_normals4(1, SELM_STREAM_TEST, (uint64_t)k, (uint64_t)(i * row),
+                        (size_t)row, x);
+      acc += x[0] + x[4 * row - 1];
     }
-    t[k] = (selm_wall_seconds() - t0) / (4.0 * BATCH);
+    t[k] = (selm_wall_seconds() - t0) / (4.0 * ROWS * row);
   }
   if (acc == 1e300) puts(""); /* keep the loop */
   return bench_median(t, SAMPLES);
@@ -143,7 +145,7 @@ static int bench(int n, int regime, double T) {
   const double remaps = (double)(sim.remaps - r0) / steps;
   const double step = bench_median(t, steps);
   const double pair = fft_pair3(&sim.fft, n >= 128 ? 0.5 : 0.3);
-  const double tf = pair / 6, tv = variate_seconds();
+  const double tf = pair / 6, tv = variate_seconds((int)sim.fluid.lat.n2h);
   const double model = ffts * tf + vars * tv;
   const double pts = (double)sim.fluid.lat.nreal;
   const double state = sim.overdamped ? sizeof(double) * 3.0 * sim.structures.np

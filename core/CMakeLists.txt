@@ -7,3 +7,8 @@ target_include_directories(selm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${RANDOM
                                             ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(selm_core PUBLIC PkgConfig::FFTW3 PkgConfig::HDF5 PkgConfig::YAML
                                        ${MATH_LIBRARY})
+# The generator's block loop (rng.c) vectorizes only under the full cost model, which
+# -O2 does not use for loops of unknown trip count.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(rng.c PROPERTIES COMPILE_OPTIONS "-ftree-vectorize;-fvect-cost-model=dynamic")
+endif()

@@ -1,14 +1,17 @@
 /* Counter-based normal variates (DESIGN.md §5).
  *
  * A variate is a pure function of (seed, stream, step, index, draw): Philox4x32-10
- * (Random123) maps the counter to 128 random bits, which give two 53-bit uniforms
- * and, by Box-Muller, two normals. So a run is reproducible bit for bit whatever
+ * (Random123) maps the counter to 128 random bits, four 32-bit words, and a 256-layer
+ * ziggurat turns each word into a normal (rng.c has the bit layout; its rare rejected
+ * draws take further counters of the same index). So a run is reproducible bit for bit
+ * whatever
  * the order of drawing, the thread count or a restart, and a coarse step can sum the
  * variates of the fine steps it covers. Streams separate uses (noise, remap
  * restoration, initial sample, ...). */
 #ifndef SELM_RNG_H
 #define SELM_RNG_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 enum {
@@ -21,9 +24,15 @@ enum {
   SELM_STREAM_TEST = 255
 };
 
-/* out[0..n), n even and <= 8: standard normals for (seed, stream, step, index). */
+/* out[0..n), n <= 8: standard normals for (seed, stream, step, index). */
 void selm_rng_normals(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index,
                       int n, double *out);
+
+/* out[4k..4k+4), k < count: the first 4 normals of index index0 + k, bit-identical to
+ * selm_rng_normals(seed, stream, step, index0 + k, 4, ...) but vectorized across the
+ * indices (DESIGN.md §5: the generator, not the FFTs, bounds a fluctuating step). */
+void selm_rng_normals4(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index0,
+                       size_t count, double *out);
 
 /* out[0..n), n even and <= 8: uniforms in (0, 1) for (seed, stream, step, index). */
 void selm_rng_uniforms(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index,

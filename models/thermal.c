@@ -15,17 +15,20 @@ static size_t partner_index(const selm_lattice *lat, const selm_mode *md, bool *
                                  selm_lattice_wrap(-md->m[2], lat->n[2]));
 }
 
-/* Unit normals for a mode: the (normalised) sum over the substeps. */
-static void mode_normals(const selm_thermal *th, uint32_t stream, uint64_t step, int r,
-                         size_t idx, double g[4]) {
-  g[0] = g[1] = g[2] = g[3] = 0;
-  for (int j = 0; j < r; j++) {
-    double x[4];
-    selm_rng_normals(th->seed, stream, step * (uint64_t)r + (uint64_t)j, idx, 4, x);
-    for (int k = 0; k < 4; k++) g[k] += x[k];
+/* Unit normals for a row of modes, the stored indices lo .. lo + len - 1 (one m1, m3;
+ * all m2), 4 per mode: the normalised sum over the r substeps, so a coarse step's
+ * normals are formed from its fine steps' (DESIGN.md §5). Drawn a row at a time so the
+ * generator vectorizes across modes. Returns the variates drawn. */
+static long row_normals(const selm_thermal *th, uint32_t stream, uint64_t step, int r,
+                        size_t lo, size_t len, double *g, double *tmp) {
+  selm_rng_normals4(th->seed, stream, step * (uint64_t)r, lo, len, g);
+  for (int j = 1; j < r; j++) {
+    selm_rng_normals4(th->seed, stream, step * (uint64_t)r + (uint64_t)j, lo, len, tmp);
+    for (size_t i = 0; i < 4 * len; i++) g[i] += tmp[i];
   }
   if (r > 1)
-    for (int k = 0; k < 4; k++) g[k] /= sqrt((double)r);
+    for (size_t i = 0; i < 4 * len; i++) g[i] /= sqrt((double)r);
+  return 4L * r * (long)len;
 }
 
 /* Orthonormal e1, e2 spanning the plane normal to d (|d| > 0). e1 is d x e_y
@@ -82,6 +85,9 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
                      uint32_t stream, uint64_t step, int substeps, const noise_spec *spec,
                      double complex *w, double complex *W, int m1) {
   const selm_lattice *lat = &f->lat;
+  const size_t len = lat->n2h, none = (size_t)-1;
+  double path[4 * len], extra[4 * len], tmp[4 * len]; /* the current row's normals */
+  size_t path_row = none, extra_row = none;
   long drawn = 0;
   selm_mode_iter it = selm_mode_iter_slab(&f->sym, s, m1);
   selm_mode md;
@@ -90,20 +96,22 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
     bool plane;
     const size_t pidx = partner_index(lat, &md, &plane);
     if (plane && pidx < md.idx) continue; /* written with its partner */
+    const size_t row = md.idx / len, at = 4 * (md.idx - row * len);
     double a[4] = {0, 0, 0, 0};
     if (spec->pair)
       spec->pair(&md, spec->ctx, a);
     else
       a[0] = spec->amp(&md, spec->ctx);
-    double g[4];
     double complex up[3], ue[3] = {0, 0, 0}, n[3];
-    mode_normals(th, stream, step, substeps, md.idx, g);
-    drawn += 4L * substeps;
-    unit_noise(&md, g, up);
+    if (row != path_row)
+      drawn += row_normals(th, stream, step, substeps, row * len, len, path, tmp);
+    path_row = row;
+    unit_noise(&md, path + at, up);
     if (a[1] != 0 || a[3] != 0) {
-      mode_normals(th, SELM_STREAM_EXP, step, 1, md.idx, g);
-      drawn += 4;
-      unit_noise(&md, g, ue);
+      if (row != extra_row)
+        drawn += row_normals(th, SELM_STREAM_EXP, step, 1, row * len, len, extra, tmp);
+      extra_row = row;
+      unit_noise(&md, extra + at, ue);
     }
     for (int c = 0; c < 3; c++) n[c] = a[0] * up[c] + a[1] * ue[c];
     add_hermitian(lat, w, md.idx, pidx, plane, n);
@@ -162,7 +170,7 @@ static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_n
     for (int c = 0; c < 3; c++) dot += md.d[c] * old.d[c] / no;
     for (int c = 0; c < 3; c++) v[c] = old.d[c] / no - dot * md.d[c] / md.dd;
     double g[4];
-    mode_normals(th, SELM_STREAM_REMAP, step, 1, md.idx, g);
+    selm_rng_normals(th->seed, SELM_STREAM_REMAP, step, md.idx, 4, g);
     drawn += 4;
     const double complex z = (g[0] + I * g[1]) * M_SQRT1_2;
     double complex n[3];

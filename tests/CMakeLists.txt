@@ -13,6 +13,7 @@ function(selm_test name)
 endfunction()
 
 selm_test(test_symbols foundation)
+selm_test(test_rng noise)
 
 selm_test(test_remap foundation)
 selm_test(test_order foundation)
