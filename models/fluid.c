@@ -242,17 +242,32 @@ void selm_fluid_add_projected(const selm_fluid *f, double s, const double comple
 
 void selm_fluid_stokes(const selm_fluid *f, double s, const double complex *src,
                        double complex *dst) {
-  const size_t ns = f->lat.nspec;
-  SELM_FOR_MODES(&f->sym, s, md) {
-    const double complex *a = src + md.idx;
-    if (md.zero) {
-      for (int c = 0; c < 3; c++) dst[c * ns + md.idx] = 0;
-      continue;
+  /* Row by row (m1, m3 fixed, m2 = 0 .. N2/2 contiguous), with the symbols of
+   * selm_mode_at: the inner loop vectorizes; this is most of the overdamped regime's
+   * work besides its FFTs (DESIGN.md §6). */
+  const selm_lattice *lat = &f->lat;
+  const selm_symbols *sym = &f->sym;
+  const size_t ns = lat->nspec, n2h = lat->n2h;
+  const double *c2 = sym->c[1], *s2 = sym->s[1];
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int m1 = 0; m1 < lat->n[0]; m1++)
+    for (int m3 = 0; m3 < lat->n[2]; m3++) {
+      const double c1 = sym->c[0][m1], c3 = sym->c[2][m3];
+      const double d0 = sym->s[0][m1], d2 = sym->s[2][m3] - s * d0;
+      const double a1 = -c1 * (1.0 + s * s), a3 = 2.0 * s * d0 * sym->s[2][m3];
+      const size_t row = selm_lattice_spec_index(lat, m1, 0, m3);
+      const double complex *restrict x = src + row, *restrict y = x + ns,
+                                     *restrict z = y + ns;
+      double complex *restrict u = dst + row, *restrict v = u + ns, *restrict w = v + ns;
+      for (size_t m2 = 0; m2 < n2h; m2++) {
+        const double lap = a1 - c2[m2] - c3 + a3, d1 = s2[m2];
+        const double dd = d0 * d0 + d1 * d1 + d2 * d2;
+        const double complex p =
+            dd > 0 ? (d0 * x[m2] + d1 * y[m2] + d2 * z[m2]) / dd : 0.0;
+        const double inv = lap < 0 ? 1.0 / (f->mu * -lap) : 0.0; /* k = 0: no net flow */
+        u[m2] = inv * (x[m2] - p * d0);
+        v[m2] = inv * (y[m2] - p * d1);
+        w[m2] = inv * (z[m2] - p * d2);
+      }
     }
-    const double complex p =
-        md.dd > 0 ? (md.d[0] * a[0] + md.d[1] * a[ns] + md.d[2] * a[2 * ns]) / md.dd
-                  : 0.0;
-    const double inv = 1.0 / (f->mu * -md.lap);
-    for (int c = 0; c < 3; c++) dst[c * ns + md.idx] = inv * (a[c * ns] - p * md.d[c]);
-  }
 }
