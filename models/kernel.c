@@ -45,22 +45,25 @@ void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
   }
 }
 
-/* One loop serves both directions: the stencil's nodes and product weights. */
+/* One loop serves both directions: the stencil's nodes and product weights. The
+ * wrapped node indices are formed once per axis, not per node. */
 static void apply(const selm_kernel *k, const selm_lattice *lat,
                   const selm_kernel_stencil *st, double *field, int ncomp, double *vec,
                   int spread) {
-  const int S = k->support, n1 = lat->n[0], n2 = lat->n[1], n3 = lat->n[2];
+  const int S = k->support;
   const double vol = lat->dx * lat->dx * lat->dx;
+  int node[3][SELM_KERNEL_MAX_SUPPORT];
+  for (int j = 0; j < 3; j++)
+    for (int i = 0; i < S; i++)
+      node[j][i] = selm_lattice_wrap(st->first[j] + i, lat->n[j]);
   double acc[3] = {0, 0, 0};
   for (int a = 0; a < S; a++) {
-    const int i1 = selm_lattice_wrap(st->first[0] + a, n1);
     for (int c3 = 0; c3 < S; c3++) {
-      const int i3 = selm_lattice_wrap(st->first[2] + c3, n3);
+      const size_t row = selm_lattice_real_index(lat, node[0][a], 0, node[2][c3]);
       const double w13 = st->w[0][a] * st->w[2][c3];
       for (int b = 0; b < S; b++) {
-        const int i2 = selm_lattice_wrap(st->first[1] + b, n2);
         const double wt = w13 * st->w[1][b];
-        const size_t idx = selm_lattice_real_index(lat, i1, i2, i3);
+        const size_t idx = row + (size_t)node[1][b];
         for (int c = 0; c < ncomp; c++) {
           if (spread)
             field[(size_t)c * lat->nreal + idx] += wt * vec[c];
