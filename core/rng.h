@@ -14,6 +14,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* The generator's revision: it changes whenever the numbers drawn for a counter do
+ * (1: Box-Muller, 2: the ziggurat), so a checkpoint of another revision is refused
+ * rather than resumed onto another path. */
+enum { SELM_RNG_GENERATOR = 2 };
+
 enum {
   SELM_STREAM_NOISE = 1,   /* per-step noise (the Brownian path) */
   SELM_STREAM_EXP = 2,     /* exp scheme: part of the OU integral beyond the path */

@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "h5io.h"
+#include "rng.h"
 #include "selm_version.h"
 
 /* What a continuation must share with the run that wrote the checkpoint: each value
@@ -16,7 +17,7 @@ typedef struct {
   double value;
 } fp_entry;
 
-enum { FP_ENTRIES = 22 };
+enum { FP_ENTRIES = 23 };
 
 /* FNV-1a over n bytes, continuing from h. */
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
@@ -67,6 +68,7 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
       {"noise.seed.low", (double)(sc->noise.seed & 0xffffffffu)},
       {"noise.seed.high", (double)(sc->noise.seed >> 32)},
       {"noise.base_step", sc->noise.base_step},
+      {"noise.generator", SELM_RNG_GENERATOR}, /* other numbers from the same counters */
       {"structures", (double)sim->structures.np},
       {"structures.make_up", structures_hash(&sim->structures)},
       {"coupling.kernel_width", sc->kernel_width},
