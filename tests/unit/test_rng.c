@@ -6,9 +6,13 @@
  * second moment sqrt(2/n), of the fourth sqrt(96/n), of a correlation 1/sqrt(n), of
  * a correlation of squares 1/sqrt(n) too, since x^2 - 1 has variance 2 and the pair's
  * product of centred squares variance 4); the tail count (|x| beyond the ziggurat's
- * R = 3.654, drawn by the rejection tail) within 4 Poisson SE; a 0.125-wide histogram
- * on [-6, 6] plus the two outer bins must have a chi-square p-value above 1e-4 (the
- * chance of a false failure). */
+ * R = 3.654, drawn by the rejection tail) within 4 Poisson SE. Two histograms must
+ * have a chi-square p-value above 1e-4 (the chance of a false failure, each): one of
+ * 0.125-wide bins on [-6, 6] plus the two outer ones, and one, of 16M variates, whose
+ * bins are the halves of the ziggurat's layers [x_{i-1}, x_i] on either side of 0
+ * (edges from Marsaglia and Tsang's recursion, computed here), which sees an error of
+ * the rare wedge test: a wrong acceptance moves mass between the halves of a layer,
+ * a shift far below the resolution of the coarse histogram. */
 #include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <stdlib.h>
@@ -32,6 +36,53 @@ static void check_block_matches_calls(uint64_t index0, size_t count) {
   CHECK(bad == 0, "%zu of %zu indices from %llu differ between block and single calls",
         bad, count, (unsigned long long)index0);
   free(blk);
+}
+
+/* The chi-square p-value of 2^24 variates binned by the halves of the 256-layer
+ * ziggurat's layers (|x| in [x_{i-1}, x_i], split at the midpoint; the tail split at
+ * R + 0.3), either sign. */
+static double layer_histogram(void) {
+  enum { LAYERS = 256, HALF = 2 * LAYERS, NBINS = 2 * HALF };
+  const double R = 3.6541528853610088, V = 0.00492867323399;
+  double edge[HALF + 1]; /* |x| bin edges, increasing, edge[HALF] = inf */
+  double x[LAYERS];      /* x[0] = 0, x[i] the layer edges, x[255] = R */
+  x[LAYERS - 1] = R;
+  for (int i = LAYERS - 2; i >= 1; i--)
+    x[i] = sqrt(-2.0 * log(V / x[i + 1] + exp(-0.5 * x[i + 1] * x[i + 1])));
+  x[0] = 0;
+  for (int i = 0; i + 1 < LAYERS; i++) {
+    edge[2 * i] = x[i];
+    edge[2 * i + 1] = 0.5 * (x[i] + x[i + 1]);
+  }
+  edge[HALF - 2] = R;
+  edge[HALF - 1] = R + 0.3;
+  edge[HALF] = INFINITY;
+  const size_t count = 1u << 22, n = 4 * count;
+  double *v = malloc(n * sizeof *v);
+  static long hist[NBINS];
+  selm_rng_normals4(7, SELM_STREAM_NOISE, 9, 0, count, v);
+  for (size_t i = 0; i < n; i++) {
+    const double a = fabs(v[i]);
+    int lo = 0, hi = HALF; /* edge[lo] <= a < edge[hi] */
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      if (a >= edge[mid])
+        lo = mid;
+      else
+        hi = mid;
+    }
+    hist[lo + (v[i] < 0 ? HALF : 0)]++;
+  }
+  double chi2 = 0;
+  for (int b = 0; b < NBINS; b++) {
+    const int k = b % HALF;
+    const double e = n * (normal_cdf(edge[k + 1]) - normal_cdf(edge[k]));
+    chi2 += (hist[b] - e) * (hist[b] - e) / e;
+  }
+  free(v);
+  const double p = gsl_cdf_chisq_Q(chi2, NBINS - 1);
+  CHECK(p > 1e-4, "layer-half chi-square %.1f on %d dof, p = %.2e", chi2, NBINS - 1, p);
+  return p;
 }
 
 int main(void) {
@@ -89,10 +140,11 @@ int main(void) {
   }
   const double p = gsl_cdf_chisq_Q(chi2, NB - 1);
   CHECK(p > 1e-4, "histogram chi-square %.1f on %d dof, p = %.2e", chi2, NB - 1, p);
+  const double p_layers = layer_histogram();
   printf("mean %.2e  <x^2>-1 %.2e  <x^4>-3 %.2e  corr lane %.1e index %.1e sq %.1e  "
-         "tail %ld (%.1f)  chi2 %.1f/%d p=%.3f\n",
+         "tail %ld (%.1f)  chi2 %.1f/%d p=%.3f; layer halves p=%.3f\n",
          m1 / N, m2 / N - 1, m4 / N - 3, c_lane / nl, c_index / ni, c_sq / nl, tail,
-         tail_mean, chi2, NB - 1, p);
+         tail_mean, chi2, NB - 1, p, p_layers);
   free(x);
   TEST_END();
 }
