@@ -22,6 +22,9 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-format-truncation)
 endif()
 add_compile_definitions(_DEFAULT_SOURCE)
+# selm never enables floating-point traps, so loops with selects may be vectorized
+# (the per-mode operators); the results are the same IEEE operations.
+add_compile_options(-fno-trapping-math)
 if(SELM_WERROR)
   add_compile_options(-Werror)
 endif()

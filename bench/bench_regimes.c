@@ -18,12 +18,12 @@
  *     ratio=<step_ms / model_ms, inf if the step does neither>
  *     state_B_per_pt=<state N_Vector> fft_B_per_pt=<FFT work arrays>
  *     heap_B_per_pt=<all heap selm_sim_create allocated>
- * fft_ms is a third of the 3-component pair on the simulation's own plans, halved
- * (the statistics count component transforms in either direction); variate_ns is
- * selm_rng_normals4 drawing rows of N/2 + 1 modes, 4 normals each, as the noise
- * layer does, in an OpenMP loop like the layer's. Bytes are per grid point (N^3): state
- * is the integrator's state vector (the positions alone in the overdamped regime), fft
- * the plan's real and spectral arrays, heap everything malloc'ed while building the
+ * fft_ms is a sixth of the 3-component pair (FFTW's execution alone) on the simulation's
+ * own plans (the statistics count component transforms in either direction); variate_ns
+ * is selm_rng_normals4 drawing rows of N/2 + 1 modes, 4 normals each, as the noise layer
+ * does, in an OpenMP loop like the layer's. Bytes are per grid point (N^3): state is the
+ * integrator's state vector (the positions alone in the overdamped regime), fft the
+ * plan's real and spectral arrays, heap everything malloc'ed while building the
  * simulation (state, the integrator's work vectors, noise layer, coupling, FFTW plans).
  * Times are medians of individually timed calls, robust to other load on the machine. */
 #include <math.h>
@@ -41,19 +41,22 @@ static const char *const regime_names[3] = {"fluid", "dimers", "overdamped"};
 
 enum { MAX_SAMPLES = 4096 };
 
-/* Median seconds of one r2c + c2r pair of 3 components on the simulation's plans. */
+/* Median seconds of one r2c + c2r pair of 3 components on the simulation's plans:
+ * FFTW's transforms alone, without selm's N^{-1/2} passes (the round trip's factor N
+ * is undone outside the timing). */
 static double fft_pair3(selm_fft *fft, double budget) {
   static double t[MAX_SAMPLES];
+  const size_t nr = 3 * fft->lat->nreal;
+  const double undo = fft->norm * fft->norm;
   bench_fft_fill(fft, 3);
-  selm_fft_forward(fft, 3); /* warm the caches */
-  selm_fft_backward(fft, fft->spec, 3);
   int n = 0;
   const double start = selm_wall_seconds();
   do {
     const double t0 = selm_wall_seconds();
-    selm_fft_forward(fft, 3);
-    selm_fft_backward(fft, fft->spec, 3);
+    selm_fft_forward_unscaled(fft, 3);
+    selm_fft_backward_unscaled(fft, 3);
     t[n++] = selm_wall_seconds() - t0;
+    for (size_t i = 0; i < nr; i++) fft->real[i] *= undo;
   } while (n < MAX_SAMPLES && (n < 5 || selm_wall_seconds() - start < budget));
   return bench_median(t, n);
 }

@@ -60,11 +60,20 @@ void selm_fft_free(selm_fft *fft) {
   fft->spec = NULL;
 }
 
-void selm_fft_forward(selm_fft *fft, int ncomp) {
+void selm_fft_forward_unscaled(selm_fft *fft, int ncomp) {
   fftw_execute(fft->forward[ncomp - 1]);
+  fft->count += ncomp;
+}
+
+void selm_fft_backward_unscaled(selm_fft *fft, int ncomp) {
+  fftw_execute(fft->backward[ncomp - 1]);
+  fft->count += ncomp;
+}
+
+void selm_fft_forward(selm_fft *fft, int ncomp) {
+  selm_fft_forward_unscaled(fft, ncomp);
   const size_t n = (size_t)ncomp * fft->lat->nspec;
   for (size_t i = 0; i < n; i++) fft->spec[i] *= fft->norm;
-  fft->count += ncomp;
 }
 
 void selm_fft_backward(selm_fft *fft, const double complex *spec, int ncomp) {
@@ -72,6 +81,5 @@ void selm_fft_backward(selm_fft *fft, const double complex *spec, int ncomp) {
    * on the way in costs the copy we need anyway. */
   const size_t n = (size_t)ncomp * fft->lat->nspec;
   for (size_t i = 0; i < n; i++) fft->spec[i] = fft->norm * spec[i];
-  fftw_execute(fft->backward[ncomp - 1]);
-  fft->count += ncomp;
+  selm_fft_backward_unscaled(fft, ncomp);
 }

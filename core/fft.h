@@ -36,4 +36,10 @@ void selm_fft_forward(selm_fft *fft, int ncomp);
  * The half spectrum is read as that of a real field. */
 void selm_fft_backward(selm_fft *fft, const double complex *spec, int ncomp);
 
+/* The same transforms without the factor N^{-1/2}, for a caller that folds it into
+ * a per-mode pass of its own (a pass over the spectrum fewer each): fft->real ->
+ * fft->spec, and fft->spec -> fft->real, which destroys fft->spec. */
+void selm_fft_forward_unscaled(selm_fft *fft, int ncomp);
+void selm_fft_backward_unscaled(selm_fft *fft, int ncomp);
+
 #endif

@@ -83,7 +83,7 @@ int selm_coupling_rhs(selm_coupling *c, const selm_fluid *f, double t,
   for (size_t j = 0; j < np; j++)
     selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], c->forces + 3 * j, 3,
                        c->fft->real);
-  selm_fft_forward(c->fft, 3);
-  selm_fluid_add_projected(f, s, c->fft->spec, 1.0 / f->rho, wdot);
+  selm_fft_forward_unscaled(c->fft, 3); /* its N^{-1/2} folded into the scale */
+  selm_fluid_add_projected(f, s, c->fft->spec, c->fft->norm / f->rho, wdot);
   return SELM_OK;
 }

@@ -30,10 +30,9 @@ int selm_overdamped_init(selm_overdamped *od, const selm_scene *sc, selm_fluid *
   od->Xt = malloc(sizeof *od->Xt * n);
   od->At = malloc(sizeof *od->At * n);
   od->keep = malloc(sizeof *od->keep * n);
-  od->spec = malloc(sizeof *od->spec * 3 * f->lat.nspec);
   od->noise = malloc(sizeof *od->noise * 3 * f->lat.nspec);
   if (!od->X || !od->A || !od->B || !od->Xp || !od->Xm || !od->W || !od->D || !od->R ||
-      !od->Xt || !od->At || !od->noise || !od->keep || !od->spec) {
+      !od->Xt || !od->At || !od->noise || !od->keep) {
     selm_overdamped_free(od);
     return selm_fail(SELM_ENOMEM, "out of memory");
   }
@@ -54,7 +53,6 @@ void selm_overdamped_free(selm_overdamped *od) {
   free(od->At);
   free(od->noise);
   free(od->keep);
-  free(od->spec);
   memset(od, 0, sizeof *od);
 }
 
@@ -76,11 +74,14 @@ static void spread(selm_overdamped *od, double s, const double *X, const double 
   }
 }
 
-/* V = Gamma(Y) (-mu P L)^-1 applied to the spread force density. */
+/* V = Gamma(Y) (-mu P L)^-1 applied to the spread force density: the transforms'
+ * two factors N^{-1/2} are folded into the Stokes division, in place. */
 static void solve_at(selm_overdamped *od, double s, const double *Y, double *V) {
-  selm_fft_forward(od->c->fft, 3);
-  selm_fluid_stokes(od->fluid, s, od->c->fft->spec, od->spec);
-  selm_coupling_interpolate(od->c, od->fluid, s, od->spec, Y, V);
+  selm_fft *fft = od->c->fft;
+  selm_fft_forward_unscaled(fft, 3);
+  selm_fluid_stokes(od->fluid, s, fft->norm * fft->norm, fft->spec, fft->spec);
+  selm_fft_backward_unscaled(fft, 3);
+  selm_coupling_interpolate_again(od->c, od->fluid, s, Y, V);
   od->applications++;
 }
 

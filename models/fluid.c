@@ -240,8 +240,8 @@ void selm_fluid_add_projected(const selm_fluid *f, double s, const double comple
   }
 }
 
-void selm_fluid_stokes(const selm_fluid *f, double s, const double complex *src,
-                       double complex *dst) {
+void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
+                       const double complex *src, double complex *dst) {
   /* Row by row (m1, m3 fixed, m2 = 0 .. N2/2 contiguous), with the symbols of
    * selm_mode_at: the inner loop vectorizes; this is most of the overdamped regime's
    * work besides its FFTs (DESIGN.md §6). */
@@ -256,18 +256,24 @@ void selm_fluid_stokes(const selm_fluid *f, double s, const double complex *src,
       const double d0 = sym->s[0][m1], d2 = sym->s[2][m3] - s * d0;
       const double a1 = -c1 * (1.0 + s * s), a3 = 2.0 * s * d0 * sym->s[2][m3];
       const size_t row = selm_lattice_spec_index(lat, m1, 0, m3);
-      const double complex *restrict x = src + row, *restrict y = x + ns,
-                                     *restrict z = y + ns;
-      double complex *restrict u = dst + row, *restrict v = u + ns, *restrict w = v + ns;
+      const double complex *x = src + row, *y = x + ns, *z = y + ns;
+      double complex *u = dst + row, *v = u + ns, *w = v + ns;
+      /* each iteration reads, then writes, only its own mode: safe in place */
+#pragma omp simd
       for (size_t m2 = 0; m2 < n2h; m2++) {
+        /* real and imaginary parts apart, and selects instead of branches (the
+         * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow */
         const double lap = a1 - c2[m2] - c3 + a3, d1 = s2[m2];
         const double dd = d0 * d0 + d1 * d1 + d2 * d2;
-        const double complex p =
-            dd > 0 ? (d0 * x[m2] + d1 * y[m2] + d2 * z[m2]) / dd : 0.0;
-        const double inv = lap < 0 ? 1.0 / (f->mu * -lap) : 0.0; /* k = 0: no net flow */
-        u[m2] = inv * (x[m2] - p * d0);
-        v[m2] = inv * (y[m2] - p * d1);
-        w[m2] = inv * (z[m2] - p * d2);
+        const double rdd = (dd > 0 ? 1.0 : 0.0) / (dd > 0 ? dd : 1.0);
+        const double inv = (lap < 0 ? scale : 0.0) / (f->mu * (lap < 0 ? -lap : 1.0));
+        const double xr = creal(x[m2]), xi = cimag(x[m2]), yr = creal(y[m2]),
+                     yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
+        const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
+                     pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
+        u[m2] = CMPLX(inv * (xr - pr * d0), inv * (xi - pi * d0));
+        v[m2] = CMPLX(inv * (yr - pr * d1), inv * (yi - pi * d1));
+        w[m2] = CMPLX(inv * (zr - pr * d2), inv * (zi - pi * d2));
       }
     }
 }
