@@ -34,13 +34,36 @@ void selm_coupling_free(selm_coupling *c) {
 static void gather(selm_coupling *c, const selm_fluid *f, double s, const double *X,
                    double *V) {
   const size_t np = c->st->np;
+  selm_coupling_stencils(c, f, s, X);
+#pragma omp parallel for schedule(static) if (np > 256)
+  for (size_t j = 0; j < np; j++) {
+    if (j + SELM_KERNEL_AHEAD < np)
+      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + SELM_KERNEL_AHEAD],
+                           c->fft->real, 3);
+    selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
+                            V + 3 * j);
+  }
+}
+
+void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
+                            const double *X) {
+  const size_t np = c->st->np;
 #pragma omp parallel for schedule(static) if (np > 256)
   for (size_t j = 0; j < np; j++) {
     double Q[3];
     selm_kernel_qcoords(&f->lat, s, X + 3 * j, Q);
     selm_kernel_stencil_at(&c->kernel, &f->lat, Q, &c->stencil[j]);
-    selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
-                            V + 3 * j);
+  }
+}
+
+void selm_coupling_spread(selm_coupling *c, const selm_fluid *f, const double *F,
+                          double sign) {
+  for (size_t j = 0; j < c->st->np; j++) { /* serial: particles share nodes */
+    if (j + SELM_KERNEL_AHEAD < c->st->np)
+      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + SELM_KERNEL_AHEAD],
+                           c->fft->real, 3);
+    const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
+    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], G, 3, c->fft->real);
   }
 }
 
@@ -78,11 +101,9 @@ int selm_coupling_rhs(selm_coupling *c, const selm_fluid *f, double t,
   if (!c->forces_on) return SELM_OK;
   const int rc = selm_coupling_forces(c, f, s, X);
   if (rc) return rc;
-  /* Lambda F on the nodes (serial: particles share nodes), then P f / rho */
+  /* Lambda F on the nodes (the stencils of the interpolation above), then P f / rho */
   memset(c->fft->real, 0, sizeof *c->fft->real * 3 * f->lat.nreal);
-  for (size_t j = 0; j < np; j++)
-    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], c->forces + 3 * j, 3,
-                       c->fft->real);
+  selm_coupling_spread(c, f, c->forces, 1.0);
   selm_fft_forward_unscaled(c->fft, 3); /* its N^{-1/2} folded into the scale */
   selm_fluid_add_projected(f, s, c->fft->spec, c->fft->norm / f->rho, wdot);
   return SELM_OK;

@@ -46,6 +46,15 @@ void selm_coupling_interpolate(selm_coupling *c, const selm_fluid *f, double s,
 void selm_coupling_interpolate_again(selm_coupling *c, const selm_fluid *f, double s,
                                      const double *X, double *V);
 
+/* c->stencil: the kernel stencils of the particles at X (branch strain s). */
+void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
+                            const double *X);
+
+/* c->fft->real += Lambda (sign F) at the stencils in c->stencil, the force density on
+ * the nodes (serial: particles share nodes). */
+void selm_coupling_spread(selm_coupling *c, const selm_fluid *f, const double *F,
+                          double sign);
+
 /* Forces, energies and virial at X (branch strain s) without the fluid. */
 int selm_coupling_forces(selm_coupling *c, const selm_fluid *f, double s,
                          const double *X);

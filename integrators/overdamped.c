@@ -64,14 +64,8 @@ static void clear(selm_overdamped *od) {
 /* c->fft->real += Lambda(X) (sign F), the force density at the nodes (strain s). */
 static void spread(selm_overdamped *od, double s, const double *X, const double *F,
                    double sign) {
-  const selm_fluid *f = od->fluid;
-  selm_coupling *c = od->c;
-  for (size_t j = 0; j < c->st->np; j++) {
-    double Q[3], G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
-    selm_kernel_qcoords(&f->lat, s, X + 3 * j, Q);
-    selm_kernel_stencil_at(&c->kernel, &f->lat, Q, &c->stencil[j]);
-    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], G, 3, c->fft->real);
-  }
+  selm_coupling_stencils(od->c, od->fluid, s, X);
+  selm_coupling_spread(od->c, od->fluid, F, sign);
 }
 
 /* V = Gamma(Y) (-mu P L)^-1 applied to the spread force density: the transforms'

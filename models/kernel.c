@@ -77,6 +77,25 @@ static void apply(const selm_kernel *k, const selm_lattice *lat,
     for (int c = 0; c < ncomp; c++) vec[c] = acc[c] * vol;
 }
 
+void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
+                          const selm_kernel_stencil *st, const double *field, int ncomp) {
+  const int S = k->support;
+  for (int a = 0; a < S; a++) {
+    const int i1 = selm_lattice_wrap(st->first[0] + a, lat->n[0]);
+    for (int c3 = 0; c3 < S; c3++) {
+      const int i3 = selm_lattice_wrap(st->first[2] + c3, lat->n[2]);
+      const int lo = selm_lattice_wrap(st->first[1], lat->n[1]);
+      const int hi = selm_lattice_wrap(st->first[1] + S - 1, lat->n[1]);
+      for (int c = 0; c < ncomp; c++) {
+        const double *row =
+            field + (size_t)c * lat->nreal + selm_lattice_real_index(lat, i1, 0, i3);
+        __builtin_prefetch(row + lo);
+        __builtin_prefetch(row + hi);
+      }
+    }
+  }
+}
+
 void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
                              const selm_kernel_stencil *st, const double *w, int ncomp,
                              double *v) {

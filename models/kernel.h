@@ -49,4 +49,12 @@ void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
                         const selm_kernel_stencil *st, const double *F, int ncomp,
                         double *f);
 
+/* A hint, without effect on results: fetch into cache the field rows a stencil
+ * touches (support^2 x ncomp scattered rows). Spreading and interpolation are bound
+ * by these misses, so the loops over particles issue it SELM_KERNEL_AHEAD particles
+ * ahead of the one they apply. */
+enum { SELM_KERNEL_AHEAD = 2 };
+void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
+                          const selm_kernel_stencil *st, const double *field, int ncomp);
+
 #endif
