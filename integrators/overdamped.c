@@ -30,9 +30,8 @@ int selm_overdamped_init(selm_overdamped *od, const selm_scene *sc, selm_fluid *
   od->Xt = malloc(sizeof *od->Xt * n);
   od->At = malloc(sizeof *od->At * n);
   od->keep = malloc(sizeof *od->keep * n);
-  od->noise = malloc(sizeof *od->noise * 3 * f->lat.nspec);
   if (!od->X || !od->A || !od->B || !od->Xp || !od->Xm || !od->W || !od->D || !od->R ||
-      !od->Xt || !od->At || !od->noise || !od->keep) {
+      !od->Xt || !od->At || !od->keep) {
     selm_overdamped_free(od);
     return selm_fail(SELM_ENOMEM, "out of memory");
   }
@@ -51,7 +50,6 @@ void selm_overdamped_free(selm_overdamped *od) {
   free(od->R);
   free(od->Xt);
   free(od->At);
-  free(od->noise);
   free(od->keep);
   memset(od, 0, sizeof *od);
 }
@@ -86,11 +84,13 @@ void selm_overdamped_mobility(selm_overdamped *od, double s, const double *X,
   solve_at(od, s, X, V);
 }
 
-/* The Brownian field's amplitude per mode: sqrt(2 kT h / dx^3) / sqrt(mu (-l)). */
+/* The Brownian field's amplitude per mode: sqrt(2 kT h / dx^3) / sqrt(mu (-l)), times
+ * the backward transform's N^{-1/2}. */
 static double brownian_amplitude(const selm_mode *md, void *ctx) {
   const selm_overdamped *od = ctx;
   const double dx = od->fluid->lat.dx;
-  return sqrt(2 * od->kT * od->h / (dx * dx * dx) / (od->fluid->mu * -md->lap));
+  return od->c->fft->norm *
+         sqrt(2 * od->kT * od->h / (dx * dx * dx) / (od->fluid->mu * -md->lap));
 }
 
 /* A = H F + U at (t, X) (forces into the coupling's buffer). */
@@ -109,17 +109,21 @@ static int drift(selm_overdamped *od, double t, const double *X, double *A) {
   return SELM_OK;
 }
 
-/* The Brownian velocity field of step n, sqrt(2 kT h) P B xi_n, into od->noise. */
+/* The Brownian velocity field of step n, sqrt(2 kT h) P B xi_n, on the nodes
+ * (c->fft->real): drawn into the transform's own spectrum with its N^{-1/2} in the
+ * amplitude, then transformed in place. */
 static void brownian_field(selm_overdamped *od, double s, uint64_t n) {
-  memset(od->noise, 0, sizeof *od->noise * 3 * od->fluid->lat.nspec);
+  selm_fft *fft = od->c->fft;
+  memset(fft->spec, 0, sizeof *fft->spec * 3 * od->fluid->lat.nspec);
   selm_thermal_add(&od->th, od->fluid, s, SELM_STREAM_NOISE, n, 1, brownian_amplitude, od,
-                   od->noise);
+                   fft->spec);
+  selm_fft_backward_unscaled(fft, 3);
 }
 
 void selm_overdamped_brownian(selm_overdamped *od, double s, uint64_t n, const double *X,
                               double *dX) {
   brownian_field(od, s, n);
-  selm_coupling_interpolate(od->c, od->fluid, s, od->noise, X, dX);
+  selm_coupling_interpolate_again(od->c, od->fluid, s, X, dX);
 }
 
 /* The random displacements of step n: W (od->W) and X +- delta W/2 (od->Xp, od->Xm). */
@@ -191,7 +195,7 @@ static int step_trapezoidal(selm_overdamped *od, double t, uint64_t n) {
   if (rc) return rc;
   if (od->kT > 0) {
     brownian_field(od, s, n);
-    selm_coupling_interpolate(od->c, od->fluid, s, od->noise, X, od->D);
+    selm_coupling_interpolate_again(od->c, od->fluid, s, X, od->D);
   } else {
     memset(od->D, 0, sizeof *od->D * m);
   }

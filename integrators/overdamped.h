@@ -32,8 +32,7 @@ typedef struct {
   double *X;       /* positions, 3 per particle (unwrapped lab frame) */
   double *keep;    /* the positions at the start of the last step (the last good state) */
   double *A, *At, *B, *D, *R, *Xt, *Xp, *Xm, *W; /* work, 3 per particle */
-  double complex *noise; /* the Brownian field's half spectrum (3 components) */
-  long applications;     /* H applications (each one FFT pair of 3 components) */
+  long applications; /* H applications (each one FFT pair of 3 components) */
 } selm_overdamped;
 
 int selm_overdamped_init(selm_overdamped *od, const selm_scene *sc, selm_fluid *f,

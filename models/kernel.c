@@ -45,17 +45,23 @@ void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
   }
 }
 
-/* One loop serves both directions: the stencil's nodes and product weights. The
- * wrapped node indices are formed once per axis, not per node. */
+/* The wrapped node indices of a stencil, once per axis (not per node). */
+static void stencil_nodes(const selm_kernel *k, const selm_lattice *lat,
+                          const selm_kernel_stencil *st,
+                          int node[3][SELM_KERNEL_MAX_SUPPORT]) {
+  for (int j = 0; j < 3; j++)
+    for (int i = 0; i < k->support; i++)
+      node[j][i] = selm_lattice_wrap(st->first[j] + i, lat->n[j]);
+}
+
+/* One loop serves both directions: the stencil's nodes and product weights. */
 static void apply(const selm_kernel *k, const selm_lattice *lat,
                   const selm_kernel_stencil *st, double *field, int ncomp, double *vec,
                   int spread) {
   const int S = k->support;
   const double vol = lat->dx * lat->dx * lat->dx;
   int node[3][SELM_KERNEL_MAX_SUPPORT];
-  for (int j = 0; j < 3; j++)
-    for (int i = 0; i < S; i++)
-      node[j][i] = selm_lattice_wrap(st->first[j] + i, lat->n[j]);
+  stencil_nodes(k, lat, st, node);
   double acc[3] = {0, 0, 0};
   for (int a = 0; a < S; a++) {
     for (int c3 = 0; c3 < S; c3++) {
@@ -80,20 +86,17 @@ static void apply(const selm_kernel *k, const selm_lattice *lat,
 void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
                           const selm_kernel_stencil *st, const double *field, int ncomp) {
   const int S = k->support;
-  for (int a = 0; a < S; a++) {
-    const int i1 = selm_lattice_wrap(st->first[0] + a, lat->n[0]);
+  int node[3][SELM_KERNEL_MAX_SUPPORT];
+  stencil_nodes(k, lat, st, node);
+  for (int a = 0; a < S; a++)
     for (int c3 = 0; c3 < S; c3++) {
-      const int i3 = selm_lattice_wrap(st->first[2] + c3, lat->n[2]);
-      const int lo = selm_lattice_wrap(st->first[1], lat->n[1]);
-      const int hi = selm_lattice_wrap(st->first[1] + S - 1, lat->n[1]);
-      for (int c = 0; c < ncomp; c++) {
-        const double *row =
-            field + (size_t)c * lat->nreal + selm_lattice_real_index(lat, i1, 0, i3);
-        __builtin_prefetch(row + lo);
-        __builtin_prefetch(row + hi);
+      const size_t row = selm_lattice_real_index(lat, node[0][a], 0, node[2][c3]);
+      for (int c = 0; c < ncomp; c++) { /* a row's first and last node (lines) */
+        const double *r = field + (size_t)c * lat->nreal + row;
+        __builtin_prefetch(r + node[1][0]);
+        __builtin_prefetch(r + node[1][S - 1]);
       }
     }
-  }
 }
 
 void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
