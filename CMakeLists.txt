@@ -22,9 +22,10 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-format-truncation)
 endif()
 add_compile_definitions(_DEFAULT_SOURCE)
-# selm never enables floating-point traps, so loops with selects may be vectorized
-# (the per-mode operators); the results are the same IEEE operations.
-add_compile_options(-fno-trapping-math)
+# selm never enables floating-point traps nor reads errno after a math function, so
+# loops with selects or square roots may be vectorized (the per-mode operators); the
+# results are the same IEEE operations.
+add_compile_options(-fno-trapping-math -fno-math-errno)
 if(SELM_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -31,25 +31,6 @@ static long row_normals(const selm_thermal *th, uint32_t stream, uint64_t step, 
   return 4L * r * (long)len;
 }
 
-/* Orthonormal e1, e2 spanning the plane normal to d (|d| > 0). e1 is d x e_y
- * normalised, which varies smoothly with the strain along a branch (d1 and d3 vanish
- * together independently of the strain). */
-static void plane_basis(const double d[3], double e1[3], double e2[3]) {
-  const double r = sqrt(d[0] * d[0] + d[2] * d[2]);
-  if (r > 0) {
-    e1[0] = -d[2] / r;
-    e1[1] = 0;
-    e1[2] = d[0] / r;
-  } else {
-    e1[0] = 1;
-    e1[1] = e1[2] = 0;
-  }
-  const double n = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  e2[0] = (d[1] * e1[2] - d[2] * e1[1]) / n;
-  e2[1] = (d[2] * e1[0] - d[0] * e1[2]) / n;
-  e2[2] = (d[0] * e1[1] - d[1] * e1[0]) / n;
-}
-
 /* Add n at the mode and conj(n) at its stored partner. */
 static void add_hermitian(const selm_lattice *lat, double complex *w, size_t idx,
                           size_t pidx, bool partner, const double complex n[3]) {
@@ -66,58 +47,123 @@ typedef struct {
   void *ctx;
 } noise_spec;
 
-/* The unit projected noise of a mode from four normals g (its range of P). */
-static void unit_noise(const selm_mode *md, const double g[4], double complex u[3]) {
-  if (md->dd == 0) { /* self-conjugate: a real mode, P = I */
-    for (int c = 0; c < 3; c++) u[c] = g[c];
-    return;
+/* The unit projected noise of the modes of row (m1, m3), m2 = 0 .. len - 1, from their
+ * normals g (4 per mode), as real and imaginary parts u[2c][m2], u[2c+1][m2]. In the
+ * range of P: (g0 + i g1)/sqrt2 e1 + (g2 + i g3)/sqrt2 e2 with the orthonormal basis
+ * e1 = d x e_y / |d x e_y|, e2 = d x e1 / |d| of the plane normal to d (e1 is the same
+ * along a row, where only d_2 varies, and varies smoothly with the strain along a
+ * branch), or the three real normals at the self-conjugate modes, d = 0 (P = I).
+ * Branch-free, so the loop vectorizes. */
+static void row_unit_noise(const selm_symbols *sym, double s, int m1, int m3, int len,
+                           const double *g, double *u) {
+  const double d0 = sym->s[0][m1], d2 = sym->s[2][m3] - s * d0, *s2 = sym->s[1];
+  const double r = sqrt(d0 * d0 + d2 * d2);
+  const double e10 = r > 0 ? -d2 / r : 1.0, e12 = r > 0 ? d0 / r : 0.0;
+  for (int m2 = 0; m2 < len; m2++) {
+    const double d1 = s2[m2], dd = d0 * d0 + d1 * d1 + d2 * d2;
+    const double n = dd > 0 ? sqrt(dd) : 1.0;
+    const double e20 = d1 * e12 / n, e21 = (d2 * e10 - d0 * e12) / n, e22 = -d1 * e10 / n;
+    const double *x = g + 4 * m2;
+    const double z1r = x[0] * M_SQRT1_2, z1i = x[1] * M_SQRT1_2, z2r = x[2] * M_SQRT1_2,
+                 z2i = x[3] * M_SQRT1_2;
+    u[0 * len + m2] = dd > 0 ? e10 * z1r + e20 * z2r : x[0];
+    u[1 * len + m2] = dd > 0 ? e10 * z1i + e20 * z2i : 0.0;
+    u[2 * len + m2] = dd > 0 ? e21 * z2r : x[1];
+    u[3 * len + m2] = dd > 0 ? e21 * z2i : 0.0;
+    u[4 * len + m2] = dd > 0 ? e12 * z1r + e22 * z2r : x[2];
+    u[5 * len + m2] = dd > 0 ? e12 * z1i + e22 * z2i : 0.0;
   }
-  double e1[3], e2[3];
-  plane_basis(md->d, e1, e2);
-  const double complex z1 = (g[0] + I * g[1]) * M_SQRT1_2,
-                       z2 = (g[2] + I * g[3]) * M_SQRT1_2;
-  for (int c = 0; c < 3; c++) u[c] = e1[c] * z1 + e2[c] * z2;
+}
+
+/* The noise a up + b ue of mode m2 of a row (unit noises as row_unit_noise lays them
+ * out; ue NULL where no extra draw was needed). */
+static void mode_noise(int len, int m2, double a, double b, const double *up,
+                       const double *ue, double complex n[3]) {
+  for (int c = 0; c < 3; c++) {
+    double re = a * up[2 * c * len + m2], im = a * up[(2 * c + 1) * len + m2];
+    if (ue) {
+      re += b * ue[2 * c * len + m2];
+      im += b * ue[(2 * c + 1) * len + m2];
+    }
+    n[c] = CMPLX(re, im);
+  }
+}
+
+/* w += a up + b ue over the modes m2 in [lo, hi) of the row starting at stored index
+ * row, which have no stored partner. */
+static void add_row(const selm_lattice *lat, double complex *w, size_t row, int len,
+                    int lo, int hi, const double *a, const double *b, const double *up,
+                    const double *ue) {
+  for (int c = 0; c < 3; c++) {
+    double *restrict wc = (double *)(w + c * lat->nspec + row); /* re, im pairs */
+    const double *restrict ur = up + 2 * c * len, *restrict ui = ur + len;
+    if (ue) {
+      const double *restrict er = ue + 2 * c * len, *restrict ei = er + len;
+      for (int m2 = lo; m2 < hi; m2++) {
+        wc[2 * m2] += a[m2] * ur[m2] + b[m2] * er[m2];
+        wc[2 * m2 + 1] += a[m2] * ui[m2] + b[m2] * ei[m2];
+      }
+    } else {
+      for (int m2 = lo; m2 < hi; m2++) {
+        wc[2 * m2] += a[m2] * ur[m2];
+        wc[2 * m2 + 1] += a[m2] * ui[m2];
+      }
+    }
+  }
 }
 
 /* The noise of one slab m1; returns the variates drawn. Each stored entry is written
- * by exactly one mode (a partner by its representative), so slabs run in parallel. */
+ * by exactly one mode (a partner by its representative), so slabs run in parallel.
+ * Row by row: the amplitudes per mode (callbacks), the unit noises of the whole row,
+ * then the modes without partners in one loop and the two plane modes (m2 = 0, N2/2)
+ * with theirs. */
 static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
                      uint32_t stream, uint64_t step, int substeps, const noise_spec *spec,
                      double complex *w, double complex *W, int m1) {
   const selm_lattice *lat = &f->lat;
-  const size_t len = lat->n2h, none = (size_t)-1;
-  double path[4 * len], extra[4 * len], tmp[4 * len]; /* the current row's normals */
-  size_t path_row = none, extra_row = none;
+  const int len = (int)lat->n2h, hi = lat->n[1] % 2 == 0 ? len - 1 : len;
+  double g[4 * len], tmp[4 * len], up[6 * len], ue[6 * len], amp[4][len];
   long drawn = 0;
-  selm_mode_iter it = selm_mode_iter_slab(&f->sym, s, m1);
-  selm_mode md;
-  while (selm_mode_iter_next(&it, &md)) {
-    if (md.zero) continue;
-    bool plane;
-    const size_t pidx = partner_index(lat, &md, &plane);
-    if (plane && pidx < md.idx) continue; /* written with its partner */
-    const size_t row = md.idx / len, at = 4 * (md.idx - row * len);
-    double a[4] = {0, 0, 0, 0};
-    if (spec->pair)
-      spec->pair(&md, spec->ctx, a);
-    else
-      a[0] = spec->amp(&md, spec->ctx);
-    double complex up[3], ue[3] = {0, 0, 0}, n[3];
-    if (row != path_row)
-      drawn += row_normals(th, stream, step, substeps, row * len, len, path, tmp);
-    path_row = row;
-    unit_noise(&md, path + at, up);
-    if (a[1] != 0 || a[3] != 0) {
-      if (row != extra_row)
-        drawn += row_normals(th, SELM_STREAM_EXP, step, 1, row * len, len, extra, tmp);
-      extra_row = row;
-      unit_noise(&md, extra + at, ue);
+  for (int m3 = 0; m3 < lat->n[2]; m3++) {
+    const size_t row = selm_lattice_spec_index(lat, m1, 0, m3);
+    bool extra = false;
+    for (int m2 = 0; m2 < len; m2++) {
+      selm_mode md;
+      selm_mode_at(&f->sym, s, m1, m2, m3, &md);
+      double a[4] = {0, 0, 0, 0};
+      if (md.zero)
+        ; /* held at zero */
+      else if (spec->pair)
+        spec->pair(&md, spec->ctx, a);
+      else
+        a[0] = spec->amp(&md, spec->ctx);
+      for (int k = 0; k < 4; k++) amp[k][m2] = a[k];
+      extra |= a[1] != 0 || a[3] != 0;
     }
-    for (int c = 0; c < 3; c++) n[c] = a[0] * up[c] + a[1] * ue[c];
-    add_hermitian(lat, w, md.idx, pidx, plane, n);
-    if (W) {
-      for (int c = 0; c < 3; c++) n[c] = a[2] * up[c] + a[3] * ue[c];
-      add_hermitian(lat, W, md.idx, pidx, plane, n);
+    drawn += row_normals(th, stream, step, substeps, row, (size_t)len, g, tmp);
+    row_unit_noise(&f->sym, s, m1, m3, len, g, up);
+    if (extra) {
+      drawn += row_normals(th, SELM_STREAM_EXP, step, 1, row, (size_t)len, g, tmp);
+      row_unit_noise(&f->sym, s, m1, m3, len, g, ue);
+    }
+    const double *e = extra ? ue : NULL;
+    add_row(lat, w, row, len, 1, hi, amp[0], amp[1], up, e);
+    if (W) add_row(lat, W, row, len, 1, hi, amp[2], amp[3], up, e);
+    const int planes[2] = {0, len - 1}, nplanes = hi < len ? 2 : 1;
+    for (int p = 0; p < nplanes; p++) {
+      const int m2 = planes[p];
+      selm_mode md;
+      selm_mode_at(&f->sym, s, m1, m2, m3, &md);
+      bool plane;
+      const size_t pidx = partner_index(lat, &md, &plane);
+      if (md.zero || pidx < md.idx) continue; /* written with its partner */
+      double complex n[3];
+      mode_noise(len, m2, amp[0][m2], amp[1][m2], up, e, n);
+      add_hermitian(lat, w, md.idx, pidx, plane, n);
+      if (W) {
+        mode_noise(len, m2, amp[2][m2], amp[3][m2], up, e, n);
+        add_hermitian(lat, W, md.idx, pidx, plane, n);
+      }
     }
   }
   return drawn;
