@@ -9,7 +9,8 @@
  * and the k = 0 mode is held at zero (zero total momentum).
  *
  * selm_mode_iter walks every stored mode of a half spectrum and hands out its symbols
- * at one strain; every per-mode operation in selm is a loop over it. */
+ * at one strain. The operators applied at every step walk rows instead
+ * (SELM_FOR_ROWS): along a row only m2 varies, so their inner loops vectorize. */
 #ifndef SELM_SYMBOLS_H
 #define SELM_SYMBOLS_H
 
@@ -107,6 +108,48 @@ static inline bool selm_mode_iter_next(selm_mode_iter *it, selm_mode *md) {
     for (selm_mode_iter selm_it_ = selm_mode_iter_slab((sym), (s), selm_slab_),     \
                         *selm_once_ = &selm_it_; selm_once_; selm_once_ = NULL)     \
       for (selm_mode md; selm_mode_iter_next(&selm_it_, &md);)
+// clang-format on
+
+/* One row of the half spectrum: m1 and m3 fixed, m2 = 0 .. N2/2 at the contiguous
+ * stored indices row + m2. Along it only c2 and s2 vary, so with the row's constants
+ *   l(m2) = a1 - c2[m2] - c3 + a3   (the operations of selm_symbol_laplacian),
+ *   d(m2) = (d0, s2[m2], d2),       zero: the row holds k = 0 (at m2 = 0). */
+typedef struct {
+  size_t row;
+  int m1, m3;
+  double a1, c3, a3, d0, d2;
+  bool zero;
+} selm_mode_row;
+
+static inline void selm_mode_row_at(const selm_symbols *sym, double s, int m1, int m3,
+                                    selm_mode_row *r) {
+  const double s1 = sym->s[0][m1], s3 = sym->s[2][m3];
+  r->row = selm_lattice_spec_index(sym->lat, m1, 0, m3);
+  r->m1 = m1;
+  r->m3 = m3;
+  r->a1 = -sym->c[0][m1] * (1.0 + s * s);
+  r->c3 = sym->c[2][m3];
+  r->a3 = 2.0 * s * s1 * s3;
+  r->d0 = s1;
+  r->d2 = s3 - s * s1;
+  r->zero = m1 == 0 && m3 == 0;
+}
+
+static inline double selm_mode_row_lap(const selm_mode_row *r, const selm_symbols *sym,
+                                       int m2) {
+  return r->a1 - sym->c[1][m2] - r->c3 + r->a3;
+}
+
+/* for (each row r of the half spectrum at strain s) body; rows are shared out among
+ * OpenMP threads, so the body may write only data of its own row's modes. */
+// clang-format off
+#define SELM_FOR_ROWS(sym, s, r)                                                    \
+  _Pragma("omp parallel for collapse(2) schedule(static)")                          \
+  for (int selm_m1_ = 0; selm_m1_ < (sym)->lat->n[0]; selm_m1_++)                   \
+    for (int selm_m3_ = 0; selm_m3_ < (sym)->lat->n[2]; selm_m3_++)                 \
+      for (selm_mode_row r, *selm_once_ = &r;                                       \
+           selm_once_ && (selm_mode_row_at((sym), (s), selm_m1_, selm_m3_, &r), 1); \
+           selm_once_ = NULL)
 // clang-format on
 
 /* The stored multiplicity of a mode in a real field's half spectrum: 1 on the

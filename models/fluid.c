@@ -58,12 +58,15 @@ void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex
                              double beta, double complex *out) {
   const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
+  const int n2h = (int)f->lat.n2h;
   const double nu = f->mu / f->rho;
-  SELM_FOR_MODES(&f->sym, strain, md) {
-    const double a = nu * md.lap;
-    for (int c = 0; c < 3; c++) {
-      const size_t i = c * ns + md.idx;
-      out[i] = (beta == 0.0 ? 0.0 : beta * out[i]) + a * w[i];
+  SELM_FOR_ROWS(&f->sym, strain, r) {
+    for (int m2 = 0; m2 < n2h; m2++) {
+      const double a = nu * selm_mode_row_lap(&r, &f->sym, m2);
+      for (int c = 0; c < 3; c++) {
+        const size_t i = c * ns + r.row + (size_t)m2;
+        out[i] = (beta == 0.0 ? 0.0 : beta * out[i]) + a * w[i];
+      }
     }
   }
 }
@@ -72,14 +75,20 @@ void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex
                              double complex *out) {
   const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
-  const double rate = selm_shear_rate(&f->shear, t);
+  const int n2h = (int)f->lat.n2h;
+  const double rate = selm_shear_rate(&f->shear, t), *s2 = f->sym.s[1];
   if (rate == 0.0) {
     memset(out, 0, 3 * ns * sizeof *out);
   } else {
-    SELM_FOR_MODES(&f->sym, strain, md) {
-      const double complex g =
-          md.dd > 0 ? rate * md.d[0] * w[2 * ns + md.idx] / md.dd : 0.0;
-      for (int c = 0; c < 3; c++) out[c * ns + md.idx] = g * md.d[c];
+    SELM_FOR_ROWS(&f->sym, strain, r) {
+      for (int m2 = 0; m2 < n2h; m2++) {
+        const size_t i = r.row + (size_t)m2;
+        const double d1 = s2[m2], dd = r.d0 * r.d0 + d1 * d1 + r.d2 * r.d2;
+        const double complex g = dd > 0 ? rate * r.d0 * w[2 * ns + i] / dd : 0.0;
+        out[i] = g * r.d0;
+        out[ns + i] = g * d1;
+        out[2 * ns + i] = g * r.d2;
+      }
     }
   }
   const double dr = selm_shear_rate_derivative(&f->shear, t);
@@ -92,24 +101,33 @@ void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
                       const double complex *b, double complex *x) {
   const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
+  const int n2h = (int)f->lat.n2h;
   const double gnu = gamma * f->mu / f->rho;
-  SELM_FOR_MODES(&f->sym, strain, md) {
-    const double inv = 1.0 / (1.0 - gnu * md.lap);
-    for (int c = 0; c < 3; c++) x[c * ns + md.idx] = inv * b[c * ns + md.idx];
+  SELM_FOR_ROWS(&f->sym, strain, r) {
+    for (int m2 = 0; m2 < n2h; m2++) {
+      const double inv = 1.0 / (1.0 - gnu * selm_mode_row_lap(&r, &f->sym, m2));
+      for (int c = 0; c < 3; c++) {
+        const size_t i = c * ns + r.row + (size_t)m2;
+        x[i] = inv * b[i];
+      }
+    }
   }
 }
 
 void selm_fluid_project(const selm_fluid *f, double s, double complex *w) {
   const size_t ns = f->lat.nspec;
-  SELM_FOR_MODES(&f->sym, s, md) {
-    double complex *w0 = w + md.idx, *w1 = w0 + ns, *w2 = w1 + ns;
-    if (md.zero) {
-      *w0 = *w1 = *w2 = 0;
-    } else if (md.dd > 0) {
-      const double complex p = (md.d[0] * *w0 + md.d[1] * *w1 + md.d[2] * *w2) / md.dd;
-      *w0 -= p * md.d[0];
-      *w1 -= p * md.d[1];
-      *w2 -= p * md.d[2];
+  const int n2h = (int)f->lat.n2h;
+  const double *s2 = f->sym.s[1];
+  SELM_FOR_ROWS(&f->sym, s, r) {
+    double complex *w0 = w + r.row, *w1 = w0 + ns, *w2 = w1 + ns;
+    if (r.zero) w0[0] = w1[0] = w2[0] = 0; /* zero total momentum */
+    for (int m2 = r.zero ? 1 : 0; m2 < n2h; m2++) {
+      const double d1 = s2[m2], dd = r.d0 * r.d0 + d1 * d1 + r.d2 * r.d2;
+      if (!(dd > 0)) continue; /* d = 0: P = I */
+      const double complex p = (r.d0 * w0[m2] + d1 * w1[m2] + r.d2 * w2[m2]) / dd;
+      w0[m2] -= p * r.d0;
+      w1[m2] -= p * d1;
+      w2[m2] -= p * r.d2;
     }
   }
 }
@@ -230,50 +248,48 @@ double selm_fluid_decay_exponent(const selm_fluid *f, const int m[3], double dt,
 void selm_fluid_add_projected(const selm_fluid *f, double s, const double complex *src,
                               double scale, double complex *dst) {
   const size_t ns = f->lat.nspec;
-  SELM_FOR_MODES(&f->sym, s, md) {
-    if (md.zero) continue; /* zero total momentum: no back-flow mode */
-    const double complex *a = src + md.idx;
-    const double complex p =
-        md.dd > 0 ? (md.d[0] * a[0] + md.d[1] * a[ns] + md.d[2] * a[2 * ns]) / md.dd
-                  : 0.0;
-    for (int c = 0; c < 3; c++) dst[c * ns + md.idx] += scale * (a[c * ns] - p * md.d[c]);
+  const int n2h = (int)f->lat.n2h;
+  const double *s2 = f->sym.s[1];
+  SELM_FOR_ROWS(&f->sym, s, r) {
+    const double complex *a0 = src + r.row, *a1 = a0 + ns, *a2 = a1 + ns;
+    double complex *o0 = dst + r.row, *o1 = o0 + ns, *o2 = o1 + ns;
+    /* k = 0 skipped: zero total momentum, no back-flow mode */
+    for (int m2 = r.zero ? 1 : 0; m2 < n2h; m2++) {
+      const double d1 = s2[m2], dd = r.d0 * r.d0 + d1 * d1 + r.d2 * r.d2;
+      const double complex p =
+          dd > 0 ? (r.d0 * a0[m2] + d1 * a1[m2] + r.d2 * a2[m2]) / dd : 0.0;
+      o0[m2] += scale * (a0[m2] - p * r.d0);
+      o1[m2] += scale * (a1[m2] - p * d1);
+      o2[m2] += scale * (a2[m2] - p * r.d2);
+    }
   }
 }
 
 void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
                        const double complex *src, double complex *dst) {
-  /* Row by row (m1, m3 fixed, m2 = 0 .. N2/2 contiguous), with the symbols of
-   * selm_mode_at: the inner loop vectorizes; this is most of the overdamped regime's
-   * work besides its FFTs (DESIGN.md §6). */
-  const selm_lattice *lat = &f->lat;
-  const selm_symbols *sym = &f->sym;
-  const size_t ns = lat->nspec, n2h = lat->n2h;
-  const double *c2 = sym->c[1], *s2 = sym->s[1];
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int m1 = 0; m1 < lat->n[0]; m1++)
-    for (int m3 = 0; m3 < lat->n[2]; m3++) {
-      const double c1 = sym->c[0][m1], c3 = sym->c[2][m3];
-      const double d0 = sym->s[0][m1], d2 = sym->s[2][m3] - s * d0;
-      const double a1 = -c1 * (1.0 + s * s), a3 = 2.0 * s * d0 * sym->s[2][m3];
-      const size_t row = selm_lattice_spec_index(lat, m1, 0, m3);
-      const double complex *x = src + row, *y = x + ns, *z = y + ns;
-      double complex *u = dst + row, *v = u + ns, *w = v + ns;
-      /* each iteration reads, then writes, only its own mode: safe in place */
+  const size_t ns = f->lat.nspec;
+  const int n2h = (int)f->lat.n2h;
+  const double *s2 = f->sym.s[1];
+  SELM_FOR_ROWS(&f->sym, s, r) {
+    const double complex *x = src + r.row, *y = x + ns, *z = y + ns;
+    double complex *u = dst + r.row, *v = u + ns, *w = v + ns;
+    const double d0 = r.d0, d2 = r.d2;
+    /* each iteration reads, then writes, only its own mode: safe in place */
 #pragma omp simd
-      for (size_t m2 = 0; m2 < n2h; m2++) {
-        /* real and imaginary parts apart, and selects instead of branches (the
-         * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow */
-        const double lap = a1 - c2[m2] - c3 + a3, d1 = s2[m2];
-        const double dd = d0 * d0 + d1 * d1 + d2 * d2;
-        const double rdd = (dd > 0 ? 1.0 : 0.0) / (dd > 0 ? dd : 1.0);
-        const double inv = (lap < 0 ? scale : 0.0) / (f->mu * (lap < 0 ? -lap : 1.0));
-        const double xr = creal(x[m2]), xi = cimag(x[m2]), yr = creal(y[m2]),
-                     yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
-        const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
-                     pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
-        u[m2] = CMPLX(inv * (xr - pr * d0), inv * (xi - pi * d0));
-        v[m2] = CMPLX(inv * (yr - pr * d1), inv * (yi - pi * d1));
-        w[m2] = CMPLX(inv * (zr - pr * d2), inv * (zi - pi * d2));
-      }
+    for (int m2 = 0; m2 < n2h; m2++) {
+      /* real and imaginary parts apart, and selects instead of branches (the
+       * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow */
+      const double lap = selm_mode_row_lap(&r, &f->sym, m2), d1 = s2[m2];
+      const double dd = d0 * d0 + d1 * d1 + d2 * d2;
+      const double rdd = (dd > 0 ? 1.0 : 0.0) / (dd > 0 ? dd : 1.0);
+      const double inv = (lap < 0 ? scale : 0.0) / (f->mu * (lap < 0 ? -lap : 1.0));
+      const double xr = creal(x[m2]), xi = cimag(x[m2]), yr = creal(y[m2]),
+                   yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
+      const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
+                   pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
+      u[m2] = CMPLX(inv * (xr - pr * d0), inv * (xi - pi * d0));
+      v[m2] = CMPLX(inv * (yr - pr * d1), inv * (yi - pi * d1));
+      w[m2] = CMPLX(inv * (zr - pr * d2), inv * (zi - pi * d2));
     }
+  }
 }
