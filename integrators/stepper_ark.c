@@ -1,16 +1,17 @@
-/* ARKStep IMEX additive Runge-Kutta: the viscous term implicit through the modal
- * linear solver, the constraint motion and forcing explicit (DESIGN.md §3, §10). */
+/* ARKStep IMEX additive Runge-Kutta: the viscous term implicit through the linear
+ * stage solver (nls_linear.h: the exact modal inverse), the constraint motion and
+ * forcing explicit (DESIGN.md §3, §10). */
 #include <arkode/arkode_arkstep.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "linsol_modal.h"
+#include "nls_linear.h"
 #include "stepper.h"
 #include "suncheck.h"
 
 typedef struct {
   void *mem;
-  SUNLinearSolver ls;
+  SUNNonlinearSolver nls;
   bool fixed;
 } ark_content;
 
@@ -57,6 +58,7 @@ static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
   ARK(ARKStepGetNumNonlinSolvConvFails(c->mem, &s->nonlin_fails));
   ARK(ARKStepGetNumRhsEvals(c->mem, &s->rhs_explicit, &s->rhs_implicit));
   ARK(ARKStepGetLastStep(c->mem, &s->last_step));
+  s->lin_solves = s->nonlin_iters; /* each iteration is one modal solve */
   return SELM_OK;
 }
 
@@ -75,7 +77,7 @@ static void ark_destroy(selm_stepper st) {
   st->table = NULL;
   if (c) {
     ARKStepFree(&c->mem);
-    SUNLinSolFree(c->ls);
+    SUNNonlinSolFree(c->nls);
     free(c);
   }
   free(st);
@@ -111,13 +113,11 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
     ARK(ARKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
   }
   ARK(ARKStepSetMaxNumSteps(mem, -1));
-  c->ls = selm_linsol_modal(ctx, sys);
-  if (!c->ls) return selm_fail(SELM_ENOMEM, "cannot create the modal linear solver");
-  selm_linsol_modal_attach(c->ls, query, mem);
-  ARK(ARKStepSetLinearSolver(mem, c->ls, NULL));
-  /* f_I is linear in y with a time-dependent Jacobian: one Newton iteration with an
-   * exact solve is exact, and f_I at the stage follows from the solve. */
-  ARK(ARKStepSetLinear(mem, 1));
+  /* f_I is linear in y with a time-dependent Jacobian: one update with the exact
+   * modal inverse solves a stage, and f_I at the stage follows from the solve. */
+  c->nls = selm_nls_linear(ctx, sys, query, mem);
+  if (!c->nls) return selm_fail(SELM_ENOMEM, "cannot create the linear stage solver");
+  ARK(ARKStepSetNonlinearSolver(mem, c->nls));
   ARK(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE));
   return SELM_OK;
 }

@@ -52,9 +52,10 @@ void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex
 void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex *w,
                              double complex *out);
 
-/* x = b / (1 - gamma (mu/rho) l(s(t))): the exact solve of (I - gamma J_implicit). */
-void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
-                      const double complex *b, double complex *x);
+/* x = beta x + alpha b / (1 - gamma (mu/rho) l(s(t))): with beta = 0, alpha = 1 the
+ * exact solve of (I - gamma J_implicit) (x may be b). */
+void selm_fluid_solve(const selm_fluid *f, double t, double gamma, double alpha,
+                      const double complex *b, double beta, double complex *x);
 
 /* w <- P(s) w. */
 void selm_fluid_project(const selm_fluid *f, double s, double complex *w);
