@@ -30,6 +30,14 @@ static int query(void *mem, double *t, double *gamma) {
   return ARKStepGetCurrentTime(mem, t) || ARKStepGetCurrentGamma(mem, gamma);
 }
 
+/* Error weights for fixed steps: ARKODE then runs no error test, and the linear stage
+ * solver takes no norm, so nothing reads them; one write instead of the four passes
+ * of the default relative/absolute weights. */
+static int unit_weights(N_Vector y, N_Vector ewt, void *sys) {
+  N_VConst(1.0, ewt);
+  return 0;
+}
+
 static int after_step(double t, N_Vector y, void *sys) {
   selm_system_after_step(sys, t, y);
   return 0;
@@ -109,6 +117,7 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
   ARK(ARKStepSetPostprocessStepFn(mem, after_step));
   if (c->fixed) {
     ARK(ARKStepSetFixedStep(mem, sc->integrator.step));
+    ARK(ARKStepWFtolerances(mem, unit_weights));
   } else {
     ARK(ARKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
   }
