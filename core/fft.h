@@ -14,6 +14,14 @@
 
 #include "lattice.h"
 
+/* re + i im, without the arithmetic of I: glibc's CMPLX needs GCC (clang has none). */
+static inline double complex selm_cmplx(double re, double im) {
+  double complex z;
+  ((double *)&z)[0] = re; /* a complex is an array of its two parts (C17 6.2.5) */
+  ((double *)&z)[1] = im;
+  return z;
+}
+
 typedef enum { SELM_FFT_ESTIMATE, SELM_FFT_MEASURE, SELM_FFT_PATIENT } selm_fft_planner;
 
 typedef struct {

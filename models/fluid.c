@@ -287,9 +287,9 @@ void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
                    yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
       const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
                    pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
-      u[m2] = CMPLX(inv * (xr - pr * d0), inv * (xi - pi * d0));
-      v[m2] = CMPLX(inv * (yr - pr * d1), inv * (yi - pi * d1));
-      w[m2] = CMPLX(inv * (zr - pr * d2), inv * (zi - pi * d2));
+      u[m2] = selm_cmplx(inv * (xr - pr * d0), inv * (xi - pi * d0));
+      v[m2] = selm_cmplx(inv * (yr - pr * d1), inv * (yi - pi * d1));
+      w[m2] = selm_cmplx(inv * (zr - pr * d2), inv * (zi - pi * d2));
     }
   }
 }

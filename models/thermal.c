@@ -85,7 +85,7 @@ static void mode_noise(int len, int m2, double a, double b, const double *up,
       re += b * ue[2 * c * len + m2];
       im += b * ue[(2 * c + 1) * len + m2];
     }
-    n[c] = CMPLX(re, im);
+    n[c] = selm_cmplx(re, im);
   }
 }
 
