@@ -83,6 +83,14 @@ static inline double with_sign(double x, uint32_t b) {
   return x;
 }
 
+/* The fast path: true, with the normal in *x, if word b lies in its layer's rectangle
+ * under the curve. */
+static inline bool zig_fast(const zig_tables *z, uint32_t b, double *x) {
+  const uint32_t i = b & 255u, u = b >> 9;
+  *x = with_sign((double)u * z->w[i], b);
+  return u < z->k[i];
+}
+
 /* The rare draws: a wedge or the tail. Attempt a of word `lane` in draw d takes its
  * bits from draw DRAW_RETRY + 8a + 4d + lane of the same index, so the variate stays a
  * function of the counter alone. After RETRIES attempts (probability < 1e-25) the last
@@ -108,7 +116,8 @@ __attribute__((noinline)) static double zig_slow(const zig_tables *z,
     if (z->f[i] + uniform(r.v[1], r.v[2]) * (z->f[i - 1] - z->f[i]) < exp(-0.5 * x * x))
       return with_sign(x, b);
     b = r.v[0]; /* rejected in the wedge: a fresh candidate, tried on the fast path */
-    if ((b >> 9) < z->k[b & 255u]) return with_sign((double)(b >> 9) * z->w[b & 255u], b);
+    double xf;
+    if (zig_fast(z, b, &xf)) return xf;
   }
   return with_sign(x, b);
 }
@@ -117,8 +126,8 @@ __attribute__((noinline)) static double zig_slow(const zig_tables *z,
 static inline double zig_normal(const zig_tables *z, philox4x32_key_t key,
                                 uint32_t stream, uint64_t step, uint64_t index,
                                 unsigned d, unsigned lane, uint32_t b) {
-  const uint32_t i = b & 255u, u = b >> 9;
-  if (__builtin_expect(u < z->k[i], 1)) return with_sign((double)u * z->w[i], b);
+  double x;
+  if (__builtin_expect(zig_fast(z, b, &x), 1)) return x;
   return zig_slow(z, key, stream, step, index, d, lane, b);
 }
 

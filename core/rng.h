@@ -4,9 +4,8 @@
  * (Random123) maps the counter to 128 random bits, four 32-bit words, and a 256-layer
  * ziggurat turns each word into a normal (rng.c has the bit layout; its rare rejected
  * draws take further counters of the same index). So a run is reproducible bit for bit
- * whatever
- * the order of drawing, the thread count or a restart, and a coarse step can sum the
- * variates of the fine steps it covers. Streams separate uses (noise, remap
+ * whatever the order of drawing, the thread count or a restart, and a coarse step can
+ * sum the variates of the fine steps it covers. Streams separate uses (noise, remap
  * restoration, initial sample, ...). */
 #ifndef SELM_RNG_H
 #define SELM_RNG_H

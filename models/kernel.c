@@ -39,19 +39,11 @@ void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
     /* nodes i with |Q/dx - i| < 2a: i from floor(Q/dx) - 2a + 1 */
     const double u = Q[j] / dx;
     const int first = (int)floor(u) - 2 * k->width + 1;
-    st->first[j] = first;
-    for (int i = 0; i < k->support; i++)
+    for (int i = 0; i < k->support; i++) {
+      st->node[j][i] = selm_lattice_wrap(first + i, lat->n[j]);
       st->w[j][i] = selm_kernel_phi((u - (first + i)) / a) / (a * dx);
+    }
   }
-}
-
-/* The wrapped node indices of a stencil, once per axis (not per node). */
-static void stencil_nodes(const selm_kernel *k, const selm_lattice *lat,
-                          const selm_kernel_stencil *st,
-                          int node[3][SELM_KERNEL_MAX_SUPPORT]) {
-  for (int j = 0; j < 3; j++)
-    for (int i = 0; i < k->support; i++)
-      node[j][i] = selm_lattice_wrap(st->first[j] + i, lat->n[j]);
 }
 
 /* One loop serves both directions: the stencil's nodes and product weights. */
@@ -60,16 +52,14 @@ static void apply(const selm_kernel *k, const selm_lattice *lat,
                   int spread) {
   const int S = k->support;
   const double vol = lat->dx * lat->dx * lat->dx;
-  int node[3][SELM_KERNEL_MAX_SUPPORT];
-  stencil_nodes(k, lat, st, node);
   double acc[3] = {0, 0, 0};
   for (int a = 0; a < S; a++) {
     for (int c3 = 0; c3 < S; c3++) {
-      const size_t row = selm_lattice_real_index(lat, node[0][a], 0, node[2][c3]);
+      const size_t row = selm_lattice_real_index(lat, st->node[0][a], 0, st->node[2][c3]);
       const double w13 = st->w[0][a] * st->w[2][c3];
       for (int b = 0; b < S; b++) {
         const double wt = w13 * st->w[1][b];
-        const size_t idx = row + (size_t)node[1][b];
+        const size_t idx = row + (size_t)st->node[1][b];
         for (int c = 0; c < ncomp; c++) {
           if (spread)
             field[(size_t)c * lat->nreal + idx] += wt * vec[c];
@@ -86,15 +76,13 @@ static void apply(const selm_kernel *k, const selm_lattice *lat,
 void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
                           const selm_kernel_stencil *st, const double *field, int ncomp) {
   const int S = k->support;
-  int node[3][SELM_KERNEL_MAX_SUPPORT];
-  stencil_nodes(k, lat, st, node);
   for (int a = 0; a < S; a++)
     for (int c3 = 0; c3 < S; c3++) {
-      const size_t row = selm_lattice_real_index(lat, node[0][a], 0, node[2][c3]);
+      const size_t row = selm_lattice_real_index(lat, st->node[0][a], 0, st->node[2][c3]);
       for (int c = 0; c < ncomp; c++) { /* a row's first and last node (lines) */
         const double *r = field + (size_t)c * lat->nreal + row;
-        __builtin_prefetch(r + node[1][0]);
-        __builtin_prefetch(r + node[1][S - 1]);
+        __builtin_prefetch(r + st->node[1][0]);
+        __builtin_prefetch(r + st->node[1][S - 1]);
       }
     }
 }

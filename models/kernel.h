@@ -29,10 +29,11 @@ double selm_kernel_phi(double r);
 void selm_kernel_qcoords(const selm_lattice *lat, double s, const double X[3],
                          double Q[3]);
 
-/* The nodes and weights of a particle at Q: first[j] is the first node index along
- * direction j (unwrapped), w[j][i] the 1-D weight phi/(a) of node first[j] + i. */
+/* The nodes and weights of a particle at Q: node[j][i] is the i-th node index along
+ * direction j (wrapped into the lattice, so spreading, interpolation and prefetching
+ * need no modulo), w[j][i] its 1-D weight phi/(a). */
 typedef struct {
-  int first[3];
+  int node[3][SELM_KERNEL_MAX_SUPPORT];
   double w[3][SELM_KERNEL_MAX_SUPPORT];
 } selm_kernel_stencil;
 
