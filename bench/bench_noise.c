@@ -5,7 +5,7 @@
  * Output, one line per lattice, stable for comparison across commits:
  *   bench noise N=<n> threads=<t> inject_ms=<t> fft_pair3_ms=<t> ratio=<r>
  *     variates=<k> ns_per_variate=<t> rng_only_ns_per_variate=<t>
- *     single_call_ns_per_variate=<t>
+ *     single_call_ns_per_variate=<t> block_path=<avx512|portable>
  * rng_only draws rows of N/2 + 1 modes with selm_rng_normals4, as the noise layer
  * does; single_call draws one index (4 normals) per selm_rng_normals call. */
 #include <math.h>
@@ -101,9 +101,9 @@ int main(int argc, char **argv) {
     const double ts = seconds_per(rng_single, &c) / (4.0 * RNG_INDICES);
     printf("bench noise N=%d threads=%d inject_ms=%.4f fft_pair3_ms=%.4f ratio=%.3f "
            "variates=%ld ns_per_variate=%.2f rng_only_ns_per_variate=%.2f "
-           "single_call_ns_per_variate=%.2f\n",
+           "single_call_ns_per_variate=%.2f block_path=%s\n",
            sizes[k], omp_get_max_threads(), 1e3 * ti, 1e3 * tf, ti / tf, per,
-           1e9 * ti / per, 1e9 * tr, 1e9 * ts);
+           1e9 * ti / per, 1e9 * tr, 1e9 * ts, selm_rng_block_path());
     free(c.w);
     selm_fft_free(&fft);
     selm_fluid_free(&f);

@@ -1,9 +1,12 @@
 #include "rng.h"
 
+#include "philox16.h"
+
 #include <Random123/philox.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdbool.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* Counter layout (128 bits): word 0 the index's low 32 bits; word 1 its next 16 bits,
@@ -46,6 +49,8 @@ typedef struct {
   uint32_t k[256]; /* a magnitude below k[i] lies under the curve */
   double w[256];   /* x = magnitude * w[i] */
   double f[256];   /* f[i] = exp(-x_i^2 / 2) at the layer's outer edge */
+  double sw[512];  /* sw[b & 511] = w[i] with the sign of bit 8: no separate sign step */
+  bool philox16;   /* blocks use the AVX-512 Philox kernel (philox16.h) */
 } zig_tables;
 
 static zig_tables zig;
@@ -67,6 +72,13 @@ static void zig_init(void) {
     zig.f[i] = exp(-0.5 * dn * dn);
     zig.w[i] = dn / ZIG_M;
   }
+  for (int i = 0; i < 256; i++) {
+    zig.sw[i] = zig.w[i];
+    zig.sw[256 + i] = -zig.w[i];
+  }
+  /* SELM_RNG_AVX512=0 takes the portable block path (tests compare the two) */
+  const char *simd = getenv("SELM_RNG_AVX512");
+  zig.philox16 = selm_philox16_available() && !(simd && simd[0] == '0');
 }
 
 static inline const zig_tables *zig_get(void) {
@@ -86,9 +98,9 @@ static inline double with_sign(double x, uint32_t b) {
 /* The fast path: true, with the normal in *x, if word b lies in its layer's rectangle
  * under the curve. */
 static inline bool zig_fast(const zig_tables *z, uint32_t b, double *x) {
-  const uint32_t i = b & 255u, u = b >> 9;
-  *x = with_sign((double)u * z->w[i], b);
-  return u < z->k[i];
+  const uint32_t u = b >> 9;
+  *x = (double)u * z->sw[b & 511u];
+  return u < z->k[b & 255u];
 }
 
 /* The rare draws: a wedge or the tail. Attempt a of word `lane` in draw d takes its
@@ -143,19 +155,20 @@ void selm_rng_normals(uint64_t seed, uint32_t stream, uint64_t step, uint64_t in
   }
 }
 
-/* ---- Blocks: the Philox calls of consecutive indices are independent, so a loop over
- * them vectorizes (core/CMakeLists.txt compiles this file with the vectorizer's full
- * cost model; the integer results are the same in any code path). target_clones picks
- * the widest instruction set of the machine at load time. */
+/* ---- Blocks: the Philox calls of consecutive indices are independent, so they run
+ * 16 at a time in AVX-512 (philox16.c) where the processor has it. The portable path
+ * calls Random123 per index in a loop GCC vectorizes for AVX2 (core/CMakeLists.txt
+ * compiles this file with the vectorizer's full cost model); target_clones picks the
+ * clone at load time. The integer results are the same on every path. */
 enum { CHUNK = 64 };
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
+__attribute__((target_clones("avx2", "default")))
 #endif
 static void
-philox_chunk(philox4x32_key_t key, uint32_t stream, uint64_t step, uint64_t index0, int n,
-             uint32_t bits[4][CHUNK]) {
-  for (int l = 0; l < n; l++) { /* word-major: contiguous vector stores */
+philox_indices(philox4x32_key_t key, uint32_t stream, uint64_t step, uint64_t index0,
+               int from, int n, uint32_t bits[4][CHUNK]) {
+  for (int l = from; l < n; l++) { /* word-major: contiguous vector stores */
     const philox4x32_ctr_t r =
         philox4x32(counter(stream, step, index0 + (uint64_t)l, 0), key);
     bits[0][l] = r.v[0];
@@ -165,6 +178,20 @@ philox_chunk(philox4x32_key_t key, uint32_t stream, uint64_t step, uint64_t inde
   }
 }
 
+/* bits[w][l], l < n <= CHUNK: the words of draw 0 of index index0 + l. */
+static void philox_chunk(const zig_tables *z, philox4x32_key_t key, uint32_t stream,
+                         uint64_t step, uint64_t index0, int n, uint32_t bits[4][CHUNK]) {
+  int from = 0;
+  /* the kernel steps counter word 0 alone: not across a 2^32 boundary of the index */
+  if (z->philox16 && (index0 >> 32) == ((index0 + (uint64_t)n - 1) >> 32)) {
+    const int rest = n % SELM_PHILOX16_LANES; /* up to 2 left over: cheaper one by one */
+    from = rest > 2 ? n : n - rest;
+    if (from > 0)
+      selm_philox16(key.v, counter(stream, step, index0, 0).v, from, CHUNK, &bits[0][0]);
+  }
+  philox_indices(key, stream, step, index0, from, n, bits);
+}
+
 void selm_rng_normals4(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index0,
                        size_t count, double *out) {
   const zig_tables *z = zig_get();
@@ -172,12 +199,17 @@ void selm_rng_normals4(uint64_t seed, uint32_t stream, uint64_t step, uint64_t i
   for (size_t k = 0; k < count; k += CHUNK) {
     const int n = count - k < CHUNK ? (int)(count - k) : CHUNK;
     uint32_t bits[4][CHUNK];
-    philox_chunk(key, stream, step, index0 + k, n, bits);
+    philox_chunk(z, key, stream, step, index0 + k, n, bits);
     for (int l = 0; l < n; l++)
+#pragma GCC unroll 4
       for (int w = 0; w < 4; w++)
         out[4 * (k + (size_t)l) + (size_t)w] = zig_normal(
             z, key, stream, step, index0 + k + (size_t)l, 0, (unsigned)w, bits[w][l]);
   }
+}
+
+const char *selm_rng_block_path(void) {
+  return zig_get()->philox16 ? "avx512" : "portable";
 }
 
 void selm_rng_uniforms(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index,

@@ -38,6 +38,11 @@ void selm_rng_normals(uint64_t seed, uint32_t stream, uint64_t step, uint64_t in
 void selm_rng_normals4(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index0,
                        size_t count, double *out);
 
+/* The Philox path selm_rng_normals4 takes: "avx512" (16 counters per instruction,
+ * where the processor has AVX-512F) or "portable". The environment variable
+ * SELM_RNG_AVX512=0 forces "portable"; the numbers are the same either way. */
+const char *selm_rng_block_path(void);
+
 /* out[0..n), n even and <= 8: uniforms in (0, 1) for (seed, stream, step, index). */
 void selm_rng_uniforms(uint64_t seed, uint32_t stream, uint64_t step, uint64_t index,
                        int n, double *out);

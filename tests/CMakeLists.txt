@@ -14,6 +14,9 @@ endfunction()
 
 selm_test(test_symbols foundation)
 selm_test(test_rng noise)
+# the same checks on the portable block path (where the first run took AVX-512)
+add_test(NAME test_rng_portable COMMAND test_rng)
+set_tests_properties(test_rng_portable PROPERTIES LABELS noise ENVIRONMENT SELM_RNG_AVX512=0)
 
 selm_test(test_remap foundation)
 selm_test(test_order foundation)

@@ -1,5 +1,7 @@
 /* The normal generator (core/rng.c, DESIGN.md §5): the vectorized block gives the same
- * bits as per-index calls, and the variates are standard normal and uncorrelated.
+ * bits as per-index calls (on the path this processor takes; ctest runs it again with
+ * SELM_RNG_AVX512=0 for the portable one), and the variates are standard normal and
+ * uncorrelated.
  *
  * Statistics from one fixed seed, n = 2^22 variates. Moments and correlations must lie
  * within 4 standard errors of their exact values (SE of the mean 1/sqrt(n), of the
@@ -89,6 +91,11 @@ int main(void) {
   check_block_matches_calls(0, 1000);
   check_block_matches_calls((1ull << 32) - 100, 300); /* across the 32-bit word */
   check_block_matches_calls(5, 63);                   /* shorter than a chunk */
+  /* every split of a row between 16-counter kernel blocks and single counters */
+  const size_t rows[] = {1, 2, 3, 14, 16, 17, 18, 19, 33, 35, 64, 65, 130};
+  for (size_t r = 0; r < sizeof rows / sizeof rows[0]; r++)
+    check_block_matches_calls(3 * rows[r], rows[r]);
+  printf("block path: %s\n", selm_rng_block_path());
 
   /* a draw's prefix does not depend on how many are asked for */
   double six[6], eight[8];
