@@ -30,11 +30,8 @@ void selm_coupling_free(selm_coupling *c) {
   c->stencil = NULL;
 }
 
-/* V = the node field c->fft->real (3 components) interpolated at X. */
-static void gather(selm_coupling *c, const selm_fluid *f, double s, const double *X,
-                   double *V) {
+void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V) {
   const size_t np = c->st->np;
-  selm_coupling_stencils(c, f, s, X);
 #pragma omp parallel for schedule(static) if (np > 256)
   for (size_t j = 0; j < np; j++) {
     if (j + SELM_KERNEL_AHEAD < np)
@@ -43,6 +40,13 @@ static void gather(selm_coupling *c, const selm_fluid *f, double s, const double
     selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
                             V + 3 * j);
   }
+}
+
+/* V = the node field c->fft->real (3 components) interpolated at X. */
+static void gather(selm_coupling *c, const selm_fluid *f, double s, const double *X,
+                   double *V) {
+  selm_coupling_stencils(c, f, s, X);
+  selm_coupling_gather(c, f, V);
 }
 
 void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,

@@ -50,6 +50,10 @@ void selm_coupling_interpolate_again(selm_coupling *c, const selm_fluid *f, doub
 void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
                             const double *X);
 
+/* V = the node field c->fft->real interpolated at the stencils in c->stencil (the
+ * positions of the last selm_coupling_stencils): no FFT, no stencil. */
+void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V);
+
 /* c->fft->real += Lambda (sign F) at the stencils in c->stencil, the force density on
  * the nodes (serial: particles share nodes). */
 void selm_coupling_spread(selm_coupling *c, const selm_fluid *f, const double *F,

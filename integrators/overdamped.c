@@ -54,7 +54,7 @@ void selm_overdamped_free(selm_overdamped *od) {
   memset(od, 0, sizeof *od);
 }
 
-/* Clear the node field that spread() accumulates into. */
+/* Clear the node field that the spreading accumulates into. */
 static void clear(selm_overdamped *od) {
   memset(od->c->fft->real, 0, sizeof *od->c->fft->real * 3 * od->fluid->lat.nreal);
 }
@@ -66,22 +66,30 @@ static void spread(selm_overdamped *od, double s, const double *X, const double 
   selm_coupling_spread(od->c, od->fluid, F, sign);
 }
 
-/* V = Gamma(Y) (-mu P L)^-1 applied to the spread force density: the transforms'
- * two factors N^{-1/2} are folded into the Stokes division, in place. */
-static void solve_at(selm_overdamped *od, double s, const double *Y, double *V) {
+/* The node field becomes the velocity (-mu P L)^-1 of the force density on it: the
+ * transforms' two factors N^{-1/2} are folded into the Stokes division, in place. */
+static void solve(selm_overdamped *od, double s) {
   selm_fft *fft = od->c->fft;
   selm_fft_forward_unscaled(fft, 3);
   selm_fluid_stokes(od->fluid, s, fft->norm * fft->norm, fft->spec, fft->spec);
   selm_fft_backward_unscaled(fft, 3);
-  selm_coupling_interpolate_again(od->c, od->fluid, s, Y, V);
   od->applications++;
+}
+
+/* V = H F at the stencils in c->stencil (one set serves the spreading and the
+ * interpolation). */
+static void mobility_at_stencils(selm_overdamped *od, double s, const double *F,
+                                 double *V) {
+  clear(od);
+  selm_coupling_spread(od->c, od->fluid, F, 1.0);
+  solve(od, s);
+  selm_coupling_gather(od->c, od->fluid, V);
 }
 
 void selm_overdamped_mobility(selm_overdamped *od, double s, const double *X,
                               const double *F, double *V) {
-  clear(od);
-  spread(od, s, X, F, 1.0);
-  solve_at(od, s, X, V);
+  selm_coupling_stencils(od->c, od->fluid, s, X);
+  mobility_at_stencils(od, s, F, V);
 }
 
 /* The Brownian field's amplitude per mode: sqrt(2 kT h / dx^3) / sqrt(mu (-l)), times
@@ -93,7 +101,8 @@ static double brownian_amplitude(const selm_mode *md, void *ctx) {
          sqrt(2 * od->kT * od->h / (dx * dx * dx) / (od->fluid->mu * -md->lap));
 }
 
-/* A = H F + U at (t, X) (forces into the coupling's buffer). */
+/* A = H F + U at (t, X) (forces into the coupling's buffer), where c->stencil holds
+ * the stencils of X at strain(t) (the callers have them for an interpolation too). */
 static int drift(selm_overdamped *od, double t, const double *X, double *A) {
   const selm_fluid *f = od->fluid;
   const double s = selm_fluid_strain(f, t), rate = selm_shear_rate(&f->shear, t);
@@ -101,7 +110,7 @@ static int drift(selm_overdamped *od, double t, const double *X, double *A) {
   if (od->c->forces_on) {
     const int rc = selm_coupling_forces(od->c, f, s, X);
     if (rc) return rc;
-    selm_overdamped_mobility(od, s, X, od->c->forces, A);
+    mobility_at_stencils(od, s, od->c->forces, A);
   } else {
     memset(A, 0, sizeof *A * 3 * np);
   }
@@ -124,6 +133,12 @@ void selm_overdamped_brownian(selm_overdamped *od, double s, uint64_t n, const d
                               double *dX) {
   brownian_field(od, s, n);
   selm_coupling_interpolate_again(od->c, od->fluid, s, X, dX);
+}
+
+/* drift() at X with X's stencils computed first. */
+static int drift_at(selm_overdamped *od, double t, const double *X, double *A) {
+  selm_coupling_stencils(od->c, od->fluid, selm_fluid_strain(od->fluid, t), X);
+  return drift(od, t, X, A);
 }
 
 /* The random displacements of step n: W (od->W) and X +- delta W/2 (od->Xp, od->Xm). */
@@ -161,7 +176,8 @@ static void spreading_drift(selm_overdamped *od, double s, uint64_t n, const dou
   clear(od);
   spread(od, s, od->Xp, od->W, 1.0);
   spread(od, s, od->Xm, od->W, -1.0);
-  solve_at(od, s, X, dX);
+  solve(od, s);
+  selm_coupling_interpolate_again(od->c, od->fluid, s, X, dX);
   const double scale = od->h * od->kT / od->delta;
   for (size_t i = 0; i < m; i++) dX[i] *= scale;
 }
@@ -170,12 +186,13 @@ static void spreading_drift(selm_overdamped *od, double s, uint64_t n, const dou
 static int step_em(selm_overdamped *od, double t, uint64_t n) {
   const size_t m = 3 * od->c->st->np;
   double *X = od->X, *A = od->A;
-  const int rc = drift(od, t, X, A);
+  const int rc = drift_at(od, t, X, A);
   if (rc) return rc;
   for (size_t i = 0; i < m; i++) X[i] += od->h * A[i];
   if (od->kT > 0) {
     const double s = selm_fluid_strain(od->fluid, t);
-    selm_overdamped_brownian(od, s, n, od->keep, od->D);
+    brownian_field(od, s, n); /* at the start, whose stencils the drift left */
+    selm_coupling_gather(od->c, od->fluid, od->D);
     selm_overdamped_thermal_drift(od, s, n, od->keep, od->R);
     for (size_t i = 0; i < m; i++) X[i] += od->D[i] + od->R[i];
   }
@@ -186,29 +203,31 @@ static int step_em(selm_overdamped *od, double t, uint64_t n) {
  * without the thermal drift; the corrector averages the drift and the interpolation
  * of one Brownian field over the start and the predicted point, and adds the
  * spreading half of the thermal drift. Second order for the deterministic drift and
- * for additive noise. */
+ * for additive noise. The spreading drift, which needs only the start, comes first:
+ * it ends on the stencils of the start, which the drift and the Brownian field's
+ * interpolation there then share. */
 static int step_trapezoidal(selm_overdamped *od, double t, uint64_t n) {
   const size_t m = 3 * od->c->st->np;
   const double h = od->h, s = selm_fluid_strain(od->fluid, t);
   double *X = od->X, *A = od->A, *Xt = od->Xt, *At = od->At;
-  int rc = drift(od, t, X, A);
-  if (rc) return rc;
+  int rc;
   if (od->kT > 0) {
+    spreading_drift(od, s, n, X, od->R); /* ends on the stencils of X at s */
+    if ((rc = drift(od, t, X, A))) return rc;
     brownian_field(od, s, n);
-    selm_coupling_interpolate_again(od->c, od->fluid, s, X, od->D);
+    selm_coupling_gather(od->c, od->fluid, od->D);
   } else {
+    if ((rc = drift_at(od, t, X, A))) return rc;
     memset(od->D, 0, sizeof *od->D * m);
   }
   for (size_t i = 0; i < m; i++) Xt[i] = X[i] + h * A[i] + od->D[i];
   /* the same field at the predicted point, at the same strain: still on the nodes,
    * so without another transform (before the drift at Xt reuses them) */
   if (od->kT > 0) selm_coupling_interpolate_again(od->c, od->fluid, s, Xt, od->B);
-  if ((rc = drift(od, t + h, Xt, At))) return rc;
+  if ((rc = drift_at(od, t + h, Xt, At))) return rc;
   for (size_t i = 0; i < m; i++) X[i] += 0.5 * h * (A[i] + At[i]);
-  if (od->kT > 0) {
-    spreading_drift(od, s, n, od->keep, od->R);
+  if (od->kT > 0)
     for (size_t i = 0; i < m; i++) X[i] += 0.5 * (od->D[i] + od->B[i]) + od->R[i];
-  }
   return SELM_OK;
 }
 
