@@ -94,11 +94,12 @@ void selm_overdamped_mobility(selm_overdamped *od, double s, const double *X,
 
 /* The Brownian field's amplitude per mode: sqrt(2 kT h / dx^3) / sqrt(mu (-l)), times
  * the backward transform's N^{-1/2}. */
-static double brownian_amplitude(const selm_mode *md, void *ctx) {
+static void brownian_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
   const selm_overdamped *od = ctx;
-  const double dx = od->fluid->lat.dx;
-  return od->c->fft->norm *
-         sqrt(2 * od->kT * od->h / (dx * dx * dx) / (od->fluid->mu * -md->lap));
+  const double dx = od->fluid->lat.dx, norm = od->c->fft->norm;
+  const double c = 2 * od->kT * od->h / (dx * dx * dx), mu = od->fluid->mu;
+  for (int m2 = 0; m2 < len; m2++)
+    a[m2] = norm * sqrt(c / (mu * -selm_mode_row_lap(r, &od->fluid->sym, m2)));
 }
 
 /* A = H F + U at (t, X) (forces into the coupling's buffer), where c->stencil holds

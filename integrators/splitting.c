@@ -49,29 +49,41 @@ void selm_splitting_free(selm_splitting *sp) {
 
 /* fdt: sqrt(C0 (1 - R^2)), R the step's stability function with the mode's rate at
  * each stage time. */
-static double fdt_amplitude(const selm_mode *md, void *ctx) {
+static void fdt_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
   const selm_splitting *sp = ctx;
   const selm_fluid *f = sp->fluid;
   const double hnu = sp->h * f->mu / f->rho;
-  double z[32];
-  for (int i = 0; i < sp->table->stages; i++)
-    z[i] = hnu * selm_symbol_laplacian(&f->sym, md->m, sp->stage_strain[i]);
-  const double R = selm_butcher_stability(sp->table, z);
-  return sqrt(sp->th.C0 * fmax(0.0, 1.0 - R * R));
+  for (int m2 = 0; m2 < len; m2++) {
+    const int m[3] = {r->m1, m2, r->m3};
+    double z[32];
+    for (int i = 0; i < sp->table->stages; i++)
+      z[i] = hnu * selm_symbol_laplacian(&f->sym, m, sp->stage_strain[i]);
+    const double R = selm_butcher_stability(sp->table, z);
+    a[m2] = sqrt(sp->th.C0 * fmax(0.0, 1.0 - R * R));
+  }
 }
 
-/* em: sqrt(2 a h C0) with the mode's rate at the end of the step. */
-static double em_amplitude(const selm_mode *md, void *ctx) {
+/* em: sqrt(2 a h C0) with the mode's rate a at the end of the step. */
+static void em_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
   const selm_splitting *sp = ctx;
-  const double a = -sp->fluid->mu / sp->fluid->rho * md->lap;
-  return sqrt(2.0 * a * sp->h * sp->th.C0);
+  const double nu = -sp->fluid->mu / sp->fluid->rho; /* a = nu l */
+  for (int m2 = 0; m2 < len; m2++)
+    a[m2] =
+        sqrt(2.0 * (nu * selm_mode_row_lap(r, &sp->fluid->sym, m2)) * sp->h * sp->th.C0);
+}
+
+/* A = int a dt over the step of mode m2 of row r. */
+static double row_decay_exponent(const selm_splitting *sp, const selm_mode_row *r,
+                                 int m2) {
+  const int m[3] = {r->m1, m2, r->m3};
+  return selm_fluid_decay_exponent(sp->fluid, m, sp->h, sp->m1, sp->m2);
 }
 
 /* exp: sqrt(C0 (1 - exp(-2 A))), A = int a dt over the step. */
-static double exp_amplitude(const selm_mode *md, void *ctx) {
+static void exp_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
   const selm_splitting *sp = ctx;
-  const double A = selm_fluid_decay_exponent(sp->fluid, md->m, sp->h, sp->m1, sp->m2);
-  return sqrt(sp->th.C0 * -expm1(-2.0 * A));
+  for (int m2 = 0; m2 < len; m2++)
+    a[m2] = sqrt(sp->th.C0 * -expm1(-2.0 * row_decay_exponent(sp, r, m2)));
 }
 
 /* exp with particles: the thermal velocity and its integral W over the step from the
@@ -79,19 +91,19 @@ static double exp_amplitude(const selm_mode *md, void *ctx) {
  *   I1 = int e^{-a(h-u)} dB,  w gains sqrt(2 a C0) I1,  W gains sqrt(2 a C0) (dB - I1)/a,
  * Var dB = h, Var I1 = (1 - e^{-2A})/2a, Cov = (1 - e^{-A})/a (long double: the
  * conditional variance of I1 given dB cancels to O(A^2 h)). */
-static void exp_pair_amplitudes(const selm_mode *md, void *ctx, double out[4]) {
+static void exp_pair_amplitudes(const selm_mode_row *r, int len, void *ctx, double *out) {
   const selm_splitting *sp = ctx;
-  const long double h = sp->h;
-  const long double A =
-      selm_fluid_decay_exponent(sp->fluid, md->m, sp->h, sp->m1, sp->m2);
-  const long double a = A / h, sigma = sqrtl(2 * a * sp->th.C0);
-  const long double var_i = -expm1l(-2 * A) / (2 * a), cov = -expm1l(-A) / a;
-  const long double c1 = cov / h, c2 = sqrtl(fmaxl(0, var_i - c1 * c1 * h)),
-                    sh = sqrtl(h);
-  out[0] = (double)(sigma * c1 * sh);
-  out[1] = (double)(sigma * c2);
-  out[2] = (double)(sigma / a * (sh - c1 * sh));
-  out[3] = (double)(-sigma / a * c2);
+  const long double h = sp->h, sh = sqrtl(h);
+  for (int m2 = 0; m2 < len; m2++) {
+    const long double A = row_decay_exponent(sp, r, m2);
+    const long double a = A / h, sigma = sqrtl(2 * a * sp->th.C0);
+    const long double var_i = -expm1l(-2 * A) / (2 * a), cov = -expm1l(-A) / a;
+    const long double c1 = cov / h, c2 = sqrtl(fmaxl(0, var_i - c1 * c1 * h));
+    out[0 * len + m2] = (double)(sigma * c1 * sh);
+    out[1 * len + m2] = (double)(sigma * c2);
+    out[2 * len + m2] = (double)(sigma / a * (sh - c1 * sh));
+    out[3 * len + m2] = (double)(-sigma / a * c2);
+  }
 }
 
 static void exp_step(selm_splitting *sp, const selm_fluid *f, double t, selm_coupling *c,

@@ -125,21 +125,20 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
   double g[4 * len], tmp[4 * len], up[6 * len], ue[6 * len], amp[4][len];
   long drawn = 0;
   for (int m3 = 0; m3 < lat->n[2]; m3++) {
-    const size_t row = selm_lattice_spec_index(lat, m1, 0, m3);
-    bool extra = false;
-    for (int m2 = 0; m2 < len; m2++) {
-      selm_mode md;
-      selm_mode_at(&f->sym, s, m1, m2, m3, &md);
-      double a[4] = {0, 0, 0, 0};
-      if (md.zero)
-        ; /* held at zero */
-      else if (spec->pair)
-        spec->pair(&md, spec->ctx, a);
-      else
-        a[0] = spec->amp(&md, spec->ctx);
-      for (int k = 0; k < 4; k++) amp[k][m2] = a[k];
-      extra |= a[1] != 0 || a[3] != 0;
+    selm_mode_row r;
+    selm_mode_row_at(&f->sym, s, m1, m3, &r);
+    const size_t row = r.row;
+    if (spec->pair) {
+      spec->pair(&r, len, spec->ctx, &amp[0][0]);
+    } else {
+      spec->amp(&r, len, spec->ctx, amp[0]);
+      for (int m2 = 0; m2 < len; m2++) amp[1][m2] = 0;
     }
+    if (r.zero) /* k = 0: held at zero (its amplitude may be 0/0) */
+      for (int k = 0; k < 4; k++) amp[k][0] = 0;
+    bool extra = false;
+    if (spec->pair)
+      for (int m2 = 0; m2 < len; m2++) extra |= amp[1][m2] != 0 || amp[3][m2] != 0;
     drawn += row_normals(th, stream, step, substeps, row, (size_t)len, g, tmp);
     row_unit_noise(&f->sym, s, m1, m3, len, g, up);
     if (extra) {
@@ -247,6 +246,8 @@ double selm_thermal_node_variance(const selm_thermal *th, const selm_fluid *f, d
   return th->C0 * sum / (3.0 * (double)lat->nreal);
 }
 
-double selm_thermal_equilibrium_amplitude(const selm_mode *md, void *ctx) {
-  return sqrt(((const selm_thermal *)ctx)->C0);
+void selm_thermal_equilibrium_amplitude(const selm_mode_row *r, int len, void *ctx,
+                                        double *a) {
+  const double c = sqrt(((const selm_thermal *)ctx)->C0);
+  for (int m2 = 0; m2 < len; m2++) a[m2] = c;
 }

@@ -22,8 +22,12 @@ typedef struct {
   long variates; /* normals drawn so far */
 } selm_thermal;
 
-/* The standard deviation that multiplies a mode's unit projected noise. */
-typedef double (*selm_thermal_amplitude)(const selm_mode *md, void *ctx);
+/* a[m2], m2 = 0 .. len - 1: the standard deviations that multiply the unit projected
+ * noises of the modes of row r (at the strain of the draw; selm_mode_row_lap gives
+ * their l). A row at a time, so the callbacks' loops vectorize. The value at k = 0 is
+ * not used (that mode is held at zero). */
+typedef void (*selm_thermal_amplitude)(const selm_mode_row *r, int len, void *ctx,
+                                       double *a);
 
 /* w += amp(md) P(s) zeta_k for every mode. zeta_k is drawn from stream at step; with
  * substeps r > 1 it is the sum of the r unit increments keyed step*r .. step*r+r-1,
@@ -37,7 +41,8 @@ void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
  * (stream SELM_STREAM_NOISE with substeps) and an extra independent draw zeta_e
  * (SELM_STREAM_EXP): w += P (a[0] zeta_p + a[1] zeta_e), W += P (a[2] zeta_p + a[3]
  * zeta_e). The exp scheme uses it for the velocity and its time integral over a step. */
-typedef void (*selm_thermal_pair_amplitudes)(const selm_mode *md, void *ctx, double a[4]);
+typedef void (*selm_thermal_pair_amplitudes)(const selm_mode_row *r, int len, void *ctx,
+                                             double *a); /* a[k * len + m2], k < 4 */
 
 void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint64_t step,
                            int substeps, selm_thermal_pair_amplitudes amps, void *ctx,
@@ -53,6 +58,7 @@ void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_
 double selm_thermal_node_variance(const selm_thermal *th, const selm_fluid *f, double s);
 
 /* Amplitude sqrt(C0) (an equilibrium sample); ctx is the selm_thermal. */
-double selm_thermal_equilibrium_amplitude(const selm_mode *md, void *ctx);
+void selm_thermal_equilibrium_amplitude(const selm_mode_row *r, int len, void *ctx,
+                                        double *a);
 
 #endif
