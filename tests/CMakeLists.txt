@@ -37,6 +37,7 @@ endforeach()
 set_tests_properties(test_noise_equilibrium_fdt test_noise_equilibrium_exp PROPERTIES
                      ENVIRONMENT OMP_NUM_THREADS=1)
 selm_test(test_noise_em noise)
+selm_test(test_exp_pair noise)
 selm_test(test_noise_spectrum noise)
 # Bit-identical output whatever the thread count: needs OpenMP (not in the fuzz build).
 if(SELM_OPENMP)
