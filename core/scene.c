@@ -230,7 +230,8 @@ static int parse_shear(const selm_ynode *root, selm_scene *s) {
 
 static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {
-      "method", "table", "step", "rtol", "atol", "max_order", "stability_check", NULL};
+      "method",    "table",           "step",         "rtol", "atol",
+      "max_order", "stability_check", "stage_solver", NULL};
   static const char *const methods[] = {"imex", "cvode",       "erk",
                                         "em",   "trapezoidal", NULL};
   selm_ynode in;
@@ -247,7 +248,7 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
                                  "fluctuating regime takes imex, cvode or erk");
   if (s->overdamped) {
     static const char *const fluid_only[] = {
-        "table", "rtol", "atol", "max_order", "stability_check", NULL};
+        "table", "rtol", "atol", "max_order", "stability_check", "stage_solver", NULL};
     for (int i = 0; fluid_only[i]; i++)
       if (selm_yaml_has(&in, fluid_only[i]))
         return selm_yaml_error(&in, fluid_only[i],
@@ -268,6 +269,12 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
     return selm_yaml_error(&in, "max_order", "applies to method cvode only");
   SELM_YAML_TRY(selm_yaml_long(&in, "max_order", 1, 5, &order));
   s->integrator.max_order = (int)order;
+  if (s->integrator.method != SELM_METHOD_IMEX && selm_yaml_has(&in, "stage_solver"))
+    return selm_yaml_error(&in, "stage_solver", "applies to method imex only");
+  static const char *const stage_solvers[] = {"linear", "newton", NULL};
+  int stage = SELM_STAGE_LINEAR;
+  SELM_YAML_TRY(selm_yaml_enum(&in, "stage_solver", stage_solvers, &stage));
+  s->integrator.stage_solver = (selm_stage_solver)stage;
 
   const bool fixed = selm_yaml_has(&in, "step");
   const bool rtol = selm_yaml_has(&in, "rtol"), atol = selm_yaml_has(&in, "atol");

@@ -25,6 +25,10 @@ typedef enum {
   SELM_METHOD_EM,
   SELM_METHOD_TRAPEZOIDAL
 } selm_method;
+/* How ARKStep solves its implicit stages (method imex): the exact modal inverse once
+ * (integrators/nls_linear.h), or SUNDIALS' Newton iteration with the modal
+ * SUNLinearSolver, which computes the same stages with more passes over the state. */
+typedef enum { SELM_STAGE_LINEAR, SELM_STAGE_NEWTON } selm_stage_solver;
 typedef enum { SELM_INIT_ZERO, SELM_INIT_MODES, SELM_INIT_SNAPSHOT } selm_init_kind;
 /* The stochastic splitting schemes of DESIGN.md §5. */
 typedef enum { SELM_NOISE_FDT, SELM_NOISE_EM, SELM_NOISE_EXP } selm_noise_scheme;
@@ -101,6 +105,7 @@ typedef struct {
     double rtol, atol;
     int max_order; /* cvode */
     bool stability_check;
+    selm_stage_solver stage_solver; /* imex */
   } integrator;
 
   double duration; /* simulated time */

@@ -1,17 +1,20 @@
 /* ARKStep IMEX additive Runge-Kutta: the viscous term implicit through the linear
- * stage solver (nls_linear.h: the exact modal inverse), the constraint motion and
+ * stage solver (nls_linear.h: the exact modal inverse; or, with stage_solver: newton,
+ * ARKODE's Newton iteration with the modal SUNLinearSolver), the constraint motion and
  * forcing explicit (DESIGN.md §3, §10). */
 #include <arkode/arkode_arkstep.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "linsol_modal.h"
 #include "nls_linear.h"
 #include "stepper.h"
 #include "suncheck.h"
 
 typedef struct {
   void *mem;
-  SUNNonlinearSolver nls;
+  SUNNonlinearSolver nls; /* stage_solver: linear */
+  SUNLinearSolver ls;     /* stage_solver: newton (ARKODE's own Newton solver) */
   bool fixed;
 } ark_content;
 
@@ -86,6 +89,7 @@ static void ark_destroy(selm_stepper st) {
   if (c) {
     ARKStepFree(&c->mem);
     SUNNonlinSolFree(c->nls);
+    SUNLinSolFree(c->ls);
     free(c);
   }
   free(st);
@@ -124,9 +128,18 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
   ARK(ARKStepSetMaxNumSteps(mem, -1));
   /* f_I is linear in y with a time-dependent Jacobian: one update with the exact
    * modal inverse solves a stage, and f_I at the stage follows from the solve. */
-  c->nls = selm_nls_linear(ctx, sys, query, mem);
-  if (!c->nls) return selm_fail(SELM_ENOMEM, "cannot create the linear stage solver");
-  ARK(ARKStepSetNonlinearSolver(mem, c->nls));
+  if (sc->integrator.stage_solver == SELM_STAGE_LINEAR) {
+    c->nls = selm_nls_linear(ctx, sys, query, mem);
+    if (!c->nls) return selm_fail(SELM_ENOMEM, "cannot create the linear stage solver");
+    ARK(ARKStepSetNonlinearSolver(mem, c->nls));
+  } else { /* Newton, one iteration (ARKStepSetLinear) with the exact modal solve */
+    c->ls = selm_linsol_modal(ctx, sys);
+    if (!c->ls) return selm_fail(SELM_ENOMEM, "cannot create the modal linear solver");
+    selm_linsol_modal_attach(c->ls, query, mem);
+    ARK(ARKStepSetLinearSolver(mem, c->ls, NULL));
+    ARK(ARKStepSetLinear(mem, 1));
+    strncat(st->method, " (Newton stages)", sizeof st->method - strlen(st->method) - 1);
+  }
   ARK(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE));
   return SELM_OK;
 }

@@ -1,0 +1,31 @@
+# expect: 20 integrator.stage_solver
+# expect-text: applies to method imex only
+# inconsistent: stage_solver with erk (it chooses how ARKStep solves implicit stages)
+name: bad
+units: paper
+grid:
+  N: 8
+  dx: 11.25
+fluid:
+  viscosity: 6.0221e5
+  density: 6.0221e2
+temperature: 0
+shear:
+  protocol: steady
+  rate: 0.1
+  start: rest
+integrator:
+  method: erk
+  step: 0.01
+  stage_solver: newton  # <--
+run:
+  duration: 0.1
+output:
+  every: 0.02
+initial:
+  type: modes
+  modes:
+    - m: [1, 0, 2]
+      amplitude: [0.0, 1.0, 0.0]
+fft:
+  planner: estimate

@@ -1,0 +1,95 @@
+/* ARKStep's two stage solvers compute the same stages (integrators/nls_linear.h,
+ * DESIGN.md §3): the linear stage solver (the residual once, then the exact modal
+ * inverse fused with the update) against ARKODE's Newton iteration with the modal
+ * SUNLinearSolver (stage_solver: newton), on a sheared scene through a remap with
+ * FENE dimers spread into the fluid, with fixed steps and with adaptive ones. Both
+ * solve the linear stage equation exactly, by the same divisions per mode, so the end
+ * states must agree to rounding: within 1e-13 of the largest value (the differences
+ * are printed; on this machine they are 0), and ARKODE must report one nonlinear
+ * iteration per implicit stage of every step attempt for both. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "sim.h"
+#include "testing.h"
+
+typedef struct {
+  double complex *w;
+  double *X;
+  long steps, attempts, nonlin_iters;
+} end_state;
+
+static int run(const char *steps, const char *solver, end_state *e) {
+  char text[2048];
+  snprintf(text, sizeof text,
+           "grid: {N: 12, dx: 1.0}\n"
+           "fluid: {viscosity: 0.2, density: 1.0}\n"
+           "shear: {protocol: steady, rate: 0.3, start: rest}\n"
+           "integrator: {method: imex, table: ARK436L2SA, %s, stage_solver: %s}\n"
+           "run: {duration: 2.5}\n"
+           "initial:\n  type: modes\n  modes:\n"
+           "    - {m: [1, 0, 1], amplitude: [1.0, 0.0, -1.0]}\n"
+           "    - {m: [2, 1, -3], amplitude: [0.3, 0.5, 0.2], phase: 0.4}\n"
+           "structures: [{type: dimers, count: 6, seed: 4, "
+           "bond: {type: fene, K: 2.0, r0: 3.0}}]\n"
+           "fft: {planner: estimate}\n",
+           steps, solver);
+  selm_scene sc;
+  selm_sim sim;
+  REQUIRE_OK(selm_scene_parse("stage_solver", text, strlen(text), &sc));
+  REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
+  int rc = 0;
+  while (!rc && sim.t < sc.duration) rc = selm_sim_step(&sim, sc.duration);
+  REQUIRE_OK(rc);
+  const size_t nw = 3 * sim.fluid.lat.nspec, nx = 3 * sim.structures.np;
+  e->w = malloc(sizeof *e->w * nw);
+  e->X = malloc(sizeof *e->X * nx);
+  memcpy(e->w, selm_sim_fluid_state(&sim), sizeof *e->w * nw);
+  memcpy(e->X, selm_sim_positions(&sim), sizeof *e->X * nx);
+  selm_stepper_stats st;
+  REQUIRE_OK(selm_stepper_stats_get(sim.stepper, &st));
+  e->steps = st.steps;
+  e->attempts = st.attempts;
+  e->nonlin_iters = st.nonlin_iters;
+  printf("  %-24s %-7s %3ld steps (%3ld attempts), %4ld nonlinear iterations\n", steps,
+         solver, st.steps, st.attempts, st.nonlin_iters);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+/* max |a - b| / max |a| over n complex or real values */
+static double rel_diff(const double *a, const double *b, size_t n) {
+  double d = 0, m = 0;
+  for (size_t i = 0; i < n; i++) {
+    d = fmax(d, fabs(a[i] - b[i]));
+    m = fmax(m, fabs(a[i]));
+  }
+  return d / m;
+}
+
+int main(void) {
+  const char *const steps[2] = {"step: 0.05", "rtol: 1e-7, atol: 1e-10"};
+  const int implicit_stages = 5; /* ARK436L2SA's DIRK: 6 stages, the first explicit */
+  for (int k = 0; k < 2; k++) {
+    end_state lin, newton;
+    if (run(steps[k], "linear", &lin) || run(steps[k], "newton", &newton)) return 1;
+    const size_t nw = 2 * 3 * 12 * 12 * 7, nx = 3 * 12;
+    const double dw = rel_diff((const double *)newton.w, (const double *)lin.w, nw);
+    const double dx = rel_diff(newton.X, lin.X, nx);
+    printf("  %s: fluid differs by %.1e, positions by %.1e (relative to the largest)\n",
+           steps[k], dw, dx);
+    CHECK(dw <= 1e-13 && dx <= 1e-13, "%s: the stage solvers differ by %.3e, %.3e",
+          steps[k], dw, dx);
+    CHECK(lin.steps == newton.steps, "%s: %ld steps against %ld", steps[k], lin.steps,
+          newton.steps);
+    CHECK(lin.nonlin_iters == implicit_stages * lin.attempts &&
+              newton.nonlin_iters == implicit_stages * newton.attempts,
+          "%s: %ld and %ld nonlinear iterations for %ld step attempts", steps[k],
+          lin.nonlin_iters, newton.nonlin_iters, lin.attempts);
+    free(lin.w), free(lin.X), free(newton.w), free(newton.X);
+  }
+  TEST_END();
+}
