@@ -6,8 +6,10 @@
  *     tangent plane); the pairs (i, k) a cyclic distance floor(deg/2) apart, i.e. the
  *     three opposite pairs at a vertex of degree 6 and the five pairs two apart at the
  *     twelve vertices of degree 5; each unordered pair once, i < k. On the reference
- *     sphere these triples are not straight, so the bending terms carry a prestress
- *     that the stretching bonds balance (the paper's energy has no reference angle). */
+ *     sphere these triples are not straight and the paper's energy has no reference
+ *     angle, so the bending forces are not zero at the start while every bond is at
+ *     its rest length: the mesh relaxes to a shape where the stretching balances the
+ *     bending (docs/structures.md, "Prestress"). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,8 +1,9 @@
 # A polymerized vesicle under oscillatory shear (paper §6.2, Table 6.4): an icosphere
 # of level 2 (162 vertices) of diameter 50 nm in a 27^3 box (dx = 7.5 nm), strain
 # amplitude 1/2 at omega = 1 / ns, water at 300 K. The bending energy of the paper
-# (6.5) has no reference angle, so the sphere starts with a bending prestress that
-# its stretching bonds balance.
+# (6.5) has no reference angle, so the sphere starts with bending forces and every
+# bond at its rest length; the mesh relaxes to a shape where the stretching bonds
+# balance the bending (docs/structures.md, "Prestress").
 name: vesicle
 units: paper
 grid: {N: 27, dx: 7.5}
