@@ -14,9 +14,14 @@ int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
   if (rc) return rc;
   c->forces_on = selm_structures_interactions(st) > 0;
   for (size_t i = 0; i < 3 * st->np; i++) c->forces_on |= st->fext[i] != 0;
+  const int n1 = fft->lat->n[0];
+  c->nslabs = (n1 / c->kernel.support) & ~1;
+  if (c->nslabs < 4) c->nslabs = 1; /* fewer than 4: no two slabs could spread at once */
   c->forces = calloc(3 * st->np, sizeof *c->forces);
   c->stencil = malloc(sizeof *c->stencil * st->np);
-  if (!c->forces || !c->stencil) {
+  c->slab_start = malloc(sizeof *c->slab_start * (size_t)(c->nslabs + 1));
+  c->slab_member = malloc(sizeof *c->slab_member * (st->np ? st->np : 1));
+  if (!c->forces || !c->stencil || !c->slab_start || !c->slab_member) {
     selm_coupling_free(c);
     return selm_fail(SELM_ENOMEM, "out of memory");
   }
@@ -26,8 +31,12 @@ int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
 void selm_coupling_free(selm_coupling *c) {
   free(c->forces);
   free(c->stencil);
+  free(c->slab_start);
+  free(c->slab_member);
   c->forces = NULL;
   c->stencil = NULL;
+  c->slab_start = NULL;
+  c->slab_member = NULL;
 }
 
 void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V) {
@@ -60,14 +69,44 @@ void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
   }
 }
 
+/* The particles by slab of their stencils' first x node (a counting sort: each slab
+ * keeps index order). Slab b holds the nodes [b n1 / nslabs, (b + 1) n1 / nslabs). */
+static void sort_into_slabs(selm_coupling *c, const selm_lattice *lat) {
+  const size_t np = c->st->np;
+  const int ns = c->nslabs, n1 = lat->n[0];
+  size_t *start = c->slab_start;
+  memset(start, 0, sizeof *start * (size_t)(ns + 1));
+  for (size_t j = 0; j < np; j++) start[(long)c->stencil[j].node[0][0] * ns / n1 + 1]++;
+  for (int b = 0; b < ns; b++) start[b + 1] += start[b];
+  for (size_t j = 0; j < np; j++) {
+    const int b = (int)((long)c->stencil[j].node[0][0] * ns / n1);
+    c->slab_member[start[b]++] = j;
+  }
+  for (int b = ns; b > 0; b--) start[b] = start[b - 1]; /* back to the slabs' starts */
+  start[0] = 0;
+}
+
+static void spread_slab(selm_coupling *c, const selm_lattice *lat, const double *F,
+                        double sign, int b) {
+  const size_t lo = c->slab_start[b], hi = c->slab_start[b + 1];
+  for (size_t k = lo; k < hi; k++) {
+    if (k + SELM_KERNEL_AHEAD < hi)
+      selm_kernel_prefetch(&c->kernel, lat,
+                           &c->stencil[c->slab_member[k + SELM_KERNEL_AHEAD]],
+                           c->fft->real, 3);
+    const size_t j = c->slab_member[k];
+    const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
+    selm_kernel_spread(&c->kernel, lat, &c->stencil[j], G, 3, c->fft->real);
+  }
+}
+
 void selm_coupling_spread(selm_coupling *c, const selm_fluid *f, const double *F,
                           double sign) {
-  for (size_t j = 0; j < c->st->np; j++) { /* serial: particles share nodes */
-    if (j + SELM_KERNEL_AHEAD < c->st->np)
-      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + SELM_KERNEL_AHEAD],
-                           c->fft->real, 3);
-    const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
-    selm_kernel_spread(&c->kernel, &f->lat, &c->stencil[j], G, 3, c->fft->real);
+  sort_into_slabs(c, &f->lat);
+  const int ns = c->nslabs;
+  for (int parity = 0; parity < (ns > 1 ? 2 : 1); parity++) {
+#pragma omp parallel for schedule(dynamic) if (ns > 1 && c->st->np > 256)
+    for (int b = parity; b < ns; b += 2) spread_slab(c, &f->lat, F, sign, b);
   }
 }
 

@@ -21,6 +21,9 @@ typedef struct {
   bool forces_on;               /* interactions or external forces exist */
   double *forces;               /* 3 per particle, at the last evaluation */
   selm_kernel_stencil *stencil; /* per particle, at the last evaluation */
+  int nslabs;                   /* x-slabs of the parallel spreading (1: serial) */
+  size_t *slab_start;           /* nslabs + 1 offsets into slab_member */
+  size_t *slab_member;          /* the particles, slab by slab, each in index order */
   double energy[SELM_IX_KINDS];
   double virial[9];
   selm_ix_violation violation; /* the first interaction that could not be evaluated */
@@ -55,7 +58,11 @@ void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
 void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V);
 
 /* c->fft->real += Lambda (sign F) at the stencils in c->stencil, the force density on
- * the nodes (serial: particles share nodes). */
+ * the nodes. Particles share nodes, so the lattice is cut along x into an even number
+ * of slabs at least a stencil wide (when it has room for 4): a particle belongs to the
+ * slab of its stencil's first node and writes only there and in the next slab, so the
+ * even slabs spread in parallel, then the odd ones. Each node's sum is taken in an
+ * order set by the positions alone, the same for any number of threads. */
 void selm_coupling_spread(selm_coupling *c, const selm_fluid *f, const double *F,
                           double sign);
 

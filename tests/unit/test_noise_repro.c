@@ -1,5 +1,6 @@
 /* Reproducibility of the fluctuating runs (DESIGN.md §5):
- *  - the same seed gives bit-identical output whatever the OpenMP thread count;
+ *  - the same seed gives bit-identical output whatever the OpenMP thread count, also
+ *    with enough particles for the parallel spreading and interpolation;
  *  - a run resumed from a checkpoint at step n writes output bit-identical to the
  *    uninterrupted run from step n on;
  *  - same-path refinement: the noise of a coarse step is the sum of the fine steps'
@@ -198,6 +199,56 @@ static void check_same_path_convergence(void) {
   for (int k = 0; k < 4; k++) free(w[k]);
 }
 
+/* The end positions of a run with 300 particles (enough for the parallel spreading
+ * over x-slabs and the parallel interpolation) at the given thread count. */
+static double *particle_run(const char *scene, int threads, size_t *n) {
+  omp_set_num_threads(threads);
+  selm_scene sc;
+  selm_sim sim;
+  if (selm_scene_parse("particles", scene, strlen(scene), &sc) ||
+      selm_sim_create(&sc, 0, &sim)) {
+    CHECK(0, "%s", selm_last_error());
+    return NULL;
+  }
+  int rc = 0;
+  while (!rc && sim.step < sc.steps) rc = selm_sim_step(&sim, INFINITY);
+  CHECK(rc == 0, "%s", selm_last_error());
+  *n = 3 * sim.structures.np;
+  double *X = malloc(sizeof *X * *n);
+  memcpy(X, selm_sim_positions(&sim), sizeof *X * *n);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return X;
+}
+
+static void check_threads_with_particles(void) {
+  static const char *const regimes[2] = {
+      "integrator: {method: imex, step: 0.1}\nnoise: {scheme: exp, seed: 7}\n"
+      "fluid: {viscosity: 0.05, density: 1.0}\n"
+      "structures: [{type: dimers, count: 150, seed: 3, bond: {type: harmonic, K: 0.5}}]",
+      "regime: overdamped\nintegrator: {method: trapezoidal, step: 0.1}\n"
+      "noise: {seed: 7}\nfluid: {viscosity: 0.05}\n"
+      "structures: [{type: dimers, count: 150, seed: 3, bond: {type: harmonic, K: "
+      "0.5}}]"};
+  for (int r = 0; r < 2; r++) {
+    char text[1024];
+    snprintf(text, sizeof text,
+             "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n"
+             "shear: {protocol: steady, rate: 0.2}\nrun: {steps: 20}\n%s\n"
+             "fft: {planner: estimate}\n",
+             regimes[r]);
+    size_t n1 = 0, n2 = 0;
+    double *a = particle_run(text, 1, &n1), *b = particle_run(text, 2, &n2);
+    const bool same = a && b && n1 == n2 && !memcmp(a, b, sizeof *a * n1);
+    printf("%s, 300 particles: positions with 1 and 2 threads bit-identical: %s\n",
+           r ? "overdamped" : "fluctuating (exp)", same ? "yes" : "NO");
+    CHECK(same, "the thread count changed the particles' path (%s)",
+          r ? "overdamped" : "fluctuating");
+    free(a);
+    free(b);
+  }
+}
+
 static void check_zero_temperature(void) {
   const char *text =
       "units: reduced\ngrid: {N: 8, dx: 1.0}\nfluid: {viscosity: 0.05, density: 1.0}\n"
@@ -221,6 +272,7 @@ int main(void) {
   if (!mkdtemp(dir)) return 1;
   check_threads_and_resume(dir, "fdt");
   check_threads_and_resume(dir, "exp");
+  check_threads_with_particles();
   check_same_path_noise();
   check_same_path_convergence();
   check_zero_temperature();
