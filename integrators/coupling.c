@@ -69,6 +69,15 @@ void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
   }
 }
 
+void selm_coupling_clear(selm_coupling *c, const selm_fluid *f) {
+  enum { CHUNK = 1 << 14 }; /* doubles: 128 KB */
+  const size_t n = 3 * f->lat.nreal;
+  double *r = c->fft->real;
+#pragma omp parallel for schedule(static) if (n >= 4 * CHUNK)
+  for (size_t i = 0; i < n; i += CHUNK)
+    memset(r + i, 0, sizeof *r * (n - i < CHUNK ? n - i : CHUNK));
+}
+
 /* The particles by slab of their stencils' first x node (a counting sort: each slab
  * keeps index order). Slab b holds the nodes [b n1 / nslabs, (b + 1) n1 / nslabs). */
 static void sort_into_slabs(selm_coupling *c, const selm_lattice *lat) {
@@ -145,7 +154,7 @@ int selm_coupling_rhs(selm_coupling *c, const selm_fluid *f, double t,
   const int rc = selm_coupling_forces(c, f, s, X);
   if (rc) return rc;
   /* Lambda F on the nodes (the stencils of the interpolation above), then P f / rho */
-  memset(c->fft->real, 0, sizeof *c->fft->real * 3 * f->lat.nreal);
+  selm_coupling_clear(c, f);
   selm_coupling_spread(c, f, c->forces, 1.0);
   selm_fft_forward_unscaled(c->fft, 3); /* its N^{-1/2} folded into the scale */
   selm_fluid_add_projected(f, s, c->fft->spec, c->fft->norm / f->rho, wdot);

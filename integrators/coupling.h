@@ -57,6 +57,10 @@ void selm_coupling_stencils(selm_coupling *c, const selm_fluid *f, double s,
  * positions of the last selm_coupling_stencils): no FFT, no stencil. */
 void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V);
 
+/* c->fft->real = 0 (3 components), for a spreading to accumulate into; in parallel
+ * (one thread's stores do not fill a core's share of the memory bandwidth). */
+void selm_coupling_clear(selm_coupling *c, const selm_fluid *f);
+
 /* c->fft->real += Lambda (sign F) at the stencils in c->stencil, the force density on
  * the nodes. Particles share nodes, so the lattice is cut along x into an even number
  * of slabs at least a stencil wide (when it has room for 4): a particle belongs to the

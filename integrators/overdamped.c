@@ -54,11 +54,6 @@ void selm_overdamped_free(selm_overdamped *od) {
   memset(od, 0, sizeof *od);
 }
 
-/* Clear the node field that the spreading accumulates into. */
-static void clear(selm_overdamped *od) {
-  memset(od->c->fft->real, 0, sizeof *od->c->fft->real * 3 * od->fluid->lat.nreal);
-}
-
 /* c->fft->real += Lambda(X) (sign F), the force density at the nodes (strain s). */
 static void spread(selm_overdamped *od, double s, const double *X, const double *F,
                    double sign) {
@@ -80,7 +75,7 @@ static void solve(selm_overdamped *od, double s) {
  * interpolation). */
 static void mobility_at_stencils(selm_overdamped *od, double s, const double *F,
                                  double *V) {
-  clear(od);
+  selm_coupling_clear(od->c, od->fluid);
   selm_coupling_spread(od->c, od->fluid, F, 1.0);
   solve(od, s);
   selm_coupling_gather(od->c, od->fluid, V);
@@ -174,7 +169,7 @@ static void spreading_drift(selm_overdamped *od, double s, uint64_t n, const dou
                             double *dX) {
   const size_t m = 3 * od->c->st->np;
   rfd_points(od, n, X);
-  clear(od);
+  selm_coupling_clear(od->c, od->fluid);
   spread(od, s, od->Xp, od->W, 1.0);
   spread(od, s, od->Xm, od->W, -1.0);
   solve(od, s);
