@@ -152,6 +152,16 @@ static inline double selm_mode_row_lap(const selm_mode_row *r, const selm_symbol
            selm_once_ = NULL)
 // clang-format on
 
+/* For a row kernel bound by arithmetic, not memory (divisions and square roots per
+ * mode): compiled also for AVX-512F and AVX2, the processor's widest clone chosen at
+ * load time. None of the clones contracts a * b + c into an FMA (ISO C mode; avx2 and
+ * avx512f do not enable FMA), so all give the same bits. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SELM_ROW_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define SELM_ROW_KERNEL
+#endif
+
 /* The stored multiplicity of a mode in a real field's half spectrum: 1 on the
  * self-conjugate planes m2 = 0 and m2 = N2/2 (even N2), else 2 (the mode and its
  * conjugate partner). Parseval sums over the half spectrum weight by it. */

@@ -265,31 +265,42 @@ void selm_fluid_add_projected(const selm_fluid *f, double s, const double comple
   }
 }
 
+/* One row of selm_fluid_stokes: dst = scale (-mu L)^-1 P src (x, y, z the components
+ * of src, u, v, w of dst; in place allowed). */
+SELM_ROW_KERNEL static void stokes_row(const selm_symbols *sym, const selm_mode_row *r,
+                                       double mu, double scale, const double complex *x,
+                                       const double complex *y, const double complex *z,
+                                       double complex *u, double complex *v,
+                                       double complex *w) {
+  const int n2h = (int)sym->lat->n2h;
+  const double d0 = r->d0, d2 = r->d2, a1 = r->a1, c3 = r->c3, a3 = r->a3;
+  const double *s2 = sym->s[1], *c2 = sym->c[1];
+  /* each iteration reads, then writes, only its own mode: safe in place */
+#pragma omp simd
+  for (int m2 = 0; m2 < n2h; m2++) {
+    /* real and imaginary parts apart, and selects instead of branches (the
+     * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow;
+     * l as selm_mode_row_lap computes it, with the row's constants in registers */
+    const double lap = a1 - c2[m2] - c3 + a3, d1 = s2[m2];
+    const double dd = d0 * d0 + d1 * d1 + d2 * d2;
+    const double rdd = (dd > 0 ? 1.0 : 0.0) / (dd > 0 ? dd : 1.0);
+    const double inv = (lap < 0 ? scale : 0.0) / (mu * (lap < 0 ? -lap : 1.0));
+    const double xr = creal(x[m2]), xi = cimag(x[m2]), yr = creal(y[m2]),
+                 yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
+    const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
+                 pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
+    u[m2] = selm_cmplx(inv * (xr - pr * d0), inv * (xi - pi * d0));
+    v[m2] = selm_cmplx(inv * (yr - pr * d1), inv * (yi - pi * d1));
+    w[m2] = selm_cmplx(inv * (zr - pr * d2), inv * (zi - pi * d2));
+  }
+}
+
 void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
                        const double complex *src, double complex *dst) {
   const size_t ns = f->lat.nspec;
-  const int n2h = (int)f->lat.n2h;
-  const double *s2 = f->sym.s[1];
   SELM_FOR_ROWS(&f->sym, s, r) {
-    const double complex *x = src + r.row, *y = x + ns, *z = y + ns;
-    double complex *u = dst + r.row, *v = u + ns, *w = v + ns;
-    const double d0 = r.d0, d2 = r.d2;
-    /* each iteration reads, then writes, only its own mode: safe in place */
-#pragma omp simd
-    for (int m2 = 0; m2 < n2h; m2++) {
-      /* real and imaginary parts apart, and selects instead of branches (the
-       * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow */
-      const double lap = selm_mode_row_lap(&r, &f->sym, m2), d1 = s2[m2];
-      const double dd = d0 * d0 + d1 * d1 + d2 * d2;
-      const double rdd = (dd > 0 ? 1.0 : 0.0) / (dd > 0 ? dd : 1.0);
-      const double inv = (lap < 0 ? scale : 0.0) / (f->mu * (lap < 0 ? -lap : 1.0));
-      const double xr = creal(x[m2]), xi = cimag(x[m2]), yr = creal(y[m2]),
-                   yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
-      const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
-                   pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
-      u[m2] = selm_cmplx(inv * (xr - pr * d0), inv * (xi - pi * d0));
-      v[m2] = selm_cmplx(inv * (yr - pr * d1), inv * (yi - pi * d1));
-      w[m2] = selm_cmplx(inv * (zr - pr * d2), inv * (zi - pi * d2));
-    }
+    const double complex *x = src + r.row;
+    double complex *u = dst + r.row;
+    stokes_row(&f->sym, &r, f->mu, scale, x, x + ns, x + 2 * ns, u, u + ns, u + 2 * ns);
   }
 }

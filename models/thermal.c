@@ -54,11 +54,12 @@ typedef struct {
  * along a row, where only d_2 varies, and varies smoothly with the strain along a
  * branch), or the three real normals at the self-conjugate modes, d = 0 (P = I).
  * Branch-free, so the loop vectorizes. */
-static void row_unit_noise(const selm_symbols *sym, double s, int m1, int m3, int len,
-                           const double *g, double *u) {
+SELM_ROW_KERNEL static void row_unit_noise(const selm_symbols *sym, double s, int m1,
+                                           int m3, int len, const double *g, double *u) {
   const double d0 = sym->s[0][m1], d2 = sym->s[2][m3] - s * d0, *s2 = sym->s[1];
   const double r = sqrt(d0 * d0 + d2 * d2);
   const double e10 = r > 0 ? -d2 / r : 1.0, e12 = r > 0 ? d0 / r : 0.0;
+#pragma omp simd /* u and g do not overlap */
   for (int m2 = 0; m2 < len; m2++) {
     const double d1 = s2[m2], dd = d0 * d0 + d1 * d1 + d2 * d2;
     const double n = dd > 0 ? sqrt(dd) : 1.0;
