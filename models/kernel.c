@@ -46,11 +46,12 @@ void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
   }
 }
 
-/* One loop serves both directions: the stencil's nodes and product weights. */
-static void apply(const selm_kernel *k, const selm_lattice *lat,
-                  const selm_kernel_stencil *st, double *field, int ncomp, double *vec,
-                  int spread) {
-  const int S = k->support;
+/* One loop serves both directions: the stencil's nodes and product weights. S and
+ * spread are compile-time constants where apply() instantiates it, so the loops over
+ * the 4 x 4 x 4 nodes of the usual width unroll and the direction is not re-tested. */
+static inline __attribute__((always_inline)) void
+apply_nodes(int S, const selm_lattice *lat, const selm_kernel_stencil *st, double *field,
+            int ncomp, double *vec, int spread) {
   const double vol = lat->dx * lat->dx * lat->dx;
   double acc[3] = {0, 0, 0};
   for (int a = 0; a < S; a++) {
@@ -71,6 +72,19 @@ static void apply(const selm_kernel *k, const selm_lattice *lat,
   }
   if (!spread)
     for (int c = 0; c < ncomp; c++) vec[c] = acc[c] * vol;
+}
+
+static void apply(const selm_kernel *k, const selm_lattice *lat,
+                  const selm_kernel_stencil *st, double *field, int ncomp, double *vec,
+                  int spread) {
+  if (k->support == 4 && ncomp == 3) { /* width 1, three components: the common case */
+    if (spread)
+      apply_nodes(4, lat, st, field, 3, vec, 1);
+    else
+      apply_nodes(4, lat, st, field, 3, vec, 0);
+  } else {
+    apply_nodes(k->support, lat, st, field, ncomp, vec, spread);
+  }
 }
 
 void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,

@@ -22,7 +22,10 @@
  * oscillatory shear is a sweep (selm sweep) over three frequencies w lambda ~ 0.5, 1,
  * 2 with strain amplitude 1. Reduced units mu = kT = dx = 1, K = 0.25, a 16^3 box
  * (|R_x| < L/2 = 4 sigma: minimum images are unambiguous), 256 dumbbells (n = 1/16),
- * trapezoidal steps h = 1 (lambda / h ~ 60), runs of 8000 (~130 lambda). */
+ * trapezoidal steps h = 1 (lambda / h ~ 60), runs of 8000 (~130 lambda), the steady
+ * one 32000. Psi_1 is the noisiest estimate: in 8000 its SE is about a third of its
+ * value (287 +- 98 and 362 +- 110 on two noise paths, the first failing "more than
+ * 3 SE"); in 32000 it came out 431 +- 47 (-14%, as eta_p), 9 SE from 0. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -136,7 +139,7 @@ int main(void) {
   const double rate = 0.003;
   REQUIRE_OK(run_text("hookean steady",
                       "shear: {protocol: steady, rate: 0.003}\nnoise: {seed: 22}\n"
-                      "run: {duration: 8000}\noutput: {every: 2}\n",
+                      "run: {duration: 32000}\noutput: {every: 2}\n",
                       "hookean_steady.h5"));
   selm_rheo_output st;
   REQUIRE_OK(selm_rheo_output_fit("hookean_steady.h5", -1, &st));
