@@ -13,6 +13,8 @@ static unsigned planner_flags(selm_fft_planner p) {
     return FFTW_MEASURE;
   case SELM_FFT_PATIENT:
     return FFTW_PATIENT;
+  case SELM_FFT_WISDOM:
+    return FFTW_MEASURE | FFTW_WISDOM_ONLY;
   }
   return FFTW_ESTIMATE;
 }
@@ -46,6 +48,16 @@ int selm_fft_init(selm_fft *fft, const selm_lattice *lat, selm_fft_planner plann
   }
   fft->norm = 1.0 / sqrt((double)lat->nreal);
   return SELM_OK;
+}
+
+char *selm_fft_wisdom_export(void) {
+  return fftw_export_wisdom_to_string();
+}
+
+int selm_fft_wisdom_import(const char *text) {
+  return fftw_import_wisdom_from_string(text)
+             ? SELM_OK
+             : selm_fail(SELM_EINVAL, "fft: FFTW could not read the stored wisdom");
 }
 
 void selm_fft_free(selm_fft *fft) {

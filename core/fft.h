@@ -22,7 +22,15 @@ static inline double complex selm_cmplx(double re, double im) {
   return z;
 }
 
-typedef enum { SELM_FFT_ESTIMATE, SELM_FFT_MEASURE, SELM_FFT_PATIENT } selm_fft_planner;
+/* FFTW planner effort. SELM_FFT_WISDOM plans only from FFTW's wisdom, as the measure
+ * planner would, and fails where the wisdom has no plan (no scene names it: it shows
+ * whether imported wisdom holds a run's plans). */
+typedef enum {
+  SELM_FFT_ESTIMATE,
+  SELM_FFT_MEASURE,
+  SELM_FFT_PATIENT,
+  SELM_FFT_WISDOM
+} selm_fft_planner;
 
 typedef struct {
   const selm_lattice *lat;
@@ -35,6 +43,15 @@ typedef struct {
 } selm_fft;
 
 int selm_fft_init(selm_fft *fft, const selm_lattice *lat, selm_fft_planner planner);
+
+/* FFTW's wisdom: the plans this process has made, as text (malloc'ed, free() it;
+ * NULL if FFTW cannot export it). The measure and patient planners time candidate
+ * algorithms, so two runs of one scene may plan differently and round differently;
+ * a run planned from the wisdom of another (selm_fft_wisdom_import, before
+ * selm_fft_init) gets that run's plans, the same algorithms, the same bits. FFTW
+ * keeps wisdom per process: importing replaces what it had. */
+char *selm_fft_wisdom_export(void);
+int selm_fft_wisdom_import(const char *text);
 void selm_fft_free(selm_fft *fft);
 
 /* fft->real[0 .. ncomp*nreal) -> fft->spec (unitary). */

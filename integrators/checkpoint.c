@@ -112,6 +112,13 @@ static int write_all(const selm_sim *sim, selm_h5 *h) {
   SELM_TRY(selm_h5_attr_double(h, g, "removed_energy_sum", sim->removed_energy_sum));
   const long *variates = selm_sim_variates((selm_sim *)sim);
   SELM_TRY(selm_h5_attr_long(h, g, "variates", variates ? *variates : 0));
+  if (sim->have_fft) { /* the plans, so a resumed run takes the same transforms */
+    char *wisdom = selm_fft_wisdom_export();
+    const int rc = wisdom ? selm_h5_dataset_string(h, "/checkpoint/fftw_wisdom", wisdom)
+                          : selm_fail(SELM_ESOLVER, "FFTW could not export its wisdom");
+    free(wisdom);
+    SELM_TRY(rc);
+  }
   const size_t n = 2 * 3 * sim->fluid.lat.nspec;
   if (!sim->overdamped)
     SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
@@ -220,6 +227,20 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
     SELM_TRY(read_alive(f, &sim->structures.ix[SELM_IX_ANGLE]));
   }
   return SELM_OK;
+}
+
+int selm_checkpoint_import_plans(const char *path) {
+  hid_t f;
+  SELM_TRY(selm_h5_open_read(path, &f));
+  char *wisdom = NULL;
+  int rc = SELM_OK;
+  if (selm_h5_exists(f, "/checkpoint/fftw_wisdom")) {
+    rc = selm_h5_read_string(f, "/checkpoint/fftw_wisdom", &wisdom);
+    if (!rc) rc = selm_fft_wisdom_import(wisdom);
+  }
+  H5Fclose(f);
+  free(wisdom);
+  return rc ? selm_fail_context(SELM_EINVAL, "%s: ", path) : SELM_OK;
 }
 
 int selm_checkpoint_read(selm_sim *sim, const char *path) {

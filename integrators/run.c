@@ -100,6 +100,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   const double t0 = 0.0, t_end = sc->duration;
   const bool fixed = sc->integrator.step > 0;
   selm_sim sim;
+  if (opt->resume && (rc = selm_checkpoint_import_plans(opt->resume))) return rc;
   if ((rc = selm_sim_create(sc, t0, &sim))) return rc;
   if (opt->resume && (rc = selm_checkpoint_read(&sim, opt->resume))) {
     selm_sim_free(&sim);

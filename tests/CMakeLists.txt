@@ -23,6 +23,7 @@ selm_test(test_order foundation)
 selm_test(test_couette foundation)
 selm_test(test_methods foundation)
 selm_test(test_stage_solver foundation)
+selm_test(test_resume_plans trust)
 target_compile_definitions(test_methods PRIVATE SELM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_subdirectory(bad_scenes)
 
