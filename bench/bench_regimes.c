@@ -20,12 +20,13 @@
  *     heap_B_per_pt=<all heap selm_sim_create allocated>
  * fft_ms is a sixth of the 3-component pair (FFTW's execution alone) on the simulation's
  * own plans (the statistics count component transforms in either direction); variate_ns
- * is selm_rng_normals4 drawing rows of N/2 + 1 modes, 4 normals each, as the noise layer
- * does, in an OpenMP loop like the layer's. Bytes are per grid point (N^3): state is the
- * integrator's state vector (the positions alone in the overdamped regime), fft the
- * plan's real and spectral arrays, heap everything malloc'ed while building the
- * simulation (state, the integrator's work vectors, noise layer, coupling, FFTW plans).
- * Times are medians of individually timed calls, robust to other load on the machine. */
+ * is selm_rng_normals4 drawing the lattice's N1 N3 rows of N/2 + 1 modes, 4 normals
+ * each, as the noise layer does, in one OpenMP loop like the layer's. Bytes are per grid
+ * point (N^3): state is the integrator's state vector (the positions alone in the
+ * overdamped regime), fft the plan's real and spectral arrays, heap everything malloc'ed
+ * while building the simulation (state, the integrator's work vectors, noise layer,
+ * coupling, FFTW plans). Times are medians of individually timed calls, robust to other
+ * load on the machine. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -62,21 +63,23 @@ static double fft_pair3(selm_fft *fft, double budget) {
 }
 
 /* Median seconds per normal variate of the project's generator, drawn as the noise
- * layer draws them: rows of `row` modes (N/2 + 1), 4 normals each, in an OpenMP loop
- * over rows (as the layer's over slabs). */
-static double variate_seconds(int row) {
-  enum { ROWS = 512, SAMPLES = 31 };
+ * layer draws them: the lattice's `rows` rows of `row` modes (N/2 + 1), 4 normals
+ * each, in one OpenMP loop over rows (as the layer's over slabs). A whole lattice per
+ * sample: with fewer rows, waking the threads (passive waiting) weighed on the
+ * 2-thread figure. */
+static double variate_seconds(int row, int rows) {
+  enum { SAMPLES = 31 };
   double t[SAMPLES], acc = 0;
   for (int k = 0; k < SAMPLES; k++) {
     const double t0 = selm_wall_seconds();
 #pragma omp parallel for schedule(static) reduction(+ : acc)
-    for (int i = 0; i < ROWS; i++) {
+    for (int i = 0; i < rows; i++) {
       double x[4 * row];
       selm_rng_normals4(1, SELM_STREAM_TEST, (uint64_t)k, (uint64_t)(i * row),
                         (size_t)row, x);
       acc += x[0] + x[4 * row - 1];
     }
-    t[k] = (selm_wall_seconds() - t0) / (4.0 * ROWS * row);
+    t[k] = (selm_wall_seconds() - t0) / (4.0 * rows * row);
   }
   if (acc == 1e300) puts(""); /* keep the loop */
   return bench_median(t, SAMPLES);
@@ -148,7 +151,9 @@ static int bench(int n, int regime, double T) {
   const double remaps = (double)(sim.remaps - r0) / steps;
   const double step = bench_median(t, steps);
   const double pair = fft_pair3(&sim.fft, n >= 128 ? 0.5 : 0.3);
-  const double tf = pair / 6, tv = variate_seconds((int)sim.fluid.lat.n2h);
+  const double tf = pair / 6,
+               tv = variate_seconds((int)sim.fluid.lat.n2h,
+                                    sim.fluid.lat.n[0] * sim.fluid.lat.n[2]);
   const double model = ffts * tf + vars * tv;
   const double pts = (double)sim.fluid.lat.nreal;
   const double state = sim.overdamped ? sizeof(double) * 3.0 * sim.structures.np
