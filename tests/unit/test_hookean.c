@@ -12,8 +12,12 @@
  * R = 3.5 dx; h* = a sqrt(K / pi kT) = 0.35), so the relative mobility depends on R and
  * the stress relaxes faster than one exponential with tau_R / 2. The deviation grows
  * with h*: measured at K = 1 (h* = 0.71) eta_p is 31% and G' up to 33% below the model,
- * here (K = 0.25) 13% and up to 24%. The tolerance is therefore 25% of the model value
- * plus 3 standard errors (statistical, from block averages). The signs (eta_p, Psi_1,
+ * here (K = 0.25) eta_p 14% and G' at w lambda ~ 1 and 2 28 +- 2% and 30 +- 1% (runs
+ * of 32000, seed 23). The tolerance is 25% of the model value plus 3 standard errors
+ * (statistical, from block averages); for those two G' the 25% is short of the model's
+ * error and the 3 SE of the 8000-long runs make up the rest (KNOWN WEAKNESS: with
+ * longer runs they would fail; the remedy is a reference with HI, e.g. Green-Kubo
+ * from a long equilibrium run, not a wider allowance). The signs (eta_p, Psi_1,
  * G', G'' > 0, Psi_1 by more than 3 SE) and the solvent's G'' = mu w, G'_s = 0 (exact,
  * to 1e-9) are checked outright.
  *
