@@ -273,15 +273,15 @@ SELM_ROW_KERNEL static void stokes_row(const selm_symbols *sym, const selm_mode_
                                        double complex *u, double complex *v,
                                        double complex *w) {
   const int n2h = (int)sym->lat->n2h;
-  const double d0 = r->d0, d2 = r->d2, a1 = r->a1, c3 = r->c3, a3 = r->a3;
-  const double *s2 = sym->s[1], *c2 = sym->c[1];
+  /* a local copy: the stores below could alias *r, which would reload its constants */
+  const selm_mode_row row = *r;
+  const double d0 = row.d0, d2 = row.d2, *s2 = sym->s[1];
   /* each iteration reads, then writes, only its own mode: safe in place */
 #pragma omp simd
   for (int m2 = 0; m2 < n2h; m2++) {
     /* real and imaginary parts apart, and selects instead of branches (the
-     * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow;
-     * l as selm_mode_row_lap computes it, with the row's constants in registers */
-    const double lap = a1 - c2[m2] - c3 + a3, d1 = s2[m2];
+     * divisions never by 0), so it vectorizes; k = 0 (lap = 0): no net flow */
+    const double lap = selm_mode_row_lap(&row, sym, m2), d1 = s2[m2];
     const double dd = d0 * d0 + d1 * d1 + d2 * d2;
     const double rdd = (dd > 0 ? 1.0 : 0.0) / (dd > 0 ? dd : 1.0);
     const double inv = (lap < 0 ? scale : 0.0) / (mu * (lap < 0 ? -lap : 1.0));
