@@ -48,6 +48,8 @@ __all__ = [
     "SelmOutput",
     "node_coordinates",
     "background_velocity",
+    "relaxation_modulus",
+    "relaxation_moduli",
     "shear_rate",
     "strain",
     "sweep_summary",
@@ -286,6 +288,23 @@ class SelmOutput:
         """
         return self._columns("timeseries")[0]
 
+    def relaxation_modulus(self, max_lag, blocks=8):
+        """Green-Kubo G(t) of this run's particle stress (``relaxation_modulus``),
+        with V the box volume and kT = k_B T of the file. The run must be an
+        unsheared run at T > 0, in equilibrium from its first row (or pass the
+        rows you keep to the module function)."""
+        if self.shear.get("protocol") != "none":
+            raise ValueError(f"{self.path}: Green-Kubo needs an unsheared run "
+                             f"(shear protocol is {self.shear.get('protocol')!r})")
+        kT = float(self.units["k_B"]) * float(self.fluid["temperature"])
+        ts = self.timeseries()
+        missing = [c for c in STRESS_COLUMNS if c not in ts]
+        if kT <= 0 or missing:
+            raise ValueError(f"{self.path}: Green-Kubo needs T > 0 and the stress "
+                             f"columns (missing: {', '.join(missing) or 'none'})")
+        volume = float(np.prod(self.grid["L"]))
+        return relaxation_modulus(ts["t"], ts, volume, kT, max_lag, blocks)
+
     def timeseries_units(self):
         """Unit string of each time-series column, as stored in the file."""
         return self._columns("timeseries")[1]
@@ -392,6 +411,94 @@ def open(path):  # noqa: A001 - selmio.open(path), like h5py.File; not in __all_
     """Open a selm output file; returns a SelmOutput (use it with ``with``)."""
     return SelmOutput(path)
 
+
+
+# --- Green-Kubo linear viscoelasticity -----------------------------------------------
+
+#: The stress columns of the time series (the particle stress, docs/output-format.md).
+STRESS_COLUMNS = ("stress_xx", "stress_xy", "stress_xz", "stress_yy", "stress_yz",
+                  "stress_zz")
+
+
+def _autocorrelation(x, lags):
+    """sum over the columns of x (rows = time) of (1/(n-k)) sum_t x[t+k] x[t], k < lags.
+
+    No mean is subtracted (the caller's series has mean zero exactly)."""
+    n = x.shape[0]
+    f = np.fft.rfft(x, 2 * n, axis=0)
+    c = np.fft.irfft(f * np.conj(f), 2 * n, axis=0)[:lags].sum(axis=1)
+    return c / (n - np.arange(lags))
+
+
+def relaxation_modulus(t, stress, volume, kT, max_lag, blocks=8):
+    """Green-Kubo shear relaxation modulus G(t) of an equilibrium stress series.
+
+    G(t) = V / (10 kT) sum_ab <P_ab(t) P_ab(0)>, P the traceless symmetric part of
+    the stress: the isotropic average over its five independent shear components
+    (Daivis and Evans, J. Chem. Phys. 100, 541 (1994)); for a single component it
+    is V/kT <s_xz(t) s_xz(0)>. Linear response then gives the moduli of any
+    small-amplitude shear (``relaxation_moduli``) and eta_0 = int G dt.
+
+    t: equally spaced times (rows); stress: a dict with the six columns of
+    ``STRESS_COLUMNS`` (an unsheared run's ``timeseries()``); volume V, kT = k_B T.
+    At equilibrium the mean of P is zero exactly, so no sample mean is subtracted
+    (subtracting one would bias G by about -2 G(0) tau / T for a run of length T).
+    The correlations are over all pairs of rows max_lag or less apart (by FFT).
+
+    Returns a dict: ``lag`` (0, dt, ... up to max_lag), ``G``, ``G_blocks`` (G of
+    each of ``blocks`` contiguous blocks of the run, shape (blocks, lags)) and
+    ``G_se``, the standard error of G from the spread of the blocks. Pass
+    ``G_blocks`` through ``relaxation_moduli`` for the standard error of a modulus.
+    """
+    t = np.asarray(t, dtype=float)
+    dt = t[1] - t[0]
+    if not np.allclose(np.diff(t), dt, rtol=1e-9, atol=0):
+        raise ValueError("relaxation_modulus: the rows are not equally spaced in time")
+    lags = int(np.floor(max_lag / dt + 1e-9)) + 1
+    rows = len(t) // blocks
+    if rows < 4 * lags:
+        raise ValueError(f"relaxation_modulus: {blocks} blocks of {rows} rows are "
+                         f"too short for {lags} lags (need 4 times as many rows)")
+    s = {c: np.asarray(stress[c], dtype=float) for c in STRESS_COLUMNS}
+    p = (s["stress_xx"] + s["stress_yy"] + s["stress_zz"]) / 3
+    # the nine components of P: three traceless diagonal, the off-diagonal twice
+    comps = np.stack([s["stress_xx"] - p, s["stress_yy"] - p, s["stress_zz"] - p,
+                      s["stress_xy"], s["stress_xz"], s["stress_yz"]], axis=1)
+    weight = np.array([1, 1, 1, 2, 2, 2], dtype=float)
+    scale = volume / (10 * kT)
+
+    def modulus(x):
+        return scale * _autocorrelation(x * np.sqrt(weight), lags)
+
+    g_blocks = np.array([modulus(comps[b * rows:(b + 1) * rows])
+                         for b in range(blocks)])
+    return {
+        "lag": np.arange(lags) * dt,
+        "G": modulus(comps),
+        "G_blocks": g_blocks,
+        "G_se": g_blocks.std(axis=0, ddof=1) / np.sqrt(blocks),
+    }
+
+
+def relaxation_moduli(lag, G, omega):
+    """Storage and loss moduli from a relaxation modulus (linear response):
+    G'(w) = w int_0^T G(t) sin(w t) dt, G''(w) = w int_0^T G(t) cos(w t) dt, with T
+    the last lag (trapezoidal rule on the lags; choose T where G has decayed).
+
+    G may be 1-D or have the lags on its last axis (e.g. ``G_blocks``); omega a
+    scalar or 1-D. Returns (G1, G2) with shape G.shape[:-1] + omega's shape.
+    (In the limit w -> 0, G''/w is eta_0 = ``np.trapz(G, lag)``.)
+    """
+    lag = np.asarray(lag, dtype=float)
+    G = np.asarray(G, dtype=float)
+    w = np.asarray(omega, dtype=float)
+    if w.ndim > 1:
+        raise ValueError("relaxation_moduli: omega must be a scalar or 1-D")
+    wt = np.multiply.outer(w, lag)  # (omega, lags) or (lags,)
+    g = G[..., None, :] if w.ndim else G
+    G1 = w * np.trapz(g * np.sin(wt), lag, axis=-1)
+    G2 = w * np.trapz(g * np.cos(wt), lag, axis=-1)
+    return G1, G2
 
 
 # --- sweep directories ----------------------------------------------------------

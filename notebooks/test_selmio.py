@@ -1,5 +1,6 @@
 """Unit test of selmio on a selm output file (the demo run by ctest), and of
-selmio.sweep_summary on a sweep directory (the notebook's small sweep).
+selmio.sweep_summary on a sweep directory (the notebook's small sweep); with the
+first, the Green-Kubo helpers on a synthetic stress whose G(t) is known.
 
     /usr/bin/python3 test_selmio.py OUT.h5
     /usr/bin/python3 test_selmio.py --sweep SWEEP_DIR
@@ -150,6 +151,12 @@ def main(path):
         with selmio.open(path) as again:
             again_ts = again.timeseries()
         check(np.array_equal(again_ts["t"], ts["t"]), "reopen")
+        try:
+            out.relaxation_modulus(max_lag=1.0)
+            check(False, "Green-Kubo refuses the demo (sheared, no stress columns)")
+        except ValueError as e:
+            check(out.path in str(e), "Green-Kubo refuses the demo (sheared, no stress "
+                  "columns), naming the file")
     print("selmio_unit: all checks passed")
 
 
@@ -219,10 +226,67 @@ def main_sweep(directory):
     print("selmio_sweep: all checks passed")
 
 
+def main_green_kubo():
+    """relaxation_modulus and relaxation_moduli on a synthetic equilibrium stress:
+    s = (A + A^T)/2 with the nine entries of A independent Ornstein-Uhlenbeck
+    processes (variance sd^2, time tau; sampled exactly). Then sum_ab <P_ab(t)
+    P_ab(0)> = 5 sd^2 exp(-t/tau) for the traceless part P, so G(t) = V sd^2 /
+    (2 kT) exp(-t/tau): a Maxwell model with G0 = V sd^2 / (2 kT), whose G', G'' and
+    eta_0 = G0 tau are known. Each estimate must lie within 4 standard errors (from
+    the spread of 16 blocks) of the exact value, and each standard error below 3%
+    of it (of G0 for G(t)), so that a normalization wrong by 10% fails."""
+    rng = np.random.default_rng(7)
+    V, kT, sd, tau, dt, rows, blocks = 1000.0, 2.0, 0.1, 10.0, 0.5, 640000, 16
+    c = np.exp(-dt / tau)
+    xi = rng.standard_normal((rows, 3, 3)) * sd * np.sqrt(1 - c * c)
+    A = np.empty_like(xi)
+    A[0] = rng.standard_normal((3, 3)) * sd
+    for n in range(1, rows):
+        A[n] = c * A[n - 1] + xi[n]
+    S = (A + A.transpose(0, 2, 1)) / 2
+    idx = {"xx": (0, 0), "xy": (0, 1), "xz": (0, 2), "yy": (1, 1), "yz": (1, 2),
+           "zz": (2, 2)}
+    stress = {f"stress_{k}": S[:, i, j] for k, (i, j) in idx.items()}
+    t = np.arange(rows) * dt
+    r = selmio.relaxation_modulus(t, stress, V, kT, max_lag=10 * tau, blocks=blocks)
+    G0 = V * sd * sd / (2 * kT)
+    lag, G = r["lag"], r["G"]
+
+    def within(what, value, se, exact, scale=None):
+        ok = abs(value - exact) <= 4 * se and se < 0.03 * abs(scale or exact)
+        check(ok, f"{what} = {value:.5g} +- {se:.2g}, exact {exact:.5g}")
+
+    for k in (0, int(tau / dt), int(2 * tau / dt)):
+        within(f"G({lag[k]:g})", G[k], r["G_se"][k], G0 * np.exp(-lag[k] / tau),
+               G0)
+    eta_b = np.trapz(r["G_blocks"], lag, axis=-1)
+    within("eta_0", np.trapz(G, lag), eta_b.std(ddof=1) / np.sqrt(blocks),
+           G0 * tau * (1 - np.exp(-lag[-1] / tau)))
+    w = np.array([0.5, 1, 2]) / tau
+    G1, G2 = selmio.relaxation_moduli(lag, G, w)
+    B1, B2 = selmio.relaxation_moduli(lag, r["G_blocks"], w)
+    se1, se2 = (B.std(axis=0, ddof=1) / np.sqrt(blocks) for B in (B1, B2))
+    wt = w * tau
+    for i in range(len(w)):
+        d = 1 + wt[i] ** 2
+        within(f"G'(w tau = {wt[i]:g})", G1[i], se1[i], G0 * wt[i] ** 2 / d)
+        within(f"G''(w tau = {wt[i]:g})", G2[i], se2[i], G0 * wt[i] / d)
+    check(np.allclose(selmio.relaxation_moduli(lag, G, w[1]), (G1[1], G2[1])),
+          "a scalar omega gives the same moduli")
+    try:
+        selmio.relaxation_modulus(t[:1000], stress, V, kT, max_lag=10 * tau,
+                                  blocks=blocks)
+        check(False, "blocks shorter than 4 max_lag are refused")
+    except ValueError:
+        check(True, "blocks shorter than 4 max_lag are refused")
+    print("selmio green-kubo: all checks passed")
+
+
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "--sweep":
         main_sweep(sys.argv[2])
     elif len(sys.argv) == 2:
         main(sys.argv[1])
+        main_green_kubo()
     else:
         sys.exit("usage: test_selmio.py OUT.h5 | test_selmio.py --sweep SWEEP_DIR")
