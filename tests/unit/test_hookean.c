@@ -9,22 +9,32 @@
  * extension autocorrelation (a log-linear fit while it is above 0.2; its standard error
  * from 8 groups of dumbbells). Hydrodynamic interactions make the one-time model
  * approximate: the beads (radius a = 1.25 dx) are not small beside the dumbbell (rms
- * R = 3.5 dx; h* = a sqrt(K / pi kT) = 0.35), so the relative mobility depends on R and
- * the stress relaxes faster than one exponential with tau_R / 2. The deviation grows
- * with h*: measured at K = 1 (h* = 0.71) eta_p is 31% and G' up to 33% below the model,
- * here (K = 0.25) eta_p 14% and G' at w lambda ~ 1 and 2 28 +- 2% and 30 +- 1% (runs
- * of 32000, seed 23). The tolerance is 25% of the model value plus 3 standard errors
- * (statistical, from block averages); for those two G' the 25% is short of the model's
- * error and the 3 SE of the 8000-long runs make up the rest (KNOWN WEAKNESS: with
- * longer runs they would fail; the remedy is a reference with HI, e.g. Green-Kubo
- * from a long equilibrium run, not a wider allowance). The signs (eta_p, Psi_1,
- * G', G'' > 0, Psi_1 by more than 3 SE) and the solvent's G'' = mu w, G'_s = 0 (exact,
- * to 1e-9) are checked outright.
+ * R = 3.5 dx; h* = a sqrt(K / pi kT) = 0.35), and at n = 1/16 the dumbbells overlap
+ * (n kT lambda is 3.4 times the solvent's viscosity). The HI deviation was measured
+ * model-free: the Green-Kubo linear response (selmio.relaxation_modulus, the whole
+ * stress of a 128000-long equilibrium run, 16 blocks) gives eta_0 = 3.44 +- 0.18 (the
+ * steady eta_p below: 3.42 +- 0.08), G' = 0.0111, 0.0291, 0.0439 (+- 0.0008-0.0013) and
+ * G'' = 0.0226, 0.0264, 0.0238 (+- 0.0006-0.0011) at the three frequencies below: 13 +-
+ * 3% below the model for eta_0 and G', 2-15% for G''. (lambda itself is raised by the
+ * other dumbbells: 46-48 at n = 1/64, where the preaveraged-HI dumbbell's lambda_H /
+ * (1 - sqrt(2) h*) is 47.0; 63 here.) The tolerance is 25% of the model value plus 3
+ * standard errors (statistical, from block averages).
+ *
+ * The strain amplitude is 0.5, where G' is about 6% below the linear response: G' of
+ * Hookean dumbbells with HI is not linear in the strain (the relative mobility depends
+ * on the extension). In 32000-long runs (seed 23) G' came out 0.0242, 0.0274, 0.0305
+ * at w lambda ~ 1 and 0.0354, 0.0414, 0.0421 at w lambda ~ 2 (+- 0.0004-0.0012) for
+ * amplitudes 1, 0.5, 0.25, against 0.0291 and 0.0439 from Green-Kubo. So the model's
+ * error here is about 19% (13% HI, 6% amplitude) within the 25%. At amplitude 1 G' at
+ * w lambda ~ 1 and 2 was 28-30% below the model, beyond the allowance (a defect of
+ * earlier versions of this test, which passed only through its 3 SE term). The signs
+ * (eta_p, Psi_1, G', G'' > 0, Psi_1 by more than 3 SE) and the solvent's G'' = mu w, G'_s
+ * = 0 (exact, to 1e-9) are checked outright.
  *
  * Steady shear runs at Weissenberg number lambda * rate ~ 0.2 (at Wi ~ 1.8 eta_p has
  * thinned by half, which is a result the notes report, not a model this checks);
  * oscillatory shear is a sweep (selm sweep) over three frequencies w lambda ~ 0.5, 1,
- * 2 with strain amplitude 1. Reduced units mu = kT = dx = 1, K = 0.25, a 16^3 box
+ * 2 with strain amplitude 0.5. Reduced units mu = kT = dx = 1, K = 0.25, a 16^3 box
  * (|R_x| < L/2 = 4 sigma: minimum images are unambiguous), 256 dumbbells (n = 1/16),
  * trapezoidal steps h = 1 (lambda / h ~ 60), runs of 8000 (~130 lambda), the steady
  * one 32000. Psi_1 is the noisiest estimate: in 8000 its SE is about a third of its
@@ -158,7 +168,7 @@ int main(void) {
 
   /* 3. oscillatory shear: a sweep over three frequencies */
   static const char sweep_scene[] =
-      "shear: {protocol: oscillatory, amplitude: 1, omega: 0.017}\nnoise: {seed: 23}\n"
+      "shear: {protocol: oscillatory, amplitude: 0.5, omega: 0.017}\nnoise: {seed: 23}\n"
       "run: {duration: 8000}\noutput: {every: 2}\n"
       "sweep: {parameter: shear.omega, values: [0.008, 0.017, 0.033], "
       "directory: hookean_sweep}\n";
