@@ -1,21 +1,23 @@
 # Hookean dumbbells under oscillatory shear: a frequency sweep (selm sweep) in the
 # overdamped regime, in reduced units (mu = kT = dx = 1). 256 dimers with harmonic
 # bonds of stiffness K = 0.25 and rest length 0 in a 16^3 box (n = 1/16 per unit
-# volume), strain amplitude 1, at four frequencies spaced log from 0.008 to 0.033.
+# volume), strain amplitude 0.5, at four frequencies spaced log from 0.008 to 0.033.
 # The dumbbell model (Bird et al. vol. 2, ch. 13) has G' = n kT (w l)^2 / (1 + (w l)^2),
 # G'' = n kT w l / (1 + (w l)^2) with l = zeta / 4K the stress relaxation time; the
 # equilibrium run of tests/unit/test_hookean.c measures l ~ 60 (= 60 steps), so the
 # sweep spans w l ~ 0.5 to 2, across the crossover G' = G''. Hydrodynamic
-# interactions (h* = 0.35) put G' up to about a quarter below the model. Each point
-# runs 8000 (about 130 l and 10 to 42 periods), with a row every 4 (at least 47 per
-# period; 25 MB per point) and a checkpoint every 2000. Measured: G' = 0.0101 +-
-# 0.0008 ... 0.0387 +- 0.0006, G'' = 0.0220 +- 0.0008 ... 0.0251 +- 0.0005, crossing
-# near w = 0.018 (n kT = 0.0625).
+# interactions (h* = 0.35, and the dumbbells overlap) put the linear response about
+# 13% below the model (Green-Kubo, test_hookean.c). G' is not linear in the strain:
+# at amplitude 0.5 it is about 6% below the linear response at w l ~ 1 to 2, at
+# amplitude 1 up to 19%. Each point runs 8000 (about 130 l and 10 to 42 periods),
+# with a row every 4 (at least 47 per period; 25 MB per point) and a checkpoint every
+# 2000. Measured: G' = 0.0089 +- 0.0008 ... 0.0411 +- 0.0010, G'' = 0.0229 +- 0.0010
+# ... 0.0242 +- 0.0009, crossing near w = 0.016 (n kT = 0.0625).
 #
 #   OMP_NUM_THREADS=1 selm sweep scenes/hookean_sweep.yaml    # -> hookean_sweep/
 #
-# Wall time: about 25 s per point on one core (OMP_NUM_THREADS=1), under two
-# minutes for the four points (measured 98 s).
+# Wall time: about 15 s per point on one core (OMP_NUM_THREADS=1), about a minute
+# for the four points (measured 60 s).
 # Re-running completes only the missing points; the summary is
 # hookean_sweep/summary.h5 and summary.csv (docs/output-format.md).
 name: hookean_sweep
@@ -24,7 +26,7 @@ regime: overdamped
 grid: {N: 16, dx: 1}
 fluid: {viscosity: 1}
 temperature: 1
-shear: {protocol: oscillatory, amplitude: 1, omega: 0.016}
+shear: {protocol: oscillatory, amplitude: 0.5, omega: 0.016}
 integrator: {method: trapezoidal, step: 1}
 noise: {seed: 23}
 run: {duration: 8000}
