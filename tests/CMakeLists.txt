@@ -87,3 +87,12 @@ set_tests_properties(test_hookean PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 selm_test(test_vesicle_equipartition overdamped heavy)
 set_tests_properties(test_vesicle_equipartition PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 selm_test(test_sweep_points rheology)
+
+# Long studies (label long; ctest -L long runs them, the default run and CI leave
+# them out). Green-Kubo: the sheared response of Hookean dumbbells against an
+# equilibrium run's stress fluctuations, model-free (about 5 minutes on 2 cores).
+add_test(NAME study_green_kubo
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/green_kubo.py
+                 $<TARGET_FILE:selm> ${CMAKE_CURRENT_BINARY_DIR}/study_green_kubo)
+set_tests_properties(study_green_kubo PROPERTIES LABELS "rheology;long;heavy" TIMEOUT 3600
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
