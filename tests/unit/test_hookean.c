@@ -12,13 +12,14 @@
  * R = 3.5 dx; h* = a sqrt(K / pi kT) = 0.35), and at n = 1/16 the dumbbells overlap
  * (n kT lambda is 3.4 times the solvent's viscosity). The HI deviation was measured
  * model-free: the Green-Kubo linear response (selmio.relaxation_modulus, the whole
- * stress of a 128000-long equilibrium run, 16 blocks) gives eta_0 = 3.44 +- 0.18 (the
- * steady eta_p below: 3.42 +- 0.08), G' = 0.0111, 0.0291, 0.0439 (+- 0.0008-0.0013) and
- * G'' = 0.0226, 0.0264, 0.0238 (+- 0.0006-0.0011) at the three frequencies below: 13 +-
- * 3% below the model for eta_0 and G', 2-15% for G''. (lambda itself is raised by the
- * other dumbbells: 46-48 at n = 1/64, where the preaveraged-HI dumbbell's lambda_H /
- * (1 - sqrt(2) h*) is 47.0; 63 here.) The tolerance is 25% of the model value plus 3
- * standard errors (statistical, from block averages).
+ * stress of a 128000-long equilibrium run, 16 blocks; the long study
+ * tests/studies/green_kubo.py checks the sheared runs against it) gives eta_0 = 3.44 +-
+ * 0.18 (the steady eta_p below: 3.42 +- 0.08), G' = 0.0111, 0.0291, 0.0439 (+-
+ * 0.0008-0.0013) and G'' = 0.0226, 0.0264, 0.0238 (+- 0.0006-0.0011) at the three
+ * frequencies below: 13 +- 3% below the model for eta_0 and G', 2-15% for G''. (lambda
+ * itself is raised by the other dumbbells: 46-48 at n = 1/64, where the preaveraged-HI
+ * dumbbell's lambda_H / (1 - sqrt(2) h*) is 47.0; 63 here.) The tolerance is 25% of the
+ * model value plus 3 standard errors (statistical, from block averages).
  *
  * The strain amplitude is 0.5, where G' is about 6% below the linear response: G' of
  * Hookean dumbbells with HI is not linear in the strain (the relative mobility depends
