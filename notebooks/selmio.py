@@ -437,7 +437,11 @@ def relaxation_modulus(t, stress, volume, kT, max_lag, blocks=8):
     the stress: the isotropic average over its five independent shear components
     (Daivis and Evans, J. Chem. Phys. 100, 541 (1994)); for a single component it
     is V/kT <s_xz(t) s_xz(0)>. Linear response then gives the moduli of any
-    small-amplitude shear (``relaxation_moduli``) and eta_0 = int G dt.
+    small-amplitude shear (``relaxation_moduli``) and eta_0 = int G dt. This is
+    exact in the overdamped regime, where the particle stress is all the stress that
+    fluctuates (tests/studies/green_kubo.py checks it against sheared runs). In the
+    fluctuating-fluid regime the fluid's own stress fluctuations, which the output
+    does not hold, also couple to the shear, and G is the particles' part only.
 
     t: equally spaced times (rows); stress: a dict with the six columns of
     ``STRESS_COLUMNS`` (an unsheared run's ``timeseries()``); volume V, kT = k_B T.
