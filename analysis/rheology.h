@@ -16,9 +16,9 @@
  *
  * The transient, unless given, is detected by MSER-5 (White 1997): the series (for
  * steady shear tau_xz, for oscillatory shear the per-period fits of G' and G'', the
- * later cut) is cut where
- * the squared standard error of the remainder's mean, sum (x - mean)^2 / (n - d)^2, is
- * smallest over the first half. */
+ * later cut), in batches of 5, is cut at the batch d where the squared standard error
+ * of the remainder's mean, sum (b - mean)^2 / (nb - d)^2, is smallest, over the first
+ * half and leaving at least two batches. */
 #ifndef SELM_RHEOLOGY_H
 #define SELM_RHEOLOGY_H
 
@@ -62,7 +62,8 @@ int selm_rheo_oscillatory_fit(const double *t, size_t n, const double *txz, doub
                               double gamma0, double t_transient,
                               selm_rheo_oscillatory *out);
 
-/* The MSER-5 truncation index of x[0..n): the first row to keep. */
+/* The MSER-5 truncation index of x[0..n): the first value to keep (0 with fewer than
+ * 3 batches of 5). */
 size_t selm_rheo_mser5(const double *x, size_t n);
 
 #endif

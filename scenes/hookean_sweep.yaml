@@ -45,4 +45,4 @@ sweep:
   points: 4
   spacing: log
   directory: hookean_sweep
-  transient: 500            # MSER-5 would cut up to half of the 10 periods at w = 0.008
+  transient: 500            # ~8 lambda; MSER-5 is erratic on the 10-42 periods here

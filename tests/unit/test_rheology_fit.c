@@ -8,7 +8,11 @@
  * standard errors of the truth (no bias), and a purely viscous signal must give G'
  * consistent with zero. Steady: the same for the block-averaged mean of an AR(1)
  * series, the integrated autocorrelation time against its exact value
- * (1 + phi) / (2 (1 - phi)), and MSER-5 must cut an exponential start-up transient. */
+ * (1 + phi) / (2 (1 - phi)), and MSER-5 must cut an exponential start-up transient.
+ * MSER-5 must leave two batches: a series of two batches (10-14 values, e.g. the
+ * per-period fits of a 10-period run) is not cut (a lone batch has statistic 0, so
+ * the rule without that bound always cut such a run at half), while three batches
+ * with an outlying first one are. */
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -151,6 +155,19 @@ static int check_steady(gsl_rng *rng) {
   return 0;
 }
 
+static void check_mser_short(gsl_rng *rng) {
+  double x[15];
+  int cut = 0;
+  for (int r = 0; r < R; r++) {
+    for (int i = 0; i < 15; i++) x[i] = gsl_ran_gaussian(rng, 1.0);
+    for (size_t n = 10; n <= 14; n++) cut += selm_rheo_mser5(x, n) != 0;
+  }
+  CHECK(cut == 0, "MSER-5 cut %d of %d two-batch series", cut, 5 * R);
+  for (int i = 0; i < 5; i++) x[i] += 10;
+  CHECK(selm_rheo_mser5(x, 15) == 5, "MSER-5 kept a first batch 10 sd off (cut %zu)",
+        selm_rheo_mser5(x, 15));
+}
+
 int main(void) {
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 20261215);
@@ -167,6 +184,7 @@ int main(void) {
   tr.transient = 3.0;
   if (check_oscillatory(rng, &tr, -1, "transient")) return 1;
   if (check_steady(rng)) return 1;
+  check_mser_short(rng);
   gsl_rng_free(rng);
   TEST_END();
 }
