@@ -1,7 +1,8 @@
 # Notebooks and their reader (selmio.py). The tests run the built-in demo once
 # (fixture), then check selmio on it and execute quickstart.ipynb headless; and run
-# a small sweep (rheology_sweep.yaml, a few seconds; fixture), then check
-# selmio.sweep_summary on it and execute rheology.ipynb headless.
+# a small sweep (rheology_sweep.yaml, a few seconds) and its unsheared twin
+# (rheology_equilibrium.yaml; fixtures), then check selmio.sweep_summary on the sweep
+# and execute rheology.ipynb headless.
 # Only Debian's interpreter has numpy/h5py/matplotlib/nbconvert/ipykernel; the
 # "python3" first on PATH may be another one, so the interpreter is named in full.
 set(SELM_NOTEBOOK_PYTHON /usr/bin/python3
@@ -48,3 +49,9 @@ selm_notebook_case(notebook_sweep ${_nb_dir}/rheology_sweep selmio_sweep rheolog
   SELMIO_ARGS --sweep
   COMMAND $<TARGET_FILE:selm> sweep ${CMAKE_CURRENT_SOURCE_DIR}/rheology_sweep.yaml
           --force -q -o ${_nb_dir}/rheology_sweep)
+# the sweep's unsheared twin, for the notebook's Green-Kubo section (about 10 s)
+add_test(NAME notebook_sweep_equilibrium
+         COMMAND $<TARGET_FILE:selm> run ${CMAKE_CURRENT_SOURCE_DIR}/rheology_equilibrium.yaml
+                 --force -q -o ${_nb_dir}/rheology_equilibrium.h5)
+set_tests_properties(notebook_sweep_equilibrium PROPERTIES
+  LABELS notebooks FIXTURES_SETUP notebook_sweep TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
