@@ -94,5 +94,5 @@ selm_test(test_sweep_points rheology)
 add_test(NAME study_green_kubo
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/green_kubo.py
                  $<TARGET_FILE:selm> ${CMAKE_CURRENT_BINARY_DIR}/study_green_kubo)
-set_tests_properties(study_green_kubo PROPERTIES LABELS "rheology;long;heavy" TIMEOUT 3600
+set_tests_properties(study_green_kubo PROPERTIES LABELS "long;heavy" TIMEOUT 3600
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -23,9 +23,11 @@ well inside the statistical tolerance below.
 
 Checks, each within 4 combined standard errors (block averages of both sides):
 G(0) = n kT (equipartition; G(0) has no cross terms between dumbbells), steady eta_p
-= eta_0, and G', G'' at the three frequencies. The tolerances are 5% of G(0) and 14
-to 37% of the others (the whole stress's Green-Kubo estimate does not improve with
-more dumbbells), so an error of that size in the stress, the shear or the fits fails.
+= eta_0, and G', G'' at the three frequencies. The tolerances are 5% of G(0), 23% of
+eta_0, 13-22% of G', G'' at w = 0.017 and 0.033, and 37% (G'') and 67% (G') at w =
+0.008, which is tested only weakly (the whole stress's Green-Kubo estimate does not
+improve with more dumbbells); an error of that size in the stress, the shear or the
+fits fails it. On success the outputs (about 1 GB) are removed.
 Measured (first run, 273 s on 2 cores): G(0) 0.06254 +- 0.0008 (n kT 0.0625); eta_p
 3.417 +- 0.08 against eta_0 3.435 +- 0.18; G' 0.0108, 0.0305, 0.0421 against 0.0111,
 0.0292, 0.0440 and G'' 0.0231, 0.0289, 0.0230 against 0.0226, 0.0263, 0.0240 (all
@@ -33,6 +35,7 @@ within 1.8 combined SE).
 """
 
 import os
+import shutil
 import subprocess
 import sys
 
@@ -87,10 +90,18 @@ def main(selm, work):
     # the equilibrium run on one core, the two sheared ones after each other on the other
     eq = subprocess.Popen([selm, "run", "gk_equilibrium.yaml", "-o", "gk_equilibrium.h5",
                            "--force", "-q"], env=env)
-    for cmd in (["run", "gk_steady.yaml", "-o", "gk_steady.h5"],
-                ["sweep", "gk_oscillatory.yaml"]):
-        subprocess.run([selm, *cmd, "--force", "-q"], env=env, check=True)
-    if eq.wait():
+    sheared_ok = False
+    try:
+        for cmd in (["run", "gk_steady.yaml", "-o", "gk_steady.h5"],
+                    ["sweep", "gk_oscillatory.yaml"]):
+            if subprocess.run([selm, *cmd, "--force", "-q"], env=env).returncode:
+                sys.exit(f"selm {' '.join(cmd)} failed")
+        sheared_ok = True
+    finally:
+        if not sheared_ok:  # do not leave the equilibrium run going for minutes
+            eq.kill()
+        rc = eq.wait()
+    if rc:
         sys.exit("the equilibrium run failed")
 
     with selmio.open("gk_equilibrium.h5") as out:
@@ -106,7 +117,9 @@ def main(selm, work):
 
     fit = subprocess.run([selm, "rheology", "gk_steady.h5"], capture_output=True,
                          text=True, check=True).stdout
-    line = next(ln for ln in fit.splitlines() if ln.split()[:1] == ["eta_p"])
+    line = next((ln for ln in fit.splitlines() if ln.split()[:1] == ["eta_p"]), None)
+    if line is None:
+        sys.exit(f"selm rheology gk_steady.h5 gave no eta_p:\n{fit}")
     eta_p, eta_p_se = float(line.split()[1]), float(line.split()[3])
     within("steady eta_p against Green-Kubo eta_0", eta_p, eta_p_se, eta0, eta0_se)
 
@@ -118,7 +131,10 @@ def main(selm, work):
         within(f"G'' at w = {w}", s["G2"][i], s["G2_se"][i], G2[i], se2[i])
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")
-    os.remove("gk_equilibrium.h5")  # 390 MB of positions; the checks are printed
+    # about 1 GB of outputs (mostly positions); the checks above are the result
+    for name in ("gk_equilibrium.h5", "gk_steady.h5"):
+        os.remove(name)
+    shutil.rmtree("gk_oscillatory")
     print("green_kubo study: all checks passed")
 
 

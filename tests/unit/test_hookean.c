@@ -14,8 +14,8 @@
  * model-free: the Green-Kubo linear response (selmio.relaxation_modulus, the whole
  * stress of a 128000-long equilibrium run, 16 blocks; the long study
  * tests/studies/green_kubo.py checks the sheared runs against it) gives eta_0 = 3.44 +-
- * 0.18 (the steady eta_p below: 3.42 +- 0.08), G' = 0.0111, 0.0291, 0.0439 (+-
- * 0.0008-0.0013) and G'' = 0.0226, 0.0264, 0.0238 (+- 0.0006-0.0011) at the three
+ * 0.18 (the steady eta_p below: 3.42 +- 0.08), G' = 0.0111, 0.0292, 0.0440 (+-
+ * 0.0008-0.0013) and G'' = 0.0226, 0.0263, 0.0240 (+- 0.0006-0.0011) at the three
  * frequencies below: 13 +- 3% below the model for eta_0 and G', 2-15% for G''. (lambda
  * itself is raised by the other dumbbells: 46-48 at n = 1/64, where the preaveraged-HI
  * dumbbell's lambda_H / (1 - sqrt(2) h*) is 47.0; 63 here.) The tolerance is 25% of the
@@ -25,10 +25,15 @@
  * Hookean dumbbells with HI is not linear in the strain (the relative mobility depends
  * on the extension). In 32000-long runs (seed 23) G' came out 0.0242, 0.0274, 0.0305
  * at w lambda ~ 1 and 0.0354, 0.0414, 0.0421 at w lambda ~ 2 (+- 0.0004-0.0012) for
- * amplitudes 1, 0.5, 0.25, against 0.0291 and 0.0439 from Green-Kubo. So the model's
+ * amplitudes 1, 0.5, 0.25, against 0.0292 and 0.0440 from Green-Kubo. So the model's
  * error here is about 19% (13% HI, 6% amplitude) within the 25%. At amplitude 1 G' at
- * w lambda ~ 1 and 2 was 28-30% below the model, beyond the allowance (a defect of
- * earlier versions of this test, which passed only through its 3 SE term). The signs
+ * w lambda ~ 1 and 2 was 28-30% below the model even in long runs, beyond the
+ * allowance (a defect of earlier versions of this test, which passed only through its
+ * 3 SE term, and would have failed with more data). The runs here are 8000 long and
+ * their statistical error is large: G' reads -30%, -26%, -19% (+- 9%, 8%, 2%; the
+ * first two 1.7 and 1.3 SE below the long-run values), inside 25% + 3 SE. The fits
+ * average from t = 500 (~8 lambda), as scenes/hookean_sweep.yaml's summary does: on
+ * 10-42 periods MSER-5 is erratic (it kept 11 of 21 periods at w lambda ~ 1). The signs
  * (eta_p, Psi_1, G', G'' > 0, Psi_1 by more than 3 SE) and the solvent's G'' = mu w, G'_s
  * = 0 (exact, to 1e-9) are checked outright.
  *
@@ -172,7 +177,7 @@ int main(void) {
       "shear: {protocol: oscillatory, amplitude: 0.5, omega: 0.017}\nnoise: {seed: 23}\n"
       "run: {duration: 8000}\noutput: {every: 2}\n"
       "sweep: {parameter: shear.omega, values: [0.008, 0.017, 0.033], "
-      "directory: hookean_sweep}\n";
+      "directory: hookean_sweep, transient: 500}\n";
   char text[4096];
   snprintf(text, sizeof text, "%s%s", scene_head, sweep_scene);
   selm_scene sc;
@@ -183,7 +188,7 @@ int main(void) {
     char out[64];
     snprintf(out, sizeof out, "hookean_sweep/point_%03d.h5", i);
     selm_rheo_output r;
-    REQUIRE_OK(selm_rheo_output_fit(out, -1, &r));
+    REQUIRE_OK(selm_rheo_output_fit(out, sc.sweep.transient, &r)); /* as the summary */
     REQUIRE_OK(r.fit_rc);
     const double w = sc.sweep.values[i], wl = w * lambda, d = 1 + wl * wl;
     printf("oscillatory, omega %g (omega lambda = %.2f): %d periods, %d blocks\n", w, wl,
