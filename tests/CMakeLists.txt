@@ -90,7 +90,7 @@ selm_test(test_sweep_points rheology)
 
 # Long studies (label long; ctest -L long runs them, the default run and CI leave
 # them out). Green-Kubo: the sheared response of Hookean dumbbells against an
-# equilibrium run's stress fluctuations, model-free (about 5 minutes on 2 cores).
+# equilibrium run's stress fluctuations, model-free (5-8 minutes on 2 cores).
 add_test(NAME study_green_kubo
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/green_kubo.py
                  $<TARGET_FILE:selm> ${CMAKE_CURRENT_BINARY_DIR}/study_green_kubo)
