@@ -28,10 +28,10 @@ eta_0, 13-22% of G', G'' at w = 0.017 and 0.033, and 37% (G'') and 67% (G') at w
 0.008, which is tested only weakly (the whole stress's Green-Kubo estimate does not
 improve with more dumbbells); an error of that size in the stress, the shear or the
 fits fails it. On success the outputs (about 1 GB) are removed.
-Measured (273 and 469 s on 2 cores, the same figures): G(0) 0.06254 +- 0.0008 (n kT 0.0625); eta_p
-3.417 +- 0.08 against eta_0 3.435 +- 0.18; G' 0.0108, 0.0305, 0.0421 against 0.0111,
-0.0292, 0.0440 and G'' 0.0231, 0.0289, 0.0230 against 0.0226, 0.0263, 0.0240 (all
-within 1.8 combined SE).
+Measured (runs of 273 and 469 s on 2 cores, the same figures): G(0) 0.06254 +-
+0.0008 (n kT 0.0625); eta_p 3.417 +- 0.08 against eta_0 3.435 +- 0.18; G' 0.0108,
+0.0305, 0.0421 against 0.0111, 0.0292, 0.0440 and G'' 0.0231, 0.0289, 0.0230 against
+0.0226, 0.0263, 0.0240 (all within 1.8 combined SE).
 """
 
 import os
