@@ -39,7 +39,9 @@ static int read_shear(hid_t f, selm_shear *sh) {
 static int fit(selm_rheo_output *r, double *const col[NCOL], size_t n, double transient) {
   const selm_shear *sh = &r->shear;
   if (sh->kind == SELM_SHEAR_NONE)
-    return selm_fail(SELM_EINVAL, "no shear: there is nothing to fit");
+    return selm_fail(SELM_EINVAL, "no shear: there is nothing to fit (for the linear "
+                                  "response of an equilibrium run, Green-Kubo: "
+                                  "selmio.relaxation_modulus, docs/output-format.md)");
   if (sh->kind == SELM_SHEAR_STEADY) {
     if (!r->has_polymer)
       return selm_fail(SELM_EINVAL, "no structures: no polymer stress");
