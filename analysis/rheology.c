@@ -14,17 +14,18 @@ enum { MIN_BLOCKS = 5, MAX_BLOCKS = 50, MSER_BATCH = 5 };
 
 size_t selm_rheo_mser5(const double *x, size_t n) {
   const size_t nb = n / MSER_BATCH;
+  /* at least two batches must be left: a single one has statistic 0 and would always
+   * win (a run of 10-14 periods, two batches, was always cut at half); from three
+   * batches on, d <= nb / 2 leaves two */
   if (nb < 3) return 0;
   double *b = malloc(sizeof *b * nb);
   if (!b) return 0;
   for (size_t j = 0; j < nb; j++)
     b[j] = gsl_stats_mean(x + j * MSER_BATCH, 1, MSER_BATCH);
-  /* statistic(d) = sum_{j >= d} (b_j - mean_d)^2 / (nb - d)^2 over d <= nb / 2, with
-   * at least two batches left: a single one has statistic 0 and would always win (a
-   * run of 10-14 periods, two batches, was always cut at half) */
+  /* statistic(d) = sum_{j >= d} (b_j - mean_d)^2 / (nb - d)^2 over d <= nb / 2 */
   size_t best = 0;
   double best_stat = INFINITY;
-  for (size_t d = 0; d <= nb / 2 && nb - d >= 2; d++) {
+  for (size_t d = 0; d <= nb / 2; d++) {
     const size_t m = nb - d;
     const double mean = gsl_stats_mean(b + d, 1, m);
     double ss = 0;
