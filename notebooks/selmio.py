@@ -49,6 +49,7 @@ __all__ = [
     "node_coordinates",
     "background_velocity",
     "relaxation_modulus",
+    "relaxation_estimates",
     "relaxation_moduli",
     "shear_rate",
     "strain",
@@ -504,6 +505,22 @@ def relaxation_moduli(lag, G, omega):
     G2 = w * np.trapz(g * np.cos(wt), lag, axis=-1)
     return G1, G2
 
+
+
+def relaxation_estimates(gk, omega):
+    """eta_0, G'(omega), G''(omega) with standard errors from a ``relaxation_modulus``
+    result: each from the whole run's G, its error from the spread of the blocks'
+    (sd / sqrt(blocks)). Returns a dict: ``eta0``, ``eta0_se``, ``G1``, ``G1_se``,
+    ``G2``, ``G2_se`` (the moduli shaped like omega)."""
+    lag, G, B = gk["lag"], gk["G"], gk["G_blocks"]
+
+    def se(x):
+        return np.std(x, axis=0, ddof=1) / np.sqrt(len(B))
+
+    G1, G2 = relaxation_moduli(lag, G, omega)
+    B1, B2 = relaxation_moduli(lag, B, omega)
+    return {"eta0": np.trapz(G, lag), "eta0_se": se(np.trapz(B, lag, axis=-1)),
+            "G1": G1, "G1_se": se(B1), "G2": G2, "G2_se": se(B2)}
 
 # --- sweep directories ----------------------------------------------------------
 

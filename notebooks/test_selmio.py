@@ -227,7 +227,8 @@ def main_sweep(directory):
 
 
 def main_green_kubo():
-    """relaxation_modulus and relaxation_moduli on a synthetic equilibrium stress:
+    """relaxation_modulus, relaxation_moduli and relaxation_estimates on a synthetic
+    equilibrium stress:
     s = (A + A^T)/2 with the nine entries of A independent Ornstein-Uhlenbeck
     processes (variance sd^2, time tau; sampled exactly). Then sum_ab <P_ab(t)
     P_ab(0)> = 5 sd^2 exp(-t/tau) for the traceless part P, so G(t) = V sd^2 /
@@ -259,13 +260,10 @@ def main_green_kubo():
     for k in (0, int(tau / dt), int(2 * tau / dt)):
         within(f"G({lag[k]:g})", G[k], r["G_se"][k], G0 * np.exp(-lag[k] / tau),
                G0)
-    eta_b = np.trapz(r["G_blocks"], lag, axis=-1)
-    within("eta_0", np.trapz(G, lag), eta_b.std(ddof=1) / np.sqrt(blocks),
-           G0 * tau * (1 - np.exp(-lag[-1] / tau)))
     w = np.array([0.5, 1, 2]) / tau
-    G1, G2 = selmio.relaxation_moduli(lag, G, w)
-    B1, B2 = selmio.relaxation_moduli(lag, r["G_blocks"], w)
-    se1, se2 = (B.std(axis=0, ddof=1) / np.sqrt(blocks) for B in (B1, B2))
+    e = selmio.relaxation_estimates(r, w)
+    within("eta_0", e["eta0"], e["eta0_se"], G0 * tau * (1 - np.exp(-lag[-1] / tau)))
+    G1, se1, G2, se2 = e["G1"], e["G1_se"], e["G2"], e["G2_se"]
     wt = w * tau
     for i in range(len(w)):
         d = 1 + wt[i] ** 2

@@ -14,7 +14,8 @@ HI make the one-mode model 13% wrong and the test needs an allowance for it; her
 none is needed.
 
 Runs: equilibrium 128000 (G(t) by selmio.relaxation_modulus, the whole stress, 16
-blocks, lags to 400 ~ 6 lambda); steady shear at rate 0.003 (Wi ~ 0.2) for 32000;
+blocks, lags to 400 ~ 6 lambda); steady shear at rate 0.003 (Wi ~ 0.2) for 32000 (a
+one-point selm sweep, for its summary's fit);
 oscillatory shear at strain amplitude 0.25 (selm sweep) at w = 0.008, 0.017, 0.033
 (w lambda ~ 0.5, 1, 2) for 32000 each. Amplitude 0.25 because G' of these dumbbells
 is not linear in the strain: it is 17-19% below the linear response at amplitude 1
@@ -57,7 +58,8 @@ fft: {planner: estimate}
 SCENES = {
     "equilibrium": "noise: {seed: 21}\nrun: {duration: 128000}\noutput: {every: 4}\n",
     "steady": "shear: {protocol: steady, rate: 0.003}\nnoise: {seed: 22}\n"
-              "run: {duration: 32000}\noutput: {every: 4}\n",
+              "run: {duration: 32000}\noutput: {every: 4}\n"
+              "sweep: {parameter: shear.rate, values: [0.003], directory: gk_steady}\n",
     "oscillatory": "shear: {protocol: oscillatory, amplitude: 0.25, omega: 0.017}\n"
                    "noise: {seed: 23}\nrun: {duration: 32000}\noutput: {every: 2}\n"
                    "sweep: {parameter: shear.omega, values: [0.008, 0.017, 0.033], "
@@ -92,8 +94,7 @@ def main(selm, work):
                            "--force", "-q"], env=env)
     sheared_ok = False
     try:
-        for cmd in (["run", "gk_steady.yaml", "-o", "gk_steady.h5"],
-                    ["sweep", "gk_oscillatory.yaml"]):
+        for cmd in (["sweep", "gk_steady.yaml"], ["sweep", "gk_oscillatory.yaml"]):
             if subprocess.run([selm, *cmd, "--force", "-q"], env=env).returncode:
                 sys.exit(f"selm {' '.join(cmd)} failed")
         sheared_ok = True
@@ -106,35 +107,26 @@ def main(selm, work):
 
     with selmio.open("gk_equilibrium.h5") as out:
         gk = out.relaxation_modulus(max_lag=400, blocks=16)
-    lag, nb = gk["lag"], len(gk["G_blocks"])
-    sd = np.sqrt(nb)
     within("G(0) against n kT", gk["G"][0], gk["G_se"][0], NKT, 0)
-    eta_b = np.trapz(gk["G_blocks"], lag, axis=-1)
-    eta0, eta0_se = np.trapz(gk["G"], lag), eta_b.std(ddof=1) / sd
-    G1, G2 = selmio.relaxation_moduli(lag, gk["G"], OMEGA)
-    B1, B2 = selmio.relaxation_moduli(lag, gk["G_blocks"], OMEGA)
-    se1, se2 = B1.std(axis=0, ddof=1) / sd, B2.std(axis=0, ddof=1) / sd
+    e = selmio.relaxation_estimates(gk, OMEGA)
 
-    fit = subprocess.run([selm, "rheology", "gk_steady.h5"], capture_output=True,
-                         text=True, check=True).stdout
-    line = next((ln for ln in fit.splitlines() if ln.split()[:1] == ["eta_p"]), None)
-    if line is None:
-        sys.exit(f"selm rheology gk_steady.h5 gave no eta_p:\n{fit}")
-    eta_p, eta_p_se = float(line.split()[1]), float(line.split()[3])
-    within("steady eta_p against Green-Kubo eta_0", eta_p, eta_p_se, eta0, eta0_se)
+    st = selmio.sweep_summary("gk_steady")  # the fits, as selm rheology prints them
+    check(bool(st["completed"].all()), "steady run completed")
+    within("steady eta_p against Green-Kubo eta_0", st["eta_p"][0], st["eta_p_se"][0],
+           e["eta0"], e["eta0_se"])
 
     s = selmio.sweep_summary("gk_oscillatory")
     check(bool(s["completed"].all()) and np.allclose(s["value"], OMEGA),
           "oscillatory sweep completed")
     for i, w in enumerate(OMEGA):
-        within(f"G' at w = {w}", s["G1"][i], s["G1_se"][i], G1[i], se1[i])
-        within(f"G'' at w = {w}", s["G2"][i], s["G2_se"][i], G2[i], se2[i])
+        within(f"G' at w = {w}", s["G1"][i], s["G1_se"][i], e["G1"][i], e["G1_se"][i])
+        within(f"G'' at w = {w}", s["G2"][i], s["G2_se"][i], e["G2"][i], e["G2_se"][i])
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")
     # about 1 GB of outputs (mostly positions); the checks above are the result
-    for name in ("gk_equilibrium.h5", "gk_steady.h5"):
-        os.remove(name)
-    shutil.rmtree("gk_oscillatory")
+    os.remove("gk_equilibrium.h5")
+    for name in ("gk_steady", "gk_oscillatory"):
+        shutil.rmtree(name)
     print("green_kubo study: all checks passed")
 
 
