@@ -26,7 +26,9 @@
  * overdamped regime), fft the plan's real and spectral arrays, heap everything malloc'ed
  * while building the simulation (state, the integrator's work vectors, noise layer,
  * coupling, FFTW plans). Times are medians of individually timed calls, robust to other
- * load on the machine. */
+ * load on the machine, and the three are sampled in turn (a step, an FFT pair, a
+ * lattice of variates, again), so a change of load during the case (which moved the
+ * step time here by up to 2x within minutes) weighs on both sides of the ratio. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -42,47 +44,34 @@ static const char *const regime_names[3] = {"fluid", "dimers", "overdamped"};
 
 enum { MAX_SAMPLES = 4096 };
 
-/* Median seconds of one r2c + c2r pair of 3 components on the simulation's plans:
- * FFTW's transforms alone, without selm's N^{-1/2} passes (the round trip's factor N
- * is undone outside the timing). */
-static double fft_pair3(selm_fft *fft, double budget) {
-  static double t[MAX_SAMPLES];
-  const size_t nr = 3 * fft->lat->nreal;
-  const double undo = fft->norm * fft->norm;
+/* Seconds of one r2c + c2r pair of 3 components on the simulation's plans: FFTW's
+ * transforms alone, without selm's N^{-1/2} passes (the arrays are refilled outside
+ * the timing: the step that follows uses them as scratch). */
+static double fft_pair3_sample(selm_fft *fft) {
   bench_fft_fill(fft, 3);
-  int n = 0;
-  const double start = selm_wall_seconds();
-  do {
-    const double t0 = selm_wall_seconds();
-    selm_fft_forward_unscaled(fft, 3);
-    selm_fft_backward_unscaled(fft, 3);
-    t[n++] = selm_wall_seconds() - t0;
-    for (size_t i = 0; i < nr; i++) fft->real[i] *= undo;
-  } while (n < MAX_SAMPLES && (n < 5 || selm_wall_seconds() - start < budget));
-  return bench_median(t, n);
+  const double t0 = selm_wall_seconds();
+  selm_fft_forward_unscaled(fft, 3);
+  selm_fft_backward_unscaled(fft, 3);
+  return selm_wall_seconds() - t0;
 }
 
-/* Median seconds per normal variate of the project's generator, drawn as the noise
- * layer draws them: the lattice's `rows` rows of `row` modes (N/2 + 1), 4 normals
- * each, in one OpenMP loop over rows (as the layer's over slabs). A whole lattice per
- * sample: with fewer rows, waking the threads (passive waiting) weighed on the
- * 2-thread figure. */
-static double variate_seconds(int row, int rows) {
-  enum { SAMPLES = 31 };
-  double t[SAMPLES], acc = 0;
-  for (int k = 0; k < SAMPLES; k++) {
-    const double t0 = selm_wall_seconds();
+/* Seconds per normal variate of the project's generator, drawn as the noise layer
+ * draws them: the lattice's `rows` rows of `row` modes (N/2 + 1), 4 normals each, in
+ * one OpenMP loop over rows (as the layer's over slabs). A whole lattice per sample:
+ * with fewer rows, waking the threads (passive waiting) weighed on the 2-thread
+ * figure. */
+static double variate_sample(int row, int rows, uint64_t k) {
+  double acc = 0;
+  const double t0 = selm_wall_seconds();
 #pragma omp parallel for schedule(static) reduction(+ : acc)
-    for (int i = 0; i < rows; i++) {
-      double x[4 * row];
-      selm_rng_normals4(1, SELM_STREAM_TEST, (uint64_t)k, (uint64_t)(i * row),
-                        (size_t)row, x);
-      acc += x[0] + x[4 * row - 1];
-    }
-    t[k] = (selm_wall_seconds() - t0) / (4.0 * rows * row);
+  for (int i = 0; i < rows; i++) {
+    double x[4 * row];
+    selm_rng_normals4(1, SELM_STREAM_TEST, k, (uint64_t)(i * row), (size_t)row, x);
+    acc += x[0] + x[4 * row - 1];
   }
+  const double t = (selm_wall_seconds() - t0) / (4.0 * rows * row);
   if (acc == 1e300) puts(""); /* keep the loop */
-  return bench_median(t, SAMPLES);
+  return t;
 }
 
 /* The scene of a case as YAML text. */
@@ -129,16 +118,27 @@ static int bench(int n, int regime, double T) {
   const double budget = n >= 128 ? 0.0 : 1.0;
   int rc = 0;
   for (int i = 0; i < warm && !rc; i++) rc = selm_sim_step(&sim, INFINITY);
-  static double t[MAX_SAMPLES];
+  /* each sample times a step, an FFT pair and a lattice of variates in turn, so the
+   * three medians see the same load on a shared machine */
+  static double t[MAX_SAMPLES], tp[MAX_SAMPLES], tq[MAX_SAMPLES];
   const long *vp = selm_sim_variates(&sim);
-  const long f0 = sim.fft.count, v0 = vp ? *vp : 0, r0 = sim.remaps;
+  const int row = (int)sim.fluid.lat.n2h, rows = sim.fluid.lat.n[0] * sim.fluid.lat.n[2];
+  long f0 = sim.fft.count, v0 = vp ? *vp : 0, fsteps = 0, vsteps = 0;
+  const long r0 = sim.remaps;
   int steps = 0;
   const double start = selm_wall_seconds();
   while (!rc && steps < MAX_SAMPLES &&
          (steps < min_steps || selm_wall_seconds() - start < budget)) {
     const double t0 = selm_wall_seconds();
     rc = selm_sim_step(&sim, INFINITY);
-    t[steps++] = selm_wall_seconds() - t0;
+    t[steps] = selm_wall_seconds() - t0;
+    fsteps += sim.fft.count - f0; /* the step's transforms, not the pair's */
+    vsteps += (vp ? *vp : 0) - v0;
+    tp[steps] = fft_pair3_sample(&sim.fft);
+    tq[steps] = variate_sample(row, rows, (uint64_t)steps);
+    f0 = sim.fft.count;
+    v0 = vp ? *vp : 0;
+    steps++;
   }
   if (rc) {
     fprintf(stderr, "bench: N=%d regime=%s T=%g: %s\n", n, regime_names[regime], T,
@@ -146,14 +146,10 @@ static int bench(int n, int regime, double T) {
     bench_sim_close(&sim, &sc);
     return 1;
   }
-  const double ffts = (double)(sim.fft.count - f0) / steps;
-  const double vars = (double)((vp ? *vp : 0) - v0) / steps;
+  const double ffts = (double)fsteps / steps, vars = (double)vsteps / steps;
   const double remaps = (double)(sim.remaps - r0) / steps;
-  const double step = bench_median(t, steps);
-  const double pair = fft_pair3(&sim.fft, n >= 128 ? 0.5 : 0.3);
-  const double tf = pair / 6,
-               tv = variate_seconds((int)sim.fluid.lat.n2h,
-                                    sim.fluid.lat.n[0] * sim.fluid.lat.n[2]);
+  const double step = bench_median(t, steps), pair = bench_median(tp, steps);
+  const double tf = pair / 6, tv = bench_median(tq, steps);
   const double model = ffts * tf + vars * tv;
   const double pts = (double)sim.fluid.lat.nreal;
   const double state = sim.overdamped ? sizeof(double) * 3.0 * sim.structures.np

@@ -42,13 +42,9 @@ void selm_coupling_free(selm_coupling *c) {
 void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V) {
   const size_t np = c->st->np;
 #pragma omp parallel for schedule(static) if (np > 256)
-  for (size_t j = 0; j < np; j++) {
-    if (j + SELM_KERNEL_AHEAD < np)
-      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + SELM_KERNEL_AHEAD],
-                           c->fft->real, 3);
+  for (size_t j = 0; j < np; j++)
     selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
                             V + 3 * j);
-  }
 }
 
 /* V = the node field c->fft->real (3 components) interpolated at X. */
@@ -99,10 +95,6 @@ static void spread_slab(selm_coupling *c, const selm_lattice *lat, const double 
                         double sign, int b) {
   const size_t lo = c->slab_start[b], hi = c->slab_start[b + 1];
   for (size_t k = lo; k < hi; k++) {
-    if (k + SELM_KERNEL_AHEAD < hi)
-      selm_kernel_prefetch(&c->kernel, lat,
-                           &c->stencil[c->slab_member[k + SELM_KERNEL_AHEAD]],
-                           c->fft->real, 3);
     const size_t j = c->slab_member[k];
     const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
     selm_kernel_spread(&c->kernel, lat, &c->stencil[j], G, 3, c->fft->real);

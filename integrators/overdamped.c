@@ -89,7 +89,8 @@ void selm_overdamped_mobility(selm_overdamped *od, double s, const double *X,
 
 /* The Brownian field's amplitude per mode: sqrt(2 kT h / dx^3) / sqrt(mu (-l)), times
  * the backward transform's N^{-1/2}. */
-static void brownian_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
+SELM_ROW_KERNEL static void brownian_amplitude(const selm_mode_row *r, int len, void *ctx,
+                                               double *a) {
   const selm_overdamped *od = ctx;
   const double dx = od->fluid->lat.dx, norm = od->c->fft->norm;
   const double c = 2 * od->kT * od->h / (dx * dx * dx), mu = od->fluid->mu;
@@ -119,8 +120,7 @@ static int drift(selm_overdamped *od, double t, const double *X, double *A) {
  * amplitude, then transformed in place. */
 static void brownian_field(selm_overdamped *od, double s, uint64_t n) {
   selm_fft *fft = od->c->fft;
-  memset(fft->spec, 0, sizeof *fft->spec * 3 * od->fluid->lat.nspec);
-  selm_thermal_add(&od->th, od->fluid, s, SELM_STREAM_NOISE, n, 1, brownian_amplitude, od,
+  selm_thermal_set(&od->th, od->fluid, s, SELM_STREAM_NOISE, n, 1, brownian_amplitude, od,
                    fft->spec);
   selm_fft_backward_unscaled(fft, 3);
 }

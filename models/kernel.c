@@ -1,6 +1,7 @@
 #include "kernel.h"
 
 #include <math.h>
+#include <stdbool.h>
 
 #include "error.h"
 
@@ -39,76 +40,88 @@ void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
     /* nodes i with |Q/dx - i| < 2a: i from floor(Q/dx) - 2a + 1 */
     const double u = Q[j] / dx;
     const int first = (int)floor(u) - 2 * k->width + 1;
-    for (int i = 0; i < k->support; i++) {
+    for (int i = 0; i < k->support; i++)
       st->node[j][i] = selm_lattice_wrap(first + i, lat->n[j]);
-      st->w[j][i] = selm_kernel_phi((u - (first + i)) / a) / (a * dx);
+    if (k->width == 1) {
+      /* phi(f + 1), phi(f), phi(f - 1), phi(f - 2) with f = u - floor(u) in [0, 1):
+       * (B.1)'s square roots at these four points are all sqrt(1 + 4f - 4f^2) */
+      const double f = u - floor(u), q = sqrt(1.0 + 4.0 * f * (1.0 - f)), c = 0.125 / dx;
+      st->w[j][0] = c * (3.0 - 2.0 * f - q);
+      st->w[j][1] = c * (3.0 - 2.0 * f + q);
+      st->w[j][2] = c * (1.0 + 2.0 * f + q);
+      st->w[j][3] = c * (1.0 + 2.0 * f - q);
+    } else {
+      for (int i = 0; i < k->support; i++)
+        st->w[j][i] = selm_kernel_phi((u - (first + i)) / a) / (a * dx);
     }
   }
 }
 
-/* One loop serves both directions: the stencil's nodes and product weights. S and
- * spread are compile-time constants where apply() instantiates it, so the loops over
- * the 4 x 4 x 4 nodes of the usual width unroll and the direction is not re-tested. */
+/* One loop serves both directions: the stencil's nodes and product weights. S, spread
+ * and contig are compile-time constants where apply() instantiates it, so the loops
+ * over the 4 x 4 x 4 nodes of the usual width unroll and the direction is not
+ * re-tested. contig: the stencil's y nodes are consecutive (no periodic wrap inside
+ * it), so each (x, z) row is S adjacent doubles per component and the loop over them
+ * vectorizes; the interpolation then keeps one partial sum per y node. */
 static inline __attribute__((always_inline)) void
 apply_nodes(int S, const selm_lattice *lat, const selm_kernel_stencil *st, double *field,
-            int ncomp, double *vec, int spread) {
+            int ncomp, double *vec, int spread, int contig) {
   const double vol = lat->dx * lat->dx * lat->dx;
-  double acc[3] = {0, 0, 0};
+  double acc[3][SELM_KERNEL_MAX_SUPPORT];
+  for (int c = 0; c < ncomp; c++)
+    for (int b = 0; b < S; b++) acc[c][b] = 0;
   for (int a = 0; a < S; a++) {
     for (int c3 = 0; c3 < S; c3++) {
       const size_t row = selm_lattice_real_index(lat, st->node[0][a], 0, st->node[2][c3]);
       const double w13 = st->w[0][a] * st->w[2][c3];
-      for (int b = 0; b < S; b++) {
-        const double wt = w13 * st->w[1][b];
-        const size_t idx = row + (size_t)st->node[1][b];
-        for (int c = 0; c < ncomp; c++) {
+      for (int c = 0; c < ncomp; c++) {
+        double *fc = field + (size_t)c * lat->nreal + row;
+        for (int b = 0; b < S; b++) {
+          const int y = contig ? st->node[1][0] + b : st->node[1][b];
+          const double wt = w13 * st->w[1][b];
           if (spread)
-            field[(size_t)c * lat->nreal + idx] += wt * vec[c];
+            fc[y] += wt * vec[c];
           else
-            acc[c] += wt * field[(size_t)c * lat->nreal + idx];
+            acc[c][b] += wt * fc[y];
         }
       }
     }
   }
   if (!spread)
-    for (int c = 0; c < ncomp; c++) vec[c] = acc[c] * vol;
-}
-
-static void apply(const selm_kernel *k, const selm_lattice *lat,
-                  const selm_kernel_stencil *st, double *field, int ncomp, double *vec,
-                  int spread) {
-  if (k->support == 4 && ncomp == 3) { /* width 1, three components: the common case */
-    if (spread)
-      apply_nodes(4, lat, st, field, 3, vec, 1);
-    else
-      apply_nodes(4, lat, st, field, 3, vec, 0);
-  } else {
-    apply_nodes(k->support, lat, st, field, ncomp, vec, spread);
-  }
-}
-
-void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
-                          const selm_kernel_stencil *st, const double *field, int ncomp) {
-  const int S = k->support;
-  for (int a = 0; a < S; a++)
-    for (int c3 = 0; c3 < S; c3++) {
-      const size_t row = selm_lattice_real_index(lat, st->node[0][a], 0, st->node[2][c3]);
-      for (int c = 0; c < ncomp; c++) { /* a row's first and last node (lines) */
-        const double *r = field + (size_t)c * lat->nreal + row;
-        __builtin_prefetch(r + st->node[1][0]);
-        __builtin_prefetch(r + st->node[1][S - 1]);
-      }
+    for (int c = 0; c < ncomp; c++) {
+      double sum = 0;
+      for (int b = 0; b < S; b++) sum += acc[c][b];
+      vec[c] = sum * vol;
     }
 }
 
-void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
-                             const selm_kernel_stencil *st, const double *w, int ncomp,
-                             double *v) {
+static inline __attribute__((always_inline)) void
+apply(const selm_kernel *k, const selm_lattice *lat, const selm_kernel_stencil *st,
+      double *field, int ncomp, double *vec, int spread) {
+  if (k->support == 4 && ncomp == 3) { /* width 1, three components: the common case */
+    const bool contig = st->node[1][3] == st->node[1][0] + 3;
+    if (spread && contig)
+      apply_nodes(4, lat, st, field, 3, vec, 1, 1);
+    else if (spread)
+      apply_nodes(4, lat, st, field, 3, vec, 1, 0);
+    else if (contig)
+      apply_nodes(4, lat, st, field, 3, vec, 0, 1);
+    else
+      apply_nodes(4, lat, st, field, 3, vec, 0, 0);
+  } else {
+    apply_nodes(k->support, lat, st, field, ncomp, vec, spread, 0);
+  }
+}
+
+void selm_kernel_interpolate(const selm_kernel *k,
+                                             const selm_lattice *lat,
+                                             const selm_kernel_stencil *st,
+                                             const double *w, int ncomp, double *v) {
   apply(k, lat, st, (double *)w, ncomp, v, 0);
 }
 
 void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
-                        const selm_kernel_stencil *st, const double *F, int ncomp,
-                        double *f) {
+                                        const selm_kernel_stencil *st, const double *F,
+                                        int ncomp, double *f) {
   apply(k, lat, st, f, ncomp, (double *)F, 1);
 }

@@ -30,8 +30,8 @@ void selm_kernel_qcoords(const selm_lattice *lat, double s, const double X[3],
                          double Q[3]);
 
 /* The nodes and weights of a particle at Q: node[j][i] is the i-th node index along
- * direction j (wrapped into the lattice, so spreading, interpolation and prefetching
- * need no modulo), w[j][i] its 1-D weight phi/(a). */
+ * direction j (wrapped into the lattice, so spreading and interpolation need no
+ * modulo), w[j][i] its 1-D weight phi/(a). */
 typedef struct {
   int node[3][SELM_KERNEL_MAX_SUPPORT];
   double w[3][SELM_KERNEL_MAX_SUPPORT];
@@ -49,13 +49,5 @@ void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
 void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
                         const selm_kernel_stencil *st, const double *F, int ncomp,
                         double *f);
-
-/* A hint, without effect on results: fetch into cache the field rows a stencil
- * touches (support^2 x ncomp scattered rows). Spreading and interpolation are bound
- * by these misses, so the loops over particles issue it SELM_KERNEL_AHEAD particles
- * ahead of the one they apply. */
-enum { SELM_KERNEL_AHEAD = 2 };
-void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
-                          const selm_kernel_stencil *st, const double *field, int ncomp);
 
 #endif

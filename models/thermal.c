@@ -31,12 +31,14 @@ static long row_normals(const selm_thermal *th, uint32_t stream, uint64_t step, 
   return 4L * r * (long)len;
 }
 
-/* Add n at the mode and conj(n) at its stored partner. */
+/* Add (or, with set, write) n at the mode and conj(n) at its stored partner. */
 static void add_hermitian(const selm_lattice *lat, double complex *w, size_t idx,
-                          size_t pidx, bool partner, const double complex n[3]) {
+                          size_t pidx, bool partner, const double complex n[3],
+                          bool set) {
   for (int c = 0; c < 3; c++) {
-    w[c * lat->nspec + idx] += n[c];
-    if (partner && pidx != idx) w[c * lat->nspec + pidx] += conj(n[c]);
+    double complex *x = w + c * lat->nspec;
+    x[idx] = set ? n[c] : x[idx] + n[c];
+    if (partner && pidx != idx) x[pidx] = set ? conj(n[c]) : x[pidx] + conj(n[c]);
   }
 }
 
@@ -45,6 +47,7 @@ typedef struct {
   selm_thermal_amplitude amp;        /* w += P amp zeta_path */
   selm_thermal_pair_amplitudes pair; /* w, W from zeta_path and zeta_extra */
   void *ctx;
+  bool set; /* w = the noise instead of w += (amp only) */
 } noise_spec;
 
 /* The unit projected noise of the modes of row (m1, m3), m2 = 0 .. len - 1, from their
@@ -62,8 +65,9 @@ SELM_ROW_KERNEL static void row_unit_noise(const selm_symbols *sym, double s, in
 #pragma omp simd /* u and g do not overlap */
   for (int m2 = 0; m2 < len; m2++) {
     const double d1 = s2[m2], dd = d0 * d0 + d1 * d1 + d2 * d2;
-    const double n = dd > 0 ? sqrt(dd) : 1.0;
-    const double e20 = d1 * e12 / n, e21 = (d2 * e10 - d0 * e12) / n, e22 = -d1 * e10 / n;
+    const double in = dd > 0 ? 1.0 / sqrt(dd) : 1.0;
+    const double e20 = d1 * e12 * in, e21 = (d2 * e10 - d0 * e12) * in,
+                 e22 = -d1 * e10 * in;
     const double *x = g + 4 * m2;
     const double z1r = x[0] * M_SQRT1_2, z1i = x[1] * M_SQRT1_2, z2r = x[2] * M_SQRT1_2,
                  z2i = x[3] * M_SQRT1_2;
@@ -91,14 +95,19 @@ static void mode_noise(int len, int m2, double a, double b, const double *up,
 }
 
 /* w += a up + b ue over the modes m2 in [lo, hi) of the row starting at stored index
- * row, which have no stored partner. */
+ * row, which have no stored partner; with set (and no ue), w = a up. */
 static void add_row(const selm_lattice *lat, double complex *w, size_t row, int len,
                     int lo, int hi, const double *a, const double *b, const double *up,
-                    const double *ue) {
+                    const double *ue, bool set) {
   for (int c = 0; c < 3; c++) {
     double *restrict wc = (double *)(w + c * lat->nspec + row); /* re, im pairs */
     const double *restrict ur = up + 2 * c * len, *restrict ui = ur + len;
-    if (ue) {
+    if (set) {
+      for (int m2 = lo; m2 < hi; m2++) {
+        wc[2 * m2] = a[m2] * ur[m2];
+        wc[2 * m2 + 1] = a[m2] * ui[m2];
+      }
+    } else if (ue) {
       const double *restrict er = ue + 2 * c * len, *restrict ei = er + len;
       for (int m2 = lo; m2 < hi; m2++) {
         wc[2 * m2] += a[m2] * ur[m2] + b[m2] * er[m2];
@@ -147,8 +156,8 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
       row_unit_noise(&f->sym, s, m1, m3, len, g, ue);
     }
     const double *e = extra ? ue : NULL;
-    add_row(lat, w, row, len, 1, hi, amp[0], amp[1], up, e);
-    if (W) add_row(lat, W, row, len, 1, hi, amp[2], amp[3], up, e);
+    add_row(lat, w, row, len, 1, hi, amp[0], amp[1], up, e, spec->set);
+    if (W) add_row(lat, W, row, len, 1, hi, amp[2], amp[3], up, e, false);
     const int planes[2] = {0, len - 1}, nplanes = hi < len ? 2 : 1;
     for (int p = 0; p < nplanes; p++) {
       const int m2 = planes[p];
@@ -156,13 +165,13 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
       selm_mode_at(&f->sym, s, m1, m2, m3, &md);
       bool plane;
       const size_t pidx = partner_index(lat, &md, &plane);
-      if (md.zero || pidx < md.idx) continue; /* written with its partner */
-      double complex n[3];
-      mode_noise(len, m2, amp[0][m2], amp[1][m2], up, e, n);
-      add_hermitian(lat, w, md.idx, pidx, plane, n);
-      if (W) {
+      if (pidx < md.idx) continue;     /* written with its partner */
+      double complex n[3] = {0, 0, 0}; /* k = 0 is held at zero */
+      if (!md.zero) mode_noise(len, m2, amp[0][m2], amp[1][m2], up, e, n);
+      if (!md.zero || spec->set) add_hermitian(lat, w, md.idx, pidx, plane, n, spec->set);
+      if (W && !md.zero) {
         mode_noise(len, m2, amp[2][m2], amp[3][m2], up, e, n);
-        add_hermitian(lat, W, md.idx, pidx, plane, n);
+        add_hermitian(lat, W, md.idx, pidx, plane, n, false);
       }
     }
   }
@@ -182,14 +191,21 @@ static void add_field(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
 void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w) {
-  const noise_spec spec = {amp, NULL, ctx};
+  const noise_spec spec = {amp, NULL, ctx, false};
+  add_field(th, f, s, stream, step, substeps, &spec, w, NULL);
+}
+
+void selm_thermal_set(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
+                      uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
+                      double complex *w) {
+  const noise_spec spec = {amp, NULL, ctx, true};
   add_field(th, f, s, stream, step, substeps, &spec, w, NULL);
 }
 
 void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint64_t step,
                            int substeps, selm_thermal_pair_amplitudes amps, void *ctx,
                            double complex *w, double complex *W) {
-  const noise_spec spec = {NULL, amps, ctx};
+  const noise_spec spec = {NULL, amps, ctx, false};
   add_field(th, f, s, SELM_STREAM_NOISE, step, substeps, &spec, w, W);
 }
 
@@ -221,7 +237,7 @@ static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_n
     const double complex z = (g[0] + I * g[1]) * M_SQRT1_2;
     double complex n[3];
     for (int c = 0; c < 3; c++) n[c] = sc * v[c] * z;
-    add_hermitian(lat, w, md.idx, pidx, plane, n);
+    add_hermitian(lat, w, md.idx, pidx, plane, n, false);
   }
   return drawn;
 }

@@ -37,6 +37,12 @@ void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w);
 
+/* As selm_thermal_add into a field of zeros, whatever w held: w = amp(md) P(s) zeta_k
+ * (the same numbers, one pass over w instead of clearing it first). */
+void selm_thermal_set(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
+                      uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
+                      double complex *w);
+
 /* Amplitudes of a correlated pair of noise fields made of the path increment zeta_p
  * (stream SELM_STREAM_NOISE with substeps) and an extra independent draw zeta_e
  * (SELM_STREAM_EXP): w += P (a[0] zeta_p + a[1] zeta_e), W += P (a[2] zeta_p + a[3]

@@ -5,7 +5,8 @@
  * its particles see the velocity only at the stages, where the implicit solve has
  * damped the unresolved modes, so they diffuse too little and the bonds shrink (the
  * test checks that the failure is visible). Bond lengths are sampled every `thin` steps,
- * well beyond twice their integrated autocorrelation time (measured and printed), so
+ * well beyond twice their integrated autocorrelation time (measured per dimer,
+ * averaged over the dimers and printed), so
  * that the samples are nearly independent; the chi-square statistic over bins of
  * equal expected count is compared with the chi-square distribution: the test fails
  * if p < 1e-3 (the stated threshold).
@@ -74,7 +75,7 @@ static int check(const char *scheme, double h, const char *bond, int fene, doubl
   selm_sim sim;
   REQUIRE_OK(selm_scene_parse("dimers", text, strlen(text), &sc));
   REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
-  double *series = malloc(sizeof *series * steps); /* one dimer's length, for tau */
+  double *series = malloc(sizeof *series * steps); /* one dimer's lengths, for tau */
   double *r = malloc(sizeof *r * (size_t)steps * ndimers);
   for (long n = 0; n < steps; n++) {
     REQUIRE_OK(selm_sim_step(&sim, INFINITY));
@@ -84,11 +85,18 @@ static int check(const char *scheme, double h, const char *bond, int fene, doubl
       for (int c = 0; c < 3; c++) q += pow(X[6 * d + 3 + c] - X[6 * d + c], 2);
       r[n * ndimers + d] = sqrt(q);
     }
-    series[n] = r[n * ndimers];
   }
-  selm_stats_summary st;
-  REQUIRE_OK(selm_stats_summarize(series, steps, &st));
-  const long thin = (long)ceil(4 * st.tau); /* > 2 tau */
+  /* tau: the mean over the dimers of each one's integrated autocorrelation time (one
+   * dimer's estimate alone scattered from 19 to 34 steps between runs differing only
+   * in rounding, and thinning at a low one left correlated samples that inflate chi2) */
+  double tau = 0;
+  for (int d = 0; d < ndimers; d++) {
+    for (long n = 0; n < steps; n++) series[n] = r[n * ndimers + d];
+    selm_stats_summary st;
+    REQUIRE_OK(selm_stats_summarize(series, steps, &st));
+    tau += st.tau / ndimers;
+  }
+  const long thin = (long)ceil(4 * tau); /* > 2 tau */
   double e[BINS + 1];
   edges(fene, K, r0, e);
   long count[BINS] = {0}, total = 0;
@@ -111,7 +119,7 @@ static int check(const char *scheme, double h, const char *bond, int fene, doubl
   printf("%s (h = %g), %s: tau = %.1f steps, thinned every %ld, %ld samples in %d "
          "equal-probability "
          "bins: chi2 = %.1f (dof %d), p = %.3g; <r^2> = %.3f\n",
-         scheme, h, bond, st.tau, thin, total, BINS, chi2, BINS - 1, p, *mean_r2);
+         scheme, h, bond, tau, thin, total, BINS, chi2, BINS - 1, p, *mean_r2);
   if (strcmp(scheme, "fdt"))
     CHECK(p > 1e-3, "%s: bond lengths do not follow r^2 exp(-phi/kT) (p = %.3g)", bond,
           p);

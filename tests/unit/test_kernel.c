@@ -1,7 +1,8 @@
 /* The Peskin 4-point kernel and the coupling operators (DESIGN.md §4, Appendix B):
  * the moment conditions of phi, Gamma = Lambda^T to roundoff at random positions and
  * strains (also for kernels straddling the periodic and Lees-Edwards boundaries, and
- * wider kernels), and a constant field interpolated exactly. */
+ * wider kernels), a constant field interpolated exactly, the stencils' weights against
+ * phi and interpolation against the direct sum over the nodes. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,11 +113,64 @@ static int check_adjoint(int width) {
   return 0;
 }
 
+/* The stencil's weights are phi at its nodes (the width-1 closed form too, on a node
+ * and just below the next), and interpolation equals the direct sum over the nodes
+ * (rows inside the lattice and rows wrapping around its y boundary). */
+static int check_stencil(int width) {
+  const int n[3] = {12, 10, 12};
+  selm_lattice lat;
+  selm_kernel k;
+  REQUIRE_OK(selm_lattice_init(&lat, n, 0.7));
+  REQUIRE_OK(selm_kernel_init(&k, width));
+  double *w = malloc(sizeof *w * 3 * lat.nreal);
+  for (size_t i = 0; i < 3 * lat.nreal; i++) w[i] = 2 * urand() - 1;
+  const double a = width, dx = lat.dx;
+  double werr = 0, verr = 0;
+  for (int rep = 0; rep < 60; rep++) {
+    double Q[3];
+    for (int c = 0; c < 3; c++) Q[c] = urand() * lat.len[c];
+    if (rep == 0) Q[1] = 3 * dx;               /* on a node */
+    if (rep == 1) Q[1] = nextafter(4 * dx, 0); /* just below one */
+    if (rep == 2) Q[1] = 0.3 * dx;             /* the row wraps */
+    selm_kernel_stencil st;
+    selm_kernel_stencil_at(&k, &lat, Q, &st);
+    int first[3];
+    for (int c = 0; c < 3; c++) {
+      first[c] = (int)floor(Q[c] / dx) - 2 * width + 1;
+      for (int i = 0; i < k.support; i++) {
+        CHECK(st.node[c][i] == selm_lattice_wrap(first[c] + i, lat.n[c]),
+              "stencil node %d of direction %d", i, c);
+        const double phi = selm_kernel_phi((Q[c] / dx - (first[c] + i)) / a);
+        werr = fmax(werr, fabs(st.w[c][i] * a * dx - phi));
+      }
+    }
+    double V[3], D[3] = {0, 0, 0};
+    selm_kernel_interpolate(&k, &lat, &st, w, 3, V);
+    for (int i = 0; i < k.support; i++)
+      for (int j = 0; j < k.support; j++)
+        for (int l = 0; l < k.support; l++) {
+          const size_t idx =
+              selm_lattice_real_index(&lat, st.node[0][i], st.node[1][j], st.node[2][l]);
+          const double wt = st.w[0][i] * st.w[1][j] * st.w[2][l] * dx * dx * dx;
+          for (int c = 0; c < 3; c++) D[c] += wt * w[c * lat.nreal + idx];
+        }
+    for (int c = 0; c < 3; c++) verr = fmax(verr, fabs(V[c] - D[c]));
+  }
+  printf("width %d dx: stencil weights vs phi %.1e, interpolation vs direct sum %.1e\n",
+         width, werr, verr);
+  CHECK(werr < 1e-15, "a stencil weight differs from phi by %.3e", werr);
+  CHECK(verr < 1e-14, "interpolation differs from the direct sum by %.3e", verr);
+  free(w);
+  return 0;
+}
+
 int main(void) {
   srand(11);
   check_moments();
-  for (int width = 1; width <= 2; width++)
+  for (int width = 1; width <= 2; width++) {
+    if (check_stencil(width)) return 1;
     for (int rep = 0; rep < 3; rep++)
       if (check_adjoint(width)) return 1;
+  }
   TEST_END();
 }

@@ -5,7 +5,8 @@
  *    uninterrupted run from step n on;
  *  - same-path refinement: the noise of a coarse step is the sum of the fine steps'
  *    increments it covers, so em converges strongly under refinement on one path;
- *  - temperature 0 draws no random numbers. */
+ *  - temperature 0 draws no random numbers;
+ *  - writing the noise (selm_thermal_set) equals adding it to zeros. */
 #include <hdf5.h>
 #include <math.h>
 #include <omp.h>
@@ -267,6 +268,48 @@ static void check_zero_temperature(void) {
   selm_scene_free(&sc);
 }
 
+/* selm_thermal_set writes what selm_thermal_add adds to a field of zeros (the same
+ * values; a zero's sign may differ), whatever the field held (NaN here): every stored
+ * entry is written once, k = 0 too; on an even and an odd N2 (with and without the m2 =
+ * N2/2 plane) and at a strain. */
+static void check_set_equals_add(void) {
+  const char *grids[2] = {"8", "[6, 7, 6]"};
+  for (int g = 0; g < 2; g++) {
+    char text[512];
+    snprintf(text, sizeof text,
+             "units: reduced\ngrid: {N: %s, dx: 1.0}\n"
+             "fluid: {viscosity: 0.05, density: 1.0}\n"
+             "integrator: {method: imex, step: 1.0}\nrun: {steps: 5}\n"
+             "fft: {planner: estimate}\n",
+             grids[g]);
+    selm_scene sc;
+    selm_sim sim;
+    if (selm_scene_parse("set", text, strlen(text), &sc) ||
+        selm_sim_create(&sc, 0, &sim)) {
+      CHECK(0, "%s", selm_last_error());
+      return;
+    }
+    const size_t n = 3 * sim.fluid.lat.nspec;
+    double complex *a = malloc(sizeof *a * n), *b = calloc(n, sizeof *b);
+    for (size_t i = 0; i < n; i++) a[i] = selm_cmplx(NAN, NAN);
+    selm_thermal ta = {.seed = 5, .C0 = 2.0}, tb = ta;
+    selm_thermal_set(&ta, &sim.fluid, 0.3, SELM_STREAM_NOISE, 9, 2,
+                     selm_thermal_equilibrium_amplitude, &ta, a);
+    selm_thermal_add(&tb, &sim.fluid, 0.3, SELM_STREAM_NOISE, 9, 2,
+                     selm_thermal_equilibrium_amplitude, &tb, b);
+    size_t differ = 0; /* by value: a signed zero may differ, a NaN left over not */
+    for (size_t i = 0; i < n; i++) differ += a[i] != b[i];
+    const bool same = differ == 0 && ta.variates == tb.variates;
+    printf("grid %s: entries where set differs from adding to zeros: %zu of %zu\n",
+           grids[g], differ, n);
+    CHECK(same, "selm_thermal_set differs from adding to zeros on grid %s", grids[g]);
+    free(a);
+    free(b);
+    selm_sim_free(&sim);
+    selm_scene_free(&sc);
+  }
+}
+
 int main(void) {
   char dir[] = "/tmp/selm-repro-XXXXXX";
   if (!mkdtemp(dir)) return 1;
@@ -276,6 +319,7 @@ int main(void) {
   check_same_path_noise();
   check_same_path_convergence();
   check_zero_temperature();
+  check_set_equals_add();
   rmdir(dir);
   TEST_END();
 }
