@@ -5,7 +5,9 @@
  * holds without factors and the noise of DESIGN §5 has unit variance per mode.
  * The work arrays belong to the plan: fill fft->real (or pass a spectrum) and read
  * the result from the other array. Every component transform is counted, so run
- * statistics can show which scenes do FFTs per step. */
+ * statistics can show which scenes do FFTs per step. The components of a call
+ * transform in parallel (OpenMP), each by its own plan, with the same bits for any
+ * thread count. */
 #ifndef SELM_FFT_H
 #define SELM_FFT_H
 
@@ -36,8 +38,8 @@ typedef struct {
   const selm_lattice *lat;
   double *real;          /* 3 components, [c][i1][i3][i2] */
   double complex *spec;  /* 3 components, [c][m1][m3][m2] */
-  fftw_plan forward[3];  /* forward[c-1]: c components real -> spec */
-  fftw_plan backward[3]; /* backward[c-1]: c components spec -> real */
+  fftw_plan forward[3];  /* forward[c]: component c, real -> spec */
+  fftw_plan backward[3]; /* backward[c]: component c, spec -> real */
   double norm;           /* N^{-1/2} */
   long count;            /* component transforms executed (either direction) */
 } selm_fft;

@@ -201,7 +201,8 @@ static void check_same_path_convergence(void) {
 }
 
 /* The end positions of a run with 300 particles (enough for the parallel spreading
- * over x-slabs and the parallel interpolation) at the given thread count. */
+ * over x-slabs and the parallel interpolation) on 32^3 nodes (enough for the
+ * components' transforms in parallel) at the given thread count. */
 static double *particle_run(const char *scene, int threads, size_t *n) {
   omp_set_num_threads(threads);
   selm_scene sc;
@@ -234,7 +235,7 @@ static void check_threads_with_particles(void) {
   for (int r = 0; r < 2; r++) {
     char text[1024];
     snprintf(text, sizeof text,
-             "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n"
+             "units: reduced\ngrid: {N: 32, dx: 1.0}\ntemperature: 1.0\n"
              "shear: {protocol: steady, rate: 0.2}\nrun: {steps: 20}\n%s\n"
              "fft: {planner: estimate}\n",
              regimes[r]);
