@@ -26,9 +26,11 @@
  * overdamped regime), fft the plan's real and spectral arrays, heap everything malloc'ed
  * while building the simulation (state, the integrator's work vectors, noise layer,
  * coupling, FFTW plans). Times are medians of individually timed calls, robust to other
- * load on the machine, and the three are sampled in turn (a step, an FFT pair, a
- * lattice of variates, again), so a change of load during the case (which moved the
- * step time here by up to 2x within minutes) weighs on both sides of the ratio. */
+ * load on the machine, and the three are sampled in turn (four steps back to back, four
+ * FFT pairs, a lattice of variates, again), so a change of load during the case (which
+ * moved the step time here by up to 2x within minutes) weighs on both sides of the
+ * ratio. (One step after each pair instead read 5% slower: its data were no longer in
+ * cache, as they are in a run.) */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -118,27 +120,31 @@ static int bench(int n, int regime, double T) {
   const double budget = n >= 128 ? 0.0 : 1.0;
   int rc = 0;
   for (int i = 0; i < warm && !rc; i++) rc = selm_sim_step(&sim, INFINITY);
-  /* each sample times a step, an FFT pair and a lattice of variates in turn, so the
-   * three medians see the same load on a shared machine */
-  static double t[MAX_SAMPLES], tp[MAX_SAMPLES], tq[MAX_SAMPLES];
+  /* rounds of ROUND steps back to back (as a run takes them), then as many FFT pairs
+   * and one lattice of variates, so the three medians see the same load on a shared
+   * machine */
+  enum { ROUND = 4 };
+  static double t[MAX_SAMPLES], tp[MAX_SAMPLES], tq[MAX_SAMPLES / ROUND];
   const long *vp = selm_sim_variates(&sim);
   const int row = (int)sim.fluid.lat.n2h, rows = sim.fluid.lat.n[0] * sim.fluid.lat.n[2];
-  long f0 = sim.fft.count, v0 = vp ? *vp : 0, fsteps = 0, vsteps = 0;
+  long fsteps = 0, vsteps = 0;
   const long r0 = sim.remaps;
-  int steps = 0;
+  int steps = 0, rounds = 0;
   const double start = selm_wall_seconds();
-  while (!rc && steps < MAX_SAMPLES &&
+  while (!rc && steps + ROUND <= MAX_SAMPLES &&
          (steps < min_steps || selm_wall_seconds() - start < budget)) {
-    const double t0 = selm_wall_seconds();
-    rc = selm_sim_step(&sim, INFINITY);
-    t[steps] = selm_wall_seconds() - t0;
-    fsteps += sim.fft.count - f0; /* the step's transforms, not the pair's */
+    const long f0 = sim.fft.count, v0 = vp ? *vp : 0;
+    for (int k = 0; k < ROUND && !rc; k++) {
+      const double t0 = selm_wall_seconds();
+      rc = selm_sim_step(&sim, INFINITY);
+      t[steps + k] = selm_wall_seconds() - t0;
+    }
+    fsteps += sim.fft.count - f0; /* the steps' transforms, not the pairs' */
     vsteps += (vp ? *vp : 0) - v0;
-    tp[steps] = fft_pair3_sample(&sim.fft);
-    tq[steps] = variate_sample(row, rows, (uint64_t)steps);
-    f0 = sim.fft.count;
-    v0 = vp ? *vp : 0;
-    steps++;
+    for (int k = 0; k < ROUND; k++) tp[steps + k] = fft_pair3_sample(&sim.fft);
+    tq[rounds] = variate_sample(row, rows, (uint64_t)rounds);
+    steps += ROUND;
+    rounds++;
   }
   if (rc) {
     fprintf(stderr, "bench: N=%d regime=%s T=%g: %s\n", n, regime_names[regime], T,
@@ -149,7 +155,7 @@ static int bench(int n, int regime, double T) {
   const double ffts = (double)fsteps / steps, vars = (double)vsteps / steps;
   const double remaps = (double)(sim.remaps - r0) / steps;
   const double step = bench_median(t, steps), pair = bench_median(tp, steps);
-  const double tf = pair / 6, tv = bench_median(tq, steps);
+  const double tf = pair / 6, tv = bench_median(tq, rounds);
   const double model = ffts * tf + vars * tv;
   const double pts = (double)sim.fluid.lat.nreal;
   const double state = sim.overdamped ? sizeof(double) * 3.0 * sim.structures.np

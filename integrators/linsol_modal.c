@@ -32,7 +32,7 @@ static int modal_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b,
   modal_content *c = CONTENT(S);
   double t, gamma;
   if (c->query(c->mem, &t, &gamma)) return c->last_flag = SUNLS_MEM_FAIL;
-  selm_system_solve(c->sys, t, gamma, 1.0, b, 0.0, x);
+  selm_system_solve(c->sys, t, gamma, b, NULL, x);
   return c->last_flag = SUNLS_SUCCESS;
 }
 

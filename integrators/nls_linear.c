@@ -1,13 +1,11 @@
 #include "nls_linear.h"
 
+#include <arkode/arkode_arkstep.h>
 #include <stdlib.h>
 
 typedef struct {
   selm_system *sys;
-  selm_linsol_query query;
-  void *mem;
-  SUNNonlinSolSysFn residual;
-  N_Vector r; /* the residual G(z0) */
+  void *mem;  /* the ARKStep memory */
   long iters; /* of the last solve (ARKODE adds them up) */
 } nls_content;
 
@@ -18,36 +16,35 @@ static SUNNonlinearSolver_Type nls_type(SUNNonlinearSolver S) {
 }
 
 static int nls_initialize(SUNNonlinearSolver S) {
-  const nls_content *c = CONTENT(S);
-  return c->residual && c->query ? SUN_NLS_SUCCESS : SUN_NLS_MEM_NULL;
+  return CONTENT(S)->mem ? SUN_NLS_SUCCESS : SUN_NLS_MEM_NULL;
 }
 
-/* z -= (I - gamma J)^{-1} G(z): exact for the linear stage equation. */
+/* The stage's correction z = (I - gamma J)^{-1} (s + gamma J z_pred) from ARKStep's
+ * stage data, in one pass. */
 static int nls_solve(SUNNonlinearSolver S, N_Vector zpred, N_Vector z, N_Vector w,
                      double tol, booleantype setup, void *mem) {
   nls_content *c = CONTENT(S);
   c->iters = 0;
-  if (!c->r && !(c->r = N_VClone(z))) return SUN_NLS_MEM_FAIL;
-  const int rc = c->residual(z, c->r, mem);
-  if (rc) return rc; /* > 0: recoverable (the integrator retries) */
   double t, gamma;
-  if (c->query(c->mem, &t, &gamma)) return SUN_NLS_EXT_FAIL;
-  selm_system_solve(c->sys, t, gamma, -1.0, c->r, 1.0, z);
+  N_Vector pred, zcur, fi, sdata;
+  void *user;
+  if (ARKStepGetNonlinearSystemData(c->mem, &t, &pred, &zcur, &fi, &gamma, &sdata, &user))
+    return SUN_NLS_EXT_FAIL;
+  selm_system_solve(c->sys, t, gamma, sdata, zpred, z);
   c->iters = 1;
   return SUN_NLS_SUCCESS;
 }
 
 static int nls_free(SUNNonlinearSolver S) {
   if (!S) return SUN_NLS_SUCCESS;
-  if (S->content) N_VDestroy(CONTENT(S)->r);
   free(S->content);
   S->content = NULL;
   SUNNonlinSolFreeEmpty(S);
   return SUN_NLS_SUCCESS;
 }
 
+/* ARKODE's system function G is not needed: the stage data give the root directly. */
 static int nls_set_residual(SUNNonlinearSolver S, SUNNonlinSolSysFn fn) {
-  CONTENT(S)->residual = fn;
   return SUN_NLS_SUCCESS;
 }
 
@@ -75,8 +72,7 @@ static int nls_conv_fails(SUNNonlinearSolver S, long *n) {
   return SUN_NLS_SUCCESS;
 }
 
-SUNNonlinearSolver selm_nls_linear(SUNContext ctx, selm_system *sys,
-                                   selm_linsol_query query, void *integrator_mem) {
+SUNNonlinearSolver selm_nls_linear(SUNContext ctx, selm_system *sys, void *arkstep_mem) {
   SUNNonlinearSolver S = SUNNonlinSolNewEmpty(ctx);
   if (!S) return NULL;
   nls_content *c = calloc(1, sizeof *c);
@@ -85,8 +81,7 @@ SUNNonlinearSolver selm_nls_linear(SUNContext ctx, selm_system *sys,
     return NULL;
   }
   c->sys = sys;
-  c->query = query;
-  c->mem = integrator_mem;
+  c->mem = arkstep_mem;
   S->content = c;
   S->ops->gettype = nls_type;
   S->ops->initialize = nls_initialize;

@@ -129,7 +129,7 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
   /* f_I is linear in y with a time-dependent Jacobian: one update with the exact
    * modal inverse solves a stage, and f_I at the stage follows from the solve. */
   if (sc->integrator.stage_solver == SELM_STAGE_LINEAR) {
-    c->nls = selm_nls_linear(ctx, sys, query, mem);
+    c->nls = selm_nls_linear(ctx, sys, mem);
     if (!c->nls) return selm_fail(SELM_ENOMEM, "cannot create the linear stage solver");
     ARK(ARKStepSetNonlinearSolver(mem, c->nls));
   } else { /* Newton, one iteration (ARKStepSetLinear) with the exact modal solve */

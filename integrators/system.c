@@ -83,15 +83,13 @@ int selm_system_rhs_full(double t, N_Vector y, N_Vector ydot, void *user) {
   return rc;
 }
 
-void selm_system_solve(selm_system *sys, double t, double gamma, double alpha, N_Vector b,
-                       double beta, N_Vector x) {
-  selm_fluid_solve(sys->fluid, t, gamma, alpha, selm_state_fluid(b), beta,
-                   selm_state_fluid(x));
+void selm_system_solve(selm_system *sys, double t, double gamma, N_Vector b, N_Vector p,
+                       N_Vector x) {
+  selm_fluid_solve(sys->fluid, t, gamma, selm_state_fluid(b),
+                   p ? selm_state_fluid(p) : NULL, selm_state_fluid(x));
   const double *pb = selm_state_particles(b);
   double *px = selm_state_particles(x);
-  if (pb)
-    for (size_t i = 0; i < 3 * sys->coupling->st->np; i++)
-      px[i] = (beta == 0.0 ? 0.0 : beta * px[i]) + alpha * pb[i];
+  if (pb && px != pb) memcpy(px, pb, sizeof *px * 3 * sys->coupling->st->np);
   sys->n_solves++;
 }
 

@@ -44,11 +44,11 @@ int selm_system_rhs_explicit(double t, N_Vector y, N_Vector ydot, void *sys);
 int selm_system_rhs_implicit(double t, N_Vector y, N_Vector ydot, void *sys);
 int selm_system_rhs_full(double t, N_Vector y, N_Vector ydot, void *sys);
 
-/* x = beta x + alpha (I - gamma J_I)^{-1} b at time t (J_I is the identity's zero on
- * the particles). beta = 0, alpha = 1: the solve, x may be b; beta = 1, alpha = -1:
- * the update of the linear stage solver (nls_linear.h). */
-void selm_system_solve(selm_system *sys, double t, double gamma, double alpha, N_Vector b,
-                       double beta, N_Vector x);
+/* x = (I - gamma J_I)^{-1} (b + gamma J_I p) at time t (J_I is zero on the particles,
+ * where x = b). p = NULL: the solve (x may be b); p a stage's predictor: the
+ * correction of the linear stage solver (nls_linear.h). */
+void selm_system_solve(selm_system *sys, double t, double gamma, N_Vector b, N_Vector p,
+                       N_Vector x);
 
 /* Project y onto the constraint space at time t. */
 void selm_system_project(selm_system *sys, double t, N_Vector y);

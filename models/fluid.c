@@ -97,18 +97,20 @@ void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex
       out[selm_lattice_spec_index(&f->lat, 0, 0, m3)] -= dr * f->sawtooth[m3];
 }
 
-void selm_fluid_solve(const selm_fluid *f, double t, double gamma, double alpha,
-                      const double complex *b, double beta, double complex *x) {
+void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
+                      const double complex *b, const double complex *p,
+                      double complex *x) {
   const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
   const int n2h = (int)f->lat.n2h;
-  const double gnu = gamma * f->mu / f->rho;
+  const double gnu = gamma * f->mu / f->rho, nu = f->mu / f->rho;
   SELM_FOR_ROWS(&f->sym, strain, r) {
     for (int m2 = 0; m2 < n2h; m2++) {
-      const double inv = alpha / (1.0 - gnu * selm_mode_row_lap(&r, &f->sym, m2));
+      const double lap = selm_mode_row_lap(&r, &f->sym, m2);
+      const double inv = 1.0 / (1.0 - gnu * lap), a = nu * lap; /* a: J's symbol */
       for (int c = 0; c < 3; c++) {
         const size_t i = c * ns + r.row + (size_t)m2;
-        x[i] = (beta == 0.0 ? 0.0 : beta * x[i]) + inv * b[i];
+        x[i] = inv * (p ? b[i] + gamma * (a * p[i]) : b[i]);
       }
     }
   }

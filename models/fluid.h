@@ -52,10 +52,14 @@ void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex
 void selm_fluid_rhs_explicit(const selm_fluid *f, double t, const double complex *w,
                              double complex *out);
 
-/* x = beta x + alpha b / (1 - gamma (mu/rho) l(s(t))): with beta = 0, alpha = 1 the
- * exact solve of (I - gamma J_implicit) (x may be b). */
-void selm_fluid_solve(const selm_fluid *f, double t, double gamma, double alpha,
-                      const double complex *b, double beta, double complex *x);
+/* x = (I - gamma J)^{-1} (b + gamma J p) per mode, J = (mu/rho) l(s(t)) the implicit
+ * symbol (p NULL: x = (I - gamma J)^{-1} b, the exact solve). With p a stage's
+ * predictor, x is the correction that solves the stage equation (integrators/
+ * nls_linear.h), formed without the cancellation of (I - gamma J)^{-1} (b + p) - p.
+ * x may be b or p. */
+void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
+                      const double complex *b, const double complex *p,
+                      double complex *x);
 
 /* w <- P(s) w. */
 void selm_fluid_project(const selm_fluid *f, double s, double complex *w);

@@ -1,11 +1,14 @@
 /* ARKStep's two stage solvers compute the same stages (integrators/nls_linear.h,
- * DESIGN.md §3): the linear stage solver (the residual once, then the exact modal
- * inverse fused with the update) against ARKODE's Newton iteration with the modal
+ * DESIGN.md §3): the linear stage solver (the root from ARKStep's stage data, one
+ * modal pass, no residual) against ARKODE's Newton iteration with the modal
  * SUNLinearSolver (stage_solver: newton), on a sheared scene through a remap with
  * FENE dimers spread into the fluid, with fixed steps and with adaptive ones. Both
  * solve the linear stage equation exactly, by the same divisions per mode, so the end
  * states must agree to rounding: within 1e-13 of the largest value (the differences
- * are printed; on this machine they are 0), and ARKODE must report one nonlinear
+ * are printed; on this machine they are 0: the linear solver forms the Newton update's
+ * numbers in the same order; a form that rounds differently, (I - gamma J)^{-1}
+ * (s + z_pred) - z_pred, differed by 1e-14 with fixed steps and, through the step
+ * controller, by 7e-10 with adaptive ones), and ARKODE must report one nonlinear
  * iteration per implicit stage of every step attempt for both. */
 #include <math.h>
 #include <stdlib.h>

@@ -161,7 +161,7 @@ static int check_lattice(const int n[3], double dx, unsigned seed) {
 
   /* The modal solve inverts (I - gamma nu l) exactly. */
   const double gamma = 0.37;
-  selm_fluid_solve(&f, 0.0, gamma, 1.0, wh, 0.0, tmp);
+  selm_fluid_solve(&f, 0.0, gamma, wh, NULL, tmp);
   double res = 0;
   for (selm_mode_iter_init(&it, &f.sym, 0.0); selm_mode_iter_next(&it, &md);)
     for (int c = 0; c < 3; c++) {
