@@ -113,15 +113,14 @@ apply(const selm_kernel *k, const selm_lattice *lat, const selm_kernel_stencil *
   }
 }
 
-void selm_kernel_interpolate(const selm_kernel *k,
-                                             const selm_lattice *lat,
-                                             const selm_kernel_stencil *st,
-                                             const double *w, int ncomp, double *v) {
+void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
+                             const selm_kernel_stencil *st, const double *w, int ncomp,
+                             double *v) {
   apply(k, lat, st, (double *)w, ncomp, v, 0);
 }
 
 void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
-                                        const selm_kernel_stencil *st, const double *F,
-                                        int ncomp, double *f) {
+                        const selm_kernel_stencil *st, const double *F, int ncomp,
+                        double *f) {
   apply(k, lat, st, f, ncomp, (double *)F, 1);
 }
