@@ -102,21 +102,16 @@ static void add_row(const selm_lattice *lat, double complex *w, size_t row, int 
   for (int c = 0; c < 3; c++) {
     double *restrict wc = (double *)(w + c * lat->nspec + row); /* re, im pairs */
     const double *restrict ur = up + 2 * c * len, *restrict ui = ur + len;
-    if (set) {
-      for (int m2 = lo; m2 < hi; m2++) {
-        wc[2 * m2] = a[m2] * ur[m2];
-        wc[2 * m2 + 1] = a[m2] * ui[m2];
-      }
-    } else if (ue) {
+    if (ue) {
       const double *restrict er = ue + 2 * c * len, *restrict ei = er + len;
       for (int m2 = lo; m2 < hi; m2++) {
         wc[2 * m2] += a[m2] * ur[m2] + b[m2] * er[m2];
         wc[2 * m2 + 1] += a[m2] * ui[m2] + b[m2] * ei[m2];
       }
-    } else {
+    } else { /* set is the same for the whole loop (hoisted) */
       for (int m2 = lo; m2 < hi; m2++) {
-        wc[2 * m2] += a[m2] * ur[m2];
-        wc[2 * m2 + 1] += a[m2] * ui[m2];
+        wc[2 * m2] = (set ? 0.0 : wc[2 * m2]) + a[m2] * ur[m2];
+        wc[2 * m2 + 1] = (set ? 0.0 : wc[2 * m2 + 1]) + a[m2] * ui[m2];
       }
     }
   }
