@@ -33,7 +33,8 @@ int selm_fft_init(selm_fft *fft, const selm_lattice *lat, selm_fft_planner plann
    * halves the last one, y. One plan per component (not one of howmany 3): the
    * components then transform in parallel, each always by its own serial plan, so the
    * bits do not depend on the thread count (and one thread is as fast: 4.74 ms for
-   * the three at N = 64 either way). */
+   * the three at N = 64 either way). With N1 N2 N3 odd, component 1's arrays are only
+   * 8-byte aligned and FFTW may plan it differently from 0 and 2 (as fast at 33^3). */
   const int dims[3] = {lat->n[0], lat->n[2], lat->n[1]};
   const unsigned flags = planner_flags(planner);
   for (int c = 0; c < 3; c++) {
@@ -74,7 +75,8 @@ void selm_fft_free(selm_fft *fft) {
 }
 
 /* The first ncomp plans of one direction, a component per thread (FFTW's execute is
- * thread-safe; on small grids waking the threads would cost more than it saves). */
+ * thread-safe; on small grids waking the threads would cost more than it saves). Two
+ * threads share three components 2:1, so they gain at most 1.5x. */
 static void execute(selm_fft *fft, fftw_plan *plans, int ncomp) {
   enum { PARALLEL_POINTS = 32 * 32 * 32 };
 #pragma omp parallel for schedule(static, 1) if (ncomp > 1 &&                            \

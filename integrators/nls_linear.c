@@ -20,7 +20,8 @@ static int nls_initialize(SUNNonlinearSolver S) {
 }
 
 /* The stage's correction z = (I - gamma J)^{-1} (s + gamma J z_pred) from ARKStep's
- * stage data, in one pass. */
+ * stage data, in one pass (the stage equation with ARKStep's identity mass matrix: selm
+ * sets none). Of the data only s, gamma and the stage time are used. */
 static int nls_solve(SUNNonlinearSolver S, N_Vector zpred, N_Vector z, N_Vector w,
                      double tol, booleantype setup, void *mem) {
   nls_content *c = CONTENT(S);

@@ -129,9 +129,9 @@ static int check_stencil(int width) {
   for (int rep = 0; rep < 60; rep++) {
     double Q[3];
     for (int c = 0; c < 3; c++) Q[c] = urand() * lat.len[c];
-    if (rep == 0) Q[1] = 3 * dx;               /* on a node */
+    if (rep == 0) Q[1] = 0.0;                  /* on a node, f = 0 exactly (wraps) */
     if (rep == 1) Q[1] = nextafter(4 * dx, 0); /* just below one */
-    if (rep == 2) Q[1] = 0.3 * dx;             /* the row wraps */
+    if (rep == 2) Q[1] = 0.3 * dx;             /* wraps, between nodes */
     selm_kernel_stencil st;
     selm_kernel_stencil_at(&k, &lat, Q, &st);
     int first[3];
