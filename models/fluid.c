@@ -54,15 +54,20 @@ double selm_fluid_strain(const selm_fluid *f, double t) {
   return selm_shear_strain(&f->shear, t) - f->branch;
 }
 
+/* J's symbol at a mode, (mu/rho) l: one expression for the implicit right-hand side and
+ * the solve, whose exactness (the linear stage solver's one pass) needs them to agree. */
+static inline double viscous_symbol(const selm_fluid *f, const selm_mode_row *r, int m2) {
+  return f->mu / f->rho * selm_mode_row_lap(r, &f->sym, m2);
+}
+
 void selm_fluid_rhs_implicit(const selm_fluid *f, double t, const double complex *w,
                              double beta, double complex *out) {
   const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
   const int n2h = (int)f->lat.n2h;
-  const double nu = f->mu / f->rho;
   SELM_FOR_ROWS(&f->sym, strain, r) {
     for (int m2 = 0; m2 < n2h; m2++) {
-      const double a = nu * selm_mode_row_lap(&r, &f->sym, m2);
+      const double a = viscous_symbol(f, &r, m2);
       for (int c = 0; c < 3; c++) {
         const size_t i = c * ns + r.row + (size_t)m2;
         out[i] = (beta == 0.0 ? 0.0 : beta * out[i]) + a * w[i];
@@ -103,11 +108,9 @@ void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
   const double strain = selm_fluid_strain(f, t);
   const size_t ns = f->lat.nspec;
   const int n2h = (int)f->lat.n2h;
-  const double gnu = gamma * f->mu / f->rho, nu = f->mu / f->rho;
   SELM_FOR_ROWS(&f->sym, strain, r) {
     for (int m2 = 0; m2 < n2h; m2++) {
-      const double lap = selm_mode_row_lap(&r, &f->sym, m2);
-      const double inv = 1.0 / (1.0 - gnu * lap), a = nu * lap; /* a: J's symbol */
+      const double a = viscous_symbol(f, &r, m2), inv = 1.0 / (1.0 - gamma * a);
       for (int c = 0; c < 3; c++) {
         const size_t i = c * ns + r.row + (size_t)m2;
         x[i] = inv * (p ? b[i] + gamma * (a * p[i]) : b[i]);

@@ -46,15 +46,24 @@ static void check_moments(void) {
         "phi has support |r| < 2");
 }
 
+/* The tests' 12 x 10 x 12 lattice (dx = 0.7), a kernel of the width and, in *w, a
+ * random 3-component node field on it (malloc'ed). */
+static int test_setup(int width, selm_lattice *lat, selm_kernel *k, double **w) {
+  const int n[3] = {12, 10, 12};
+  REQUIRE_OK(selm_lattice_init(lat, n, 0.7));
+  REQUIRE_OK(selm_kernel_init(k, width));
+  *w = malloc(sizeof **w * 3 * lat->nreal);
+  for (size_t i = 0; i < 3 * lat->nreal; i++) (*w)[i] = 2 * urand() - 1;
+  return 0;
+}
+
 /* <Gamma w, F> = <w, Lambda F> dx^3, and a constant field interpolates exactly. */
 static int check_adjoint(int width) {
-  const int n[3] = {12, 10, 12};
   selm_lattice lat;
   selm_kernel k;
-  REQUIRE_OK(selm_lattice_init(&lat, n, 0.7));
-  REQUIRE_OK(selm_kernel_init(&k, width));
-  double *w = malloc(sizeof *w * 3 * lat.nreal), *f = calloc(3 * lat.nreal, sizeof *f);
-  for (size_t i = 0; i < 3 * lat.nreal; i++) w[i] = 2 * urand() - 1;
+  double *w;
+  REQUIRE_OK(test_setup(width, &lat, &k, &w));
+  double *f = calloc(3 * lat.nreal, sizeof *f);
   const int np = 40;
   double X[3 * 40], F[3 * 40], V[3 * 40];
   const double s = urand() - 0.5;
@@ -117,13 +126,10 @@ static int check_adjoint(int width) {
  * and just below the next), and interpolation equals the direct sum over the nodes
  * (rows inside the lattice and rows wrapping around its y boundary). */
 static int check_stencil(int width) {
-  const int n[3] = {12, 10, 12};
   selm_lattice lat;
   selm_kernel k;
-  REQUIRE_OK(selm_lattice_init(&lat, n, 0.7));
-  REQUIRE_OK(selm_kernel_init(&k, width));
-  double *w = malloc(sizeof *w * 3 * lat.nreal);
-  for (size_t i = 0; i < 3 * lat.nreal; i++) w[i] = 2 * urand() - 1;
+  double *w;
+  REQUIRE_OK(test_setup(width, &lat, &k, &w));
   const double a = width, dx = lat.dx;
   double werr = 0, verr = 0;
   for (int rep = 0; rep < 60; rep++) {

@@ -43,6 +43,15 @@ static const char *const series[] = {"/timeseries/t",
                                      "/fields/velocity",
                                      NULL};
 
+/* Parse and build a scene's simulation; on failure record it (CHECK) and return false. */
+static bool open_sim(const char *name, const char *text, selm_scene *sc, selm_sim *sim) {
+  if (selm_scene_parse(name, text, strlen(text), sc) || selm_sim_create(sc, 0, sim)) {
+    CHECK(0, "%s", selm_last_error());
+    return false;
+  }
+  return true;
+}
+
 /* The rows (and frames) of b equal those of a at the same steps, bit for bit. */
 static int same_output(const char *a, const char *b) {
   size_t na, nb, fa, fb;
@@ -173,11 +182,7 @@ static void check_same_path_convergence(void) {
         h, k < 3 ? 8 : 9, h0 / 4);
     selm_scene sc;
     selm_sim sim;
-    if (selm_scene_parse("path", text, strlen(text), &sc) ||
-        selm_sim_create(&sc, 0, &sim)) {
-      CHECK(0, "%s", selm_last_error());
-      return;
-    }
+    if (!open_sim("path", text, &sc, &sim)) return;
     while (sim.step < sc.steps) selm_sim_step(&sim, INFINITY);
     len = 3 * sim.fluid.lat.nspec;
     w[k] = malloc(sizeof *w[k] * len);
@@ -207,11 +212,7 @@ static double *particle_run(const char *scene, int threads, size_t *n) {
   omp_set_num_threads(threads);
   selm_scene sc;
   selm_sim sim;
-  if (selm_scene_parse("particles", scene, strlen(scene), &sc) ||
-      selm_sim_create(&sc, 0, &sim)) {
-    CHECK(0, "%s", selm_last_error());
-    return NULL;
-  }
+  if (!open_sim("particles", scene, &sc, &sim)) return NULL;
   int rc = 0;
   while (!rc && sim.step < sc.steps) rc = selm_sim_step(&sim, INFINITY);
   CHECK(rc == 0, "%s", selm_last_error());
@@ -285,11 +286,7 @@ static void check_set_equals_add(void) {
              grids[g]);
     selm_scene sc;
     selm_sim sim;
-    if (selm_scene_parse("set", text, strlen(text), &sc) ||
-        selm_sim_create(&sc, 0, &sim)) {
-      CHECK(0, "%s", selm_last_error());
-      return;
-    }
+    if (!open_sim("set", text, &sc, &sim)) return;
     const size_t n = 3 * sim.fluid.lat.nspec;
     double complex *a = malloc(sizeof *a * n), *b = calloc(n, sizeof *b);
     for (size_t i = 0; i < n; i++) a[i] = selm_cmplx(NAN, NAN);
