@@ -130,7 +130,9 @@ typedef struct {
   bool force, quiet, help;
 } cli_args;
 
-static int parse_args(int argc, char **argv, bool want_scene, cli_args *a) {
+/* want_scene: one positional argument, what it is for messages. */
+static int parse_args(int argc, char **argv, bool want_scene, const char *what,
+                      cli_args *a) {
   memset(a, 0, sizeof *a);
   a->transient = -1;
   for (int i = 0; i < argc; i++) {
@@ -173,7 +175,7 @@ static int parse_args(int argc, char **argv, bool want_scene, cli_args *a) {
     }
   }
   if (want_scene && !a->scene && !a->help) {
-    fprintf(stderr, "selm: missing the scene file\n");
+    fprintf(stderr, "selm: missing the %s\n", what);
     return EXIT_USAGE;
   }
   return 0;
@@ -191,9 +193,10 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
   memset(&stats, 0, sizeof stats);
   const int rc = selm_run(sc, &opt, &stats);
   if (rc) fprintf(stderr, "selm: %s\n", selm_last_error());
+  const char *out = a->output ? a->output : sc->output.file;
   if ((rc == SELM_OK || rc == SELM_ENUMERIC || rc == SELM_EINTR) && opt.print_stats) {
     print_stats(&stats);
-    fprintf(stderr, "selm: wrote %s\n", a->output ? a->output : sc->output.file);
+    if (access(out, F_OK) == 0) fprintf(stderr, "selm: wrote %s\n", out);
   }
   return exit_code(rc);
 }
@@ -202,8 +205,14 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
  * catches what only a built model can check (tables, stability, snapshots). */
 static int check_scene(selm_scene *sc, const char *path) {
   sc->fft_planner = SELM_FFT_ESTIMATE; /* planning quality is irrelevant here */
+  /* the files a run would write (an existing output is no error here) */
+  int rc = selm_run_check_files(sc, NULL, true, NULL, false);
+  if (rc) {
+    fprintf(stderr, "selm: %s\n", selm_last_error());
+    return exit_code(rc);
+  }
   selm_sim sim;
-  const int rc = selm_sim_create(sc, 0.0, &sim);
+  rc = selm_sim_create(sc, 0.0, &sim);
   if (rc) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
     return exit_code(rc);
@@ -266,7 +275,8 @@ int main(int argc, char **argv) {
     return usage(stderr, EXIT_USAGE);
   }
   cli_args a;
-  int code = parse_args(argc - 2, argv + 2, !is_demo, &a);
+  int code = parse_args(argc - 2, argv + 2, !is_demo,
+                        is_rheology ? "output file (OUT.h5)" : "scene file", &a);
   if (code) return code;
   if (a.help) return usage(stdout, 0);
   if (a.transient >= 0 && !is_rheology) {
@@ -278,6 +288,10 @@ int main(int argc, char **argv) {
     return EXIT_USAGE;
   }
   if (is_rheology) return rheology(&a);
+  if (is_check && (a.output || a.force)) {
+    fprintf(stderr, "selm: check takes only SCENE.yaml (and -q); it writes nothing\n");
+    return EXIT_USAGE;
+  }
   selm_scene sc;
   const int rc = is_demo ? selm_scene_parse("demo.yaml (built in)", selm_demo_scene,
                                             strlen(selm_demo_scene), &sc)

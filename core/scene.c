@@ -2,14 +2,17 @@
  * (docs/scene-format.md is the user's reference and must match this file). */
 #include "scene.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "error.h"
+#include "files.h"
 #include "yamldoc.h"
 
 #define NEED(map, key, expr) SELM_YAML_TRY(selm_yaml_needed((map), (key), (expr)))
@@ -57,6 +60,15 @@ static int parse_grid(const selm_ynode *root, selm_scene *s) {
     SELM_YAML_TRY(selm_yaml_item_long(&nn, 4, 4096, &v));
     s->n[0] = s->n[1] = s->n[2] = (int)v;
   }
+  /* The transforms' work arrays alone take 48 bytes a node (three real components
+   * and their half spectra): a grid that cannot fit is refused before any work. */
+  const double nodes = (double)s->n[0] * s->n[1] * s->n[2], need = 48.0 * nodes;
+  const double have = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGE_SIZE);
+  if (have > 0 && need > have)
+    return selm_yaml_error(&g, "N",
+                           "a %d x %d x %d grid needs more than %.3g GiB (48 bytes a "
+                           "node for its transforms alone); this machine has %.3g GiB",
+                           s->n[0], s->n[1], s->n[2], need / 0x1p30, have / 0x1p30);
   NEED(&g, "dx", selm_yaml_double(&g, "dx", &s->dx));
   return positive(&g, "dx", s->dx);
 }
@@ -430,6 +442,18 @@ static char *resolve(const char *scene_path, const char *p) {
   return out;
 }
 
+/* An input file the scene names must be a readable regular file. */
+static int readable_file(const selm_ynode *n, const char *key, const char *path) {
+  struct stat st;
+  if (stat(path, &st) || access(path, R_OK))
+    return selm_yaml_error(n, key, "cannot read %s: %s", path, strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    return selm_yaml_error(n, key, "cannot read %s: %s", path,
+                           S_ISDIR(st.st_mode) ? "it is a directory"
+                                               : "not a regular file");
+  return SELM_OK;
+}
+
 static int parse_initial(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {"type", "modes", "file", "thermal", NULL};
   static const char *const types[] = {"zero", "modes", "snapshot", NULL};
@@ -476,8 +500,7 @@ static int parse_initial(const selm_ynode *root, selm_scene *s) {
     s->initial.file = resolve(s->file, file);
     free(file);
     if (!s->initial.file) return selm_fail(SELM_ENOMEM, "out of memory");
-    if (access(s->initial.file, R_OK))
-      return selm_yaml_error(&in, "file", "cannot read %s", s->initial.file);
+    SELM_YAML_TRY(readable_file(&in, "file", s->initial.file));
   }
   return SELM_OK;
 }
@@ -668,8 +691,7 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
       x->path = resolve(s->file, p);
       free(p);
       if (!x->path) return selm_fail(SELM_ENOMEM, "out of memory");
-      if (access(x->path, R_OK))
-        return selm_yaml_error(&st, "path", "cannot read %s", x->path);
+      SELM_YAML_TRY(readable_file(&st, "path", x->path));
       break;
     }
     }
@@ -775,6 +797,11 @@ static int parse_sweep(const selm_ynode *root, selm_scene *s) {
   SELM_YAML_TRY(selm_yaml_item_double(&at, &base));
   s->sweep.span[0] = at.node->start_mark.index;
   s->sweep.span[1] = at.node->end_mark.index;
+  if (s->text[s->sweep.span[0]] == '&') /* each point rewrites the value's bytes */
+    return selm_yaml_error(&sw, "parameter",
+                           "'%s' carries an anchor (&): sweep a value without anchors "
+                           "or aliases",
+                           p);
   SELM_YAML_TRY(
       selm_yaml_pair_span(root, "sweep", &s->sweep.section[0], &s->sweep.section[1]));
   SELM_YAML_TRY(parse_sweep_values(&sw, s));
@@ -795,6 +822,9 @@ static int parse_document(selm_yaml *y, selm_scene *s) {
   SELM_YAML_TRY(selm_yaml_root(y, &root));
   SELM_YAML_TRY(selm_yaml_keys(&root, keys));
   SELM_YAML_TRY(selm_yaml_string(&root, "name", &s->name));
+  enum { NAME_MAX_CHARS = 1000 }; /* an HDF5 attribute of every output */
+  if (s->name && strlen(s->name) > NAME_MAX_CHARS)
+    return selm_yaml_error(&root, "name", "is longer than %d characters", NAME_MAX_CHARS);
   SELM_YAML_TRY(parse_units(&root, s));
   SELM_YAML_TRY(parse_regime(&root, s));
   SELM_YAML_TRY(parse_grid(&root, s));
@@ -842,30 +872,11 @@ int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene
 
 int selm_scene_load(const char *path, selm_scene *s) {
   memset(s, 0, sizeof *s);
-  FILE *fp = fopen(path, "rb");
-  if (!fp) return selm_fail(SELM_EINVAL, "%s: cannot open the scene file", path);
-  char *buf = NULL;
-  size_t len = 0, cap = 0;
-  for (;;) {
-    if (len + 4096 > cap) {
-      cap = cap ? 2 * cap : 8192;
-      char *b = realloc(buf, cap);
-      if (!b) {
-        free(buf);
-        fclose(fp);
-        return selm_fail(SELM_ENOMEM, "out of memory");
-      }
-      buf = b;
-    }
-    const size_t got = fread(buf + len, 1, cap - len, fp);
-    len += got;
-    if (got == 0) break;
-  }
-  const bool bad = ferror(fp);
-  fclose(fp);
-  int rc = bad ? selm_fail(SELM_EIO, "%s: read error", path)
-               : selm_scene_parse(path, buf ? buf : "", len, s);
-  free(buf);
+  char *text;
+  size_t len;
+  SELM_TRY(selm_file_read(path, "the scene file", &text, &len));
+  const int rc = selm_scene_parse(path, text, len, s);
+  free(text);
   return rc;
 }
 
@@ -891,14 +902,20 @@ void selm_scene_free(selm_scene *s) {
 }
 
 int selm_scene_line(const selm_scene *s, const char *key) {
-  char path[64];
+  char path[SELM_KEY_PATH];
   snprintf(path, sizeof path, "%s", key);
   for (;;) {
+    const size_t n = strlen(path);
     for (int i = 0; i < s->nlines; i++)
       if (!strcmp(s->lines[i].path, path)) return s->lines[i].line;
-    char *dot = strrchr(path, '.');
-    if (!dot) return 0;
-    *dot = '\0';
+    /* a list item's line is that of its first key */
+    for (int i = 0; n && path[n - 1] == ']' && i < s->nlines; i++)
+      if (!strncmp(s->lines[i].path, path, n) && s->lines[i].path[n] == '.')
+        return s->lines[i].line;
+    char *cut = strrchr(path, '.'), *item = strrchr(path, '[');
+    if (item > cut) cut = item;
+    if (!cut) return 0;
+    *cut = '\0';
   }
 }
 

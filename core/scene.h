@@ -79,8 +79,11 @@ typedef struct {
   char *path;
 } selm_scene_structure;
 
+/* A key's dotted path ("structures[0].bond.K"), as long as a message may show. */
+enum { SELM_KEY_PATH = 160 };
+
 typedef struct {
-  char path[64];
+  char path[SELM_KEY_PATH];
   int line;
 } selm_scene_keyline;
 

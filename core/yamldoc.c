@@ -39,9 +39,45 @@ static int fail_at(const selm_yaml *y, int line, const char *path, const char *f
   return rc;
 }
 
+/* The line where flow collections ([ and {) nest deeper than max, or 0. libyaml's
+ * scanner takes time quadratic in the nesting (its simple-key stack), so a scene
+ * nested absurdly deep is refused before it is parsed. Quoted scalars and comments
+ * are skipped; a bracket inside a plain scalar can only count too much. */
+static int flow_too_deep(const char *text, size_t len, int max) {
+  int depth = 0, line = 1;
+  char quote = 0, prev = ' ';
+  for (size_t i = 0; i < len; prev = text[i++]) {
+    const char c = text[i];
+    if (c == '\n') line++;
+    if (quote) {
+      if (quote == '"' && c == '\\')
+        i++;
+      else if (c == quote)
+        quote = 0;
+    } else if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n' || i == 0)) {
+      while (i + 1 < len && text[i + 1] != '\n') i++;
+    } else if ((c == '"' || c == '\'') && strchr(" \t\n:,[{", prev)) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max) return line;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      depth--;
+    }
+  }
+  return 0;
+}
+
 int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len) {
   memset(y, 0, sizeof *y);
   y->file = label;
+  y->text = text;
+  y->len = len;
+  enum { MAX_FLOW_DEPTH = 256 };
+  const int deep = flow_too_deep(text, len, MAX_FLOW_DEPTH);
+  if (deep)
+    return selm_fail(SELM_EINVAL,
+                     "%s:%d: lists and mappings nested deeper than %d levels", label,
+                     deep, MAX_FLOW_DEPTH);
   yaml_parser_t parser;
   if (!yaml_parser_initialize(&parser))
     return selm_fail(SELM_ENOMEM, "%s: yaml parser", label);
@@ -136,7 +172,7 @@ int selm_yaml_keys(const selm_ynode *map, const char *const allowed[]) {
     if (!k)
       return fail_at(map->y, line_of(kn), map->path, "keys must be plain names, not %s",
                      kind_name(kn->type));
-    char path[64];
+    char path[SELM_KEY_PATH];
     join_path(path, sizeof path, map->path, k);
     bool known = false;
     for (int i = 0; allowed[i]; i++) known |= !strcmp(allowed[i], k);
@@ -174,7 +210,7 @@ static int node_line(const selm_ynode *n) {
 }
 
 int selm_yaml_error(const selm_ynode *n, const char *key, const char *fmt, ...) {
-  char path[64];
+  char path[SELM_KEY_PATH];
   int line = node_line(n);
   if (key) {
     join_path(path, sizeof path, n->path, key);
@@ -275,6 +311,15 @@ static int plain_text(const selm_ynode *v, const char *what, const char **text) 
                    what, s);
   if (!s[0] || !strcmp(s, "~") || !strcmp(s, "null"))
     return fail_at(v->y, line_of(n), v->path, "has no value (expected %s)", what);
+  /* A tag (!!str 1.5, !custom 2) makes the scalar something other than it reads as:
+   * the loader leaves no trace of !!str, but the node then starts at its '!'. */
+  const size_t at = n->start_mark.index;
+  if (at < v->y->len && v->y->text[at] == '!') {
+    const char *tag = (const char *)n->tag, *core = "tag:yaml.org,2002:";
+    const bool short_form = !strncmp(tag, core, strlen(core));
+    return fail_at(v->y, line_of(n), v->path, "must be %s without a tag, not %s%s", what,
+                   short_form ? "!!" : "", short_form ? tag + strlen(core) : tag);
+  }
   *text = s;
   return SELM_OK;
 }

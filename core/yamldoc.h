@@ -17,6 +17,8 @@ enum { SELM_YAML_ABSENT = -1 };
 
 typedef struct {
   const char *file;
+  const char *text; /* the source, while the document is read */
+  size_t len;
   yaml_document_t doc;
   bool loaded;
   selm_scene_keyline *lines; /* every key read, with its line (handed to the scene) */
@@ -27,7 +29,7 @@ typedef struct {
 typedef struct {
   selm_yaml *y;
   yaml_node_t *node;
-  char path[64]; /* dotted path; "" for the root */
+  char path[SELM_KEY_PATH]; /* dotted path; "" for the root */
 } selm_ynode;
 
 int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len);

@@ -172,6 +172,11 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
                               "differ from those of the run that wrote the checkpoint %s "
                               "(their interactions, parameters or external forces)",
                               path);
+    if (have != fp[i].value && !strncmp(fp[i].key, "noise.seed.", 11))
+      return selm_scene_error(sim->scene, "noise.seed",
+                              "differs from the run that wrote the checkpoint %s (its "
+                              "%s 32-bit half is %.17g here, %.17g there)",
+                              path, fp[i].key + 11, fp[i].value, have);
     if (have != fp[i].value)
       return selm_scene_error(
           sim->scene, fp[i].key,

@@ -95,7 +95,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   snprintf(part, sizeof part, "%s.part", path);
   const bool append =
       opt->resume && !opt->force && (access(path, F_OK) == 0 || access(part, F_OK) == 0);
-  int rc = append ? SELM_OK : selm_h5_check_writable(path, opt->force);
+  int rc = selm_run_check_files(sc, opt->output, opt->force, opt->resume, append);
   if (rc) return rc;
   const double t0 = 0.0, t_end = sc->duration;
   const bool fixed = sc->integrator.step > 0;

@@ -44,6 +44,17 @@ typedef struct {
   char method[96];
 } selm_run_stats;
 
+/* Check the files a run of the scene would write (output, the default or the scene's
+ * output.file; its checkpoint) before any work: each is a regular file or does not
+ * exist yet, in a writable directory; none is another of them or a file the run reads
+ * (the scene, its structure files, its initial snapshot, the checkpoint resumed,
+ * which may only be its own checkpoint); and, unless force or append (a resumed
+ * run continuing its output), none exists yet — an output, the .part of a killed run,
+ * or a checkpoint other than the one resumed. SELM_EINVAL with a message naming the
+ * file and why (with the scene's file, line and key where the scene named it). */
+int selm_run_check_files(const selm_scene *scene, const char *output, bool force,
+                         const char *resume, bool append);
+
 /* Run the scene. stats may be NULL. Returns SELM_OK, SELM_EINVAL for a scene that
  * cannot be built (nothing written), SELM_ENUMERIC for a numerical failure (output
  * kept, marked failed), or another code. */

@@ -43,6 +43,14 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
     o->have_structures = true;
     const double kT = sc->units.kB * sc->temperature;
     if ((rc = selm_build_structures(sc, &o->fluid.lat, kT, &o->structures))) return rc;
+    /* A FENE bond at r >= r0 has no force: such a start is the scene's error. */
+    selm_ix_violation v = {0};
+    if (selm_structures_check(&o->structures, &o->fluid.lat,
+                              selm_fluid_strain(&o->fluid, t0), o->structures.x0, &v))
+      return selm_scene_error(
+          sc, sc->structures[o->structures.owner[v.i]].key,
+          "the initial configuration has FENE bond (%d, %d) at r = %.6g >= r0 = %.6g",
+          v.i, v.j, v.r, v.r0);
     if ((rc =
              selm_coupling_init(&o->coupling, &o->structures, sc->kernel_width, &o->fft)))
       return rc;

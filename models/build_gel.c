@@ -41,6 +41,35 @@ static void cone(const double t[3], double theta, double phi, double out[3]) {
     out[c] = cos(theta) * t[c] + sin(theta) * (cos(phi) * e1[c] + sin(phi) * e2[c]);
 }
 
+/* The binding sites with a free link, as a Fenwick tree of 0/1 counts over the site
+ * indices, so that choosing the i-th free site in index order takes O(log n): the
+ * network of 10^6 chains is built in seconds, the same as by counting. */
+typedef struct {
+  int *t, n;
+} free_sites;
+
+static void sites_add(free_sites *f, int q, int d) {
+  for (int i = q + 1; i <= f->n; i += i & -i) f->t[i] += d;
+}
+
+static int sites_count(const free_sites *f) {
+  int c = 0;
+  for (int i = f->n; i > 0; i -= i & -i) c += f->t[i];
+  return c;
+}
+
+/* The index of the free site with i free sites before it. */
+static int sites_find(const free_sites *f, int i) {
+  int q = 0, step = 1;
+  while (2 * step <= f->n) step *= 2;
+  for (; step; step /= 2)
+    if (q + step <= f->n && f->t[q + step] <= i) {
+      q += step;
+      i -= f->t[q];
+    }
+  return q;
+}
+
 /* Add a straight chain whose point `site` sits at x with its inward neighbour (towards
  * the middle) in direction dir; returns the first particle's index or -1. */
 static long add_chain(const selm_scene_structure *g, int owner, selm_structures *s,
@@ -72,9 +101,11 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
   const int P = g->points, sites[2] = {1, P - 2}, mid = (P - 1) / 2;
   long *chain0 = malloc(sizeof *chain0 * (size_t)g->chains);
   int *links = calloc(2 * (size_t)g->chains, sizeof *links); /* per chain site */
-  if (!chain0 || !links) {
+  free_sites fs = {calloc(2 * (size_t)g->chains + 1, sizeof *fs.t), 2 * g->chains};
+  if (!chain0 || !links || !fs.t) {
     free(chain0);
     free(links);
+    free(fs.t);
     return selm_fail(SELM_ENOMEM, "out of memory");
   }
   double centre[3], u[4], n[4];
@@ -90,19 +121,18 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
   int rc = (chain0[0] = add_chain(g, owner, s, x0, sites[0], dir)) < 0
                ? selm_fail(SELM_ENOMEM, "out of memory")
                : SELM_OK;
+  sites_add(&fs, 0, 1);
+  sites_add(&fs, 1, 1);
   for (int k = 1; k < g->chains && !rc; k++) {
     selm_rng_uniforms(g->seed, SELM_STREAM_BUILD, (uint64_t)owner, (uint64_t)k, 4, u);
     /* a free site among chains 0..k-1, uniformly */
-    int free_sites = 0;
-    for (int q = 0; q < 2 * k; q++) free_sites += links[q] < g->links_per_site;
-    if (free_sites == 0) {
+    const int nfree = sites_count(&fs);
+    if (nfree == 0) {
       rc = selm_scene_error(
           sc, g->key, "no free binding site left for chain %d; raise links_per_site", k);
       break;
     }
-    int pick = (int)(u[0] * free_sites), q = 0;
-    for (; q < 2 * k; q++)
-      if (links[q] < g->links_per_site && pick-- == 0) break;
+    const int q = sites_find(&fs, (int)(u[0] * nfree));
     const int host = q / 2, hsite = sites[q % 2];
     const long hi = chain0[host] + hsite;
     const long ha = chain0[host] + hsite + (hsite < mid ? 1 : -1); /* inward neighbour */
@@ -122,8 +152,11 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
     }
     const long j = chain0[k] + sites[nsite];
     const long b = j + (sites[nsite] < mid ? 1 : -1);
-    links[q]++;
-    links[2 * k + nsite]++;
+    const int used[2] = {q, 2 * k + nsite};
+    sites_add(&fs, 2 * k, 1);
+    sites_add(&fs, 2 * k + 1, 1);
+    for (int e = 0; e < 2; e++)
+      if (++links[used[e]] == g->links_per_site) sites_add(&fs, used[e], -1);
     const int bond[2] = {(int)hi, (int)j};
     const double wpar[4] = {g->link_K, g->link_rest, g->link_sigma,
                             g->link_break * g->link_sigma};
@@ -136,5 +169,6 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
   }
   free(chain0);
   free(links);
+  free(fs.t);
   return rc;
 }

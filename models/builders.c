@@ -6,6 +6,7 @@
 
 #include "builders.h"
 #include "error.h"
+#include "files.h"
 #include "rng.h"
 #include "yamldoc.h"
 
@@ -132,23 +133,6 @@ int selm_build_dimers(const selm_scene *sc, const selm_scene_structure *x, int o
 }
 
 /* --- structures from a file (docs/scene-format.md, "structure files") --- */
-
-static int read_file_text(const char *path, char **text, size_t *len) {
-  FILE *fp = fopen(path, "rb");
-  if (!fp) return selm_fail(SELM_EINVAL, "%s: cannot open", path);
-  fseek(fp, 0, SEEK_END);
-  const long n = ftell(fp);
-  fseek(fp, 0, SEEK_SET);
-  *text = malloc((size_t)(n > 0 ? n : 0) + 1);
-  if (!*text) {
-    fclose(fp);
-    return selm_fail(SELM_ENOMEM, "out of memory");
-  }
-  *len = fread(*text, 1, (size_t)(n > 0 ? n : 0), fp);
-  (*text)[*len] = '\0';
-  fclose(fp);
-  return SELM_OK;
-}
 
 static int file_interaction(const selm_ynode *it, long first, long np,
                             selm_structures *s) {
@@ -292,7 +276,7 @@ int selm_build_file(const selm_scene *sc, const selm_scene_structure *x, int own
                     const selm_lattice *lat, selm_structures *s) {
   char *text = NULL;
   size_t len = 0;
-  int rc = read_file_text(x->path, &text, &len);
+  int rc = selm_file_read(x->path, "the structure file", &text, &len);
   if (rc) return rc;
   selm_yaml y;
   rc = selm_yaml_open(&y, x->path, text, len);

@@ -48,17 +48,29 @@ static void edges(int fene, double K, double r0, double *e) {
   free(cdf);
 }
 
+/* The constants of a case (reduced units, k_B = 1). */
+typedef struct {
+  double dx, mu, kT;
+} constants;
+
+static const constants unit = {1.0, 1.0, 1.0};
+
 /* scheme: a noise scheme of the fluctuating regime (step 1), or "overdamped em" /
- * "overdamped trapezoidal" with the step h. */
-static int check(const char *scheme, double h, const char *bond, int fene, double K,
-                 double r0, long steps, double *mean_r2) {
+ * "overdamped trapezoidal" with the step h. The bond's K is in units of k_B T (the
+ * scene gets K kT), so the distribution, and its bins, do not depend on kT. */
+static int check(const char *scheme, double h, constants u, int fene, double K, double r0,
+                 long steps, double *mean_r2) {
   const int ndimers = 128;
-  char text[2048], regime[512];
+  char text[2048], regime[512], bond[256];
+  if (fene)
+    snprintf(bond, sizeof bond, "{type: fene, K: %.17g, r0: %.17g}", K * u.kT, r0);
+  else
+    snprintf(bond, sizeof bond, "{type: harmonic, K: %.17g, rest: 0}", K * u.kT);
   if (!strncmp(scheme, "overdamped ", 11))
     snprintf(regime, sizeof regime,
-             "regime: overdamped\nfluid: {viscosity: 1.0}\n"
-             "integrator: {method: %s, step: %g}\nnoise: {seed: 21}\n",
-             scheme + 11, h);
+             "regime: overdamped\nfluid: {viscosity: %.17g}\n"
+             "integrator: {method: %s, step: %.17g}\nnoise: {seed: 21}\n",
+             u.mu, scheme + 11, h);
   else
     snprintf(regime, sizeof regime,
              "fluid: {viscosity: 1.0, density: 1.0}\n"
@@ -66,11 +78,11 @@ static int check(const char *scheme, double h, const char *bond, int fene, doubl
              "noise: {scheme: %s, seed: 21}\ninitial: {type: zero, thermal: true}\n",
              h, scheme);
   snprintf(text, sizeof text,
-           "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s"
+           "units: reduced\ngrid: {N: 16, dx: %.17g}\ntemperature: %.17g\n%s"
            "run: {steps: %ld}\n"
            "structures: [{type: dimers, count: %d, seed: 4, bond: %s}]\n"
            "fft: {planner: estimate}\n",
-           regime, steps, ndimers, bond);
+           u.dx, u.kT, regime, steps, ndimers, bond);
   selm_scene sc;
   selm_sim sim;
   REQUIRE_OK(selm_scene_parse("dimers", text, strlen(text), &sc));
@@ -116,10 +128,11 @@ static int check(const char *scheme, double h, const char *bond, int fene, doubl
   double m2 = 0;
   for (long i = 0; i < steps * ndimers; i++) m2 += r[i] * r[i];
   *mean_r2 = m2 / (steps * ndimers);
-  printf("%s (h = %g), %s: tau = %.1f steps, thinned every %ld, %ld samples in %d "
-         "equal-probability "
-         "bins: chi2 = %.1f (dof %d), p = %.3g; <r^2> = %.3f\n",
-         scheme, h, bond, tau, thin, total, BINS, chi2, BINS - 1, p, *mean_r2);
+  printf("%s (h = %g, dx = %g, mu = %g, kT = %g), %s: tau = %.1f steps, thinned every "
+         "%ld, %ld samples in %d equal-probability bins: chi2 = %.1f (dof %d), p = %.3g; "
+         "<r^2> K = %.3f (K in units of kT)\n",
+         scheme, h, u.dx, u.mu, u.kT, bond, tau, thin, total, BINS, chi2, BINS - 1, p,
+         *mean_r2);
   if (strcmp(scheme, "fdt"))
     CHECK(p > 1e-3, "%s: bond lengths do not follow r^2 exp(-phi/kT) (p = %.3g)", bond,
           p);
@@ -131,22 +144,25 @@ static int check(const char *scheme, double h, const char *bond, int fene, doubl
 }
 
 int main(int argc, char **argv) {
-  const char *hooke = "{type: harmonic, K: 1.0, rest: 0}",
-             *fene = "{type: fene, K: 1.0, r0: 4.0}";
   double r2_hooke, r2_fene, r2_fdt;
   if (argc > 1 && !strcmp(argv[1], "overdamped")) {
     /* With hydrodynamic interactions the weak error is set by the mobility's
      * variation over one step's displacement sqrt(2 kT mu h) (0.29 dx at h = 1, where
      * em's <r^2> is 13% high and trapezoidal's 3% low); at h = 0.25 (0.14 dx) both
-     * are within about 1.5%, below what these samples resolve. */
-    if (check("overdamped trapezoidal", 0.25, hooke, 0, 1.0, 0, 16000, &r2_hooke) ||
-        check("overdamped em", 0.25, fene, 1, 1.0, 4.0, 16000, &r2_fene))
+     * are within about 1.5%, below what these samples resolve. The trapezoidal case
+     * runs at dx, mu, kT != 1 (a wrong power of one in the Brownian amplitude or the
+     * mobility breaks the balance), with the step of the same displacement per dx,
+     * h kT / (mu dx^3) = 0.25; its bonds then relax in twice as many steps. */
+    const constants other = {0.7, 0.6, 1.9};
+    const double h_other = 0.25 * other.mu * pow(other.dx, 3) / other.kT;
+    if (check("overdamped trapezoidal", h_other, other, 0, 1.0, 0, 24000, &r2_hooke) ||
+        check("overdamped em", 0.25, unit, 1, 1.0, 4.0, 16000, &r2_fene))
       return 1;
     TEST_END();
   }
-  if (check("exp", 1.0, hooke, 0, 1.0, 0, 12000, &r2_hooke) ||
-      check("exp", 1.0, fene, 1, 1.0, 4.0, 8000, &r2_fene) ||
-      check("fdt", 1.0, hooke, 0, 1.0, 0, 1500, &r2_fdt))
+  if (check("exp", 1.0, unit, 0, 1.0, 0, 12000, &r2_hooke) ||
+      check("exp", 1.0, unit, 1, 1.0, 4.0, 8000, &r2_fene) ||
+      check("fdt", 1.0, unit, 0, 1.0, 0, 1500, &r2_fdt))
     return 1;
   /* Hookean at kT/K = 1: <r^2> = 3; fdt's particles diffuse too little at this step */
   CHECK(r2_fdt < 0.5 * 3.0,

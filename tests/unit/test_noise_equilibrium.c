@@ -1,5 +1,8 @@
 /* Equilibrium covariance of the fluctuating fluid (DESIGN.md §5, issue "noise"):
- * the per-node variance equals C0 (1/3N) sum_k tr P_k (not 2/3) for no, steady and
+ * the per-node variance equals C0 (1/3N) sum_k tr P_k (not 2/3), which is
+ * equipartition (k_B T / 2 per degree of freedom, counted here independently), at
+ * unit constants and at dx, rho, k_B T != 1 (so a wrong power of one cannot pass), for
+ * no, steady and
  * oscillatory shear, across remaps (also a remap every two steps), at
  * a_max h = 0.01, 1, 100, 1e4, for the scheme given on the command line (fdt or exp).
  *
@@ -23,17 +26,30 @@ typedef struct {
   const char *shear, *label;
   long steps;
   int n;
+  bool units; /* dx, rho, k_B T other than 1 (C0 = k_B T / (rho dx^3) = 2.4) */
 } noise_case;
 
+static const noise_units one = {1.0, 1.0, 1.0}, other = {0.7, 2.3, 1.9};
+
+/* Equipartition, independently of the code's C0 and mode sums: each real degree of
+ * freedom of the discrete field holds k_B T / 2, so 2 E / (3 N^3) = k_B T f / (3 N^3)
+ * with f = 3 N^3 - (N^3 - z) - 3 — one constraint per mode with d != 0, k = 0 held —
+ * where z counts the modes with d = 0 (every m_j in {0, N/2}: 8 for even N, 1 for odd),
+ * at any strain (d_1 = 0 there, so the shear does not move them). */
+static double equipartition(int n, double kT) {
+  const double n3 = (double)n * n * n, z = n % 2 == 0 ? 8.0 : 1.0;
+  return kT * (2.0 * n3 + z - 3.0) / (3.0 * n3);
+}
+
 /* The same scene at zero temperature: the deterministic part of the flow. */
-static int twin(selm_scene *sc, int n, double ah, const char *shear, long steps) {
+static int twin(selm_scene *sc, noise_units u, int n, double ah, const char *shear,
+                long steps) {
   char text[1024];
-  snprintf(
-      text, sizeof text,
-      "units: reduced\ngrid: {N: %d, dx: 1.0}\nfluid: {viscosity: %.17g, density: 1.0}\n"
-      "shear: %s\nintegrator: {method: imex, table: ARK324L2SA, step: 1.0}\n"
-      "run: {steps: %ld}\nfft: {planner: estimate}\n",
-      n, ah / 12.0, shear, steps);
+  snprintf(text, sizeof text,
+           "units: reduced\ngrid: {N: %d, dx: %.17g}\nfluid: {viscosity: %.17g, "
+           "density: %.17g}\nshear: %s\nintegrator: {method: imex, table: ARK324L2SA, "
+           "step: 1.0}\nrun: {steps: %ld}\nfft: {planner: estimate}\n",
+           n, u.dx, u.rho * ah * u.dx * u.dx / 12.0, u.rho, shear, steps);
   return selm_scene_parse("twin", text, strlen(text), sc);
 }
 
@@ -69,40 +85,47 @@ int main(int argc, char **argv) {
              *fast = "{protocol: steady, rate: 0.5}";
   /* Slowly decorrelating cases (a_max h = 0.01: tau ~ 100 steps) get more steps. */
   const noise_case cases[] = {
-      {0.01, none, "none", 30000, 8},
-      {1, none, "none", 6000, 8},
-      {100, none, "none", 4000, 8},
-      {1e4, none, "none", 4000, 8},
-      {0.01, steady, "steady", 30000, 8},
-      {1, steady, "steady", 6000, 8},
-      {100, steady, "steady", 4000, 8},
-      {1e4, steady, "steady", 4000, 8},
-      {0.01, osc, "oscillatory", 30000, 8},
-      {1, osc, "oscillatory", 6000, 8},
-      {100, osc, "oscillatory", 4000, 8},
-      {1e4, osc, "oscillatory", 4000, 8},
-      {0.01, fast, "remap/2 steps", 30000, 8},
-      {1, fast, "remap/2 steps", 6000, 8},
-      {100, fast, "remap/2 steps", 4000, 8},
-      {1e4, fast, "remap/2 steps", 4000, 8},
-      {1, none, "none, N = 9", 6000, 9},
-      {1, fast, "remap/2 steps, N = 9", 6000, 9},
+      {0.01, none, "none", 30000, 8, false},
+      {1, none, "none", 6000, 8, false},
+      {100, none, "none", 4000, 8, false},
+      {1e4, none, "none", 4000, 8, false},
+      {0.01, steady, "steady", 30000, 8, false},
+      {1, steady, "steady", 6000, 8, false},
+      {100, steady, "steady", 4000, 8, false},
+      {1e4, steady, "steady", 4000, 8, false},
+      {0.01, osc, "oscillatory", 30000, 8, false},
+      {1, osc, "oscillatory", 6000, 8, false},
+      {100, osc, "oscillatory", 4000, 8, false},
+      {1e4, osc, "oscillatory", 4000, 8, false},
+      {0.01, fast, "remap/2 steps", 30000, 8, false},
+      {1, fast, "remap/2 steps", 6000, 8, false},
+      {100, fast, "remap/2 steps", 4000, 8, false},
+      {1e4, fast, "remap/2 steps", 4000, 8, false},
+      {1, none, "none, N = 9", 6000, 9, false},
+      {1, fast, "remap/2 steps, N = 9", 6000, 9, false},
+      {1, none, "none, units", 6000, 8, true},
+      {100, steady, "steady, units", 4000, 8, true},
+      {1, osc, "oscillatory, units", 6000, 8, true},
+      {1, fast, "remap/2 steps, N = 9, units", 6000, 9, true},
   };
-  printf("scheme %s, C0 = 1; variance per node and component (4 SE criterion)\n", scheme);
+  printf("scheme %s; 2E / 3N^3 = k_B T f / 3N^3 (C0 = 1, or dx = 0.7, rho = 2.3, "
+         "k_B T = 1.9: 'units'); 4 SE criterion\n",
+         scheme);
   printf("%-22s %8s %10s %10s %9s %7s %7s %7s %8s\n", "shear", "a_max h", "measured",
          "expected", "ratio", "SE/exp", "tau", "z", "remaps");
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
     const noise_case *k = &cases[c];
     selm_scene sc;
     selm_sim sim;
-    REQUIRE_OK(
-        noise_scene(&sc, k->n, k->ah, k->shear, scheme, k->steps, 11 + (unsigned)c));
+    const noise_units u = k->units ? other : one;
+    REQUIRE_OK(noise_scene_units(&sc, u, k->n, k->ah, k->shear, scheme, k->steps,
+                                 11 + (unsigned)c));
     REQUIRE_OK(selm_sim_create(&sc, 0.0, &sim));
     const bool forced = k->shear == osc;
     selm_scene tsc;
     selm_sim tsim;
     if (forced) {
-      REQUIRE_OK(twin(&tsc, k->n, k->ah, k->shear, k->steps));
+      REQUIRE_OK(twin(&tsc, u, k->n, k->ah, k->shear, k->steps));
       REQUIRE_OK(selm_sim_create(&tsc, 0.0, &tsim));
     }
     const size_t len = 3 * sim.fluid.lat.nspec;
@@ -128,9 +151,15 @@ int main(int argc, char **argv) {
     REQUIRE_OK(selm_stats_summarize(v, (size_t)k->steps, &st));
     double bmean, bse;
     REQUIRE_OK(selm_stats_batch_means(v, (size_t)k->steps, 10, &bmean, &bse));
-    const double se =
-        fmax(fmax(st.se, bse), model_se(&sim, sc.integrator.step, k->steps));
-    const double expect = selm_thermal_node_variance(&sim.noise.th, &sim.fluid, 0.0);
+    const double dx3 = u.dx * u.dx * u.dx;
+    const double se = fmax(fmax(st.se, bse),
+                           u.rho * dx3 * model_se(&sim, sc.integrator.step, k->steps));
+    const double expect = equipartition(k->n, u.kT);
+    /* the code's own sum C0 (1/3N) sum_k tr P_k, times rho dx^3, is the same number */
+    const double code =
+        u.rho * dx3 * selm_thermal_node_variance(&sim.noise.th, &sim.fluid, 0.0);
+    CHECK(fabs(code - expect) <= 1e-12 * expect,
+          "%s: C0 (1/3N) sum tr P = %.15g, equipartition %.15g", k->label, code, expect);
     const double z = (st.mean - expect) / se;
     printf("%-22s %8g %10.5f %10.5f %9.5f %7.4f %7.1f %7.2f %8ld\n", k->label, k->ah,
            st.mean, expect, st.mean / expect, se / expect, st.tau, z, sim.remaps);

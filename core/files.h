@@ -1,0 +1,24 @@
+/* Files a run reads and writes: whole-file reads of regular files, whether two paths
+ * name one file, and whether a path may be (over)written by an output. */
+#ifndef SELM_FILES_H
+#define SELM_FILES_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Read the regular file at path into a NUL-terminated *text of *len bytes (free it).
+ * A path that cannot be opened, or that is a directory or a device, is SELM_EINVAL
+ * with a message naming it and what (e.g. "the scene file"). */
+int selm_file_read(const char *path, const char *what, char **text, size_t *len);
+
+/* Do a and b name the same file? Existing files are compared by device and inode;
+ * a path that does not exist yet by its resolved directory and its name. */
+bool selm_file_same(const char *a, const char *b);
+
+/* May path be written as an output? Not if it exists and is not a regular file
+ * (a directory, a device: whatever the force), not if its directory is missing or
+ * not writable. On failure the message names path as what ("the output file") and
+ * says why; the caller adds the scene's file, line and key where it has them. */
+int selm_file_check_writable(const char *path, const char *what);
+
+#endif

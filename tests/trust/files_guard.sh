@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# No file is lost to a run's outputs (docs/output-format.md, "Status and file life
+# cycle"): the output or checkpoint may not be the scene, a directory or a special
+# file (whatever --force says); a killed run's .part and an earlier run's checkpoint
+# are not replaced without --force; each refusal exits 2 before any work, naming the
+# file, and leaves everything as it was.
+#   files_guard.sh SELM
+set -euo pipefail
+selm=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+cat > s.yaml <<'EOF'
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 0
+shear: {protocol: steady, rate: 0.1}
+integrator: {method: imex, step: 0.1}
+run: {duration: 1}
+output: {every: 0.5}
+checkpoint: {every: 0.5}
+fft: {planner: estimate}
+EOF
+scene_sum=$(md5sum < s.yaml)
+
+# refused SUBSTRING ARGS...: selm exits 2 with SUBSTRING on stderr
+refused() {
+  local want=$1 code=0
+  shift
+  "$selm" "$@" 2> err.txt > /dev/null || code=$?
+  [ $code -eq 2 ] || fail "selm $* exited $code, expected 2: $(cat err.txt)"
+  grep -qF -- "$want" err.txt || fail "selm $*: stderr lacks '$want': $(cat err.txt)"
+  [ "$(md5sum < s.yaml)" = "$scene_sum" ] || fail "selm $* changed the scene"
+  echo "refused: selm $*: $(cat err.txt)"
+}
+
+refused "would overwrite the scene file" run s.yaml -o s.yaml --force
+mkdir d
+refused "cannot be a directory" run s.yaml -o d --force
+[ -z "$(ls d)" ] && [ ! -e d.part ] || fail "a refused run wrote next to the directory"
+mkfifo pipe
+refused "cannot be a device or special file" run s.yaml -o pipe --force
+[ -p pipe ] || fail "the pipe was replaced"
+sed 's/^checkpoint: {every: 0.5}/checkpoint: {every: 0.5, file: c.yaml}/' s.yaml > c.yaml
+cp c.yaml c_orig.yaml
+refused "would overwrite the scene file" run c.yaml -o out.h5
+cmp c.yaml c_orig.yaml || fail "checkpoint.file: c.yaml changed its scene"
+refused "would overwrite the scene file" check c.yaml
+[ ! -e out.h5 ] && [ ! -e out.h5.part ] || fail "a refused run left an output"
+
+# A killed run's .part, then an earlier run's checkpoint: kept without --force.
+echo "left by a kill" > out.h5.part
+refused "left by a run that was killed" run s.yaml -o out.h5
+[ "$(cat out.h5.part)" = "left by a kill" ] || fail "the .part was touched"
+rm out.h5.part
+"$selm" run s.yaml -o first.h5 -q
+[ -f first.h5.ckpt ] || fail "the run left no final checkpoint"
+rm first.h5
+ckpt_sum=$(md5sum < first.h5.ckpt)
+refused "continue that run with --resume first.h5.ckpt" run s.yaml -o first.h5
+[ "$(md5sum < first.h5.ckpt)" = "$ckpt_sum" ] || fail "the checkpoint was touched"
+"$selm" run s.yaml -o first.h5 -q --resume first.h5.ckpt ||
+  fail "resuming from the run's own checkpoint was refused"
+"$selm" run s.yaml -o first.h5 -q --force || fail "--force did not start again"
+refused "writes nothing" check s.yaml -o x.h5
+echo "every refusal left the files as they were"
