@@ -1,4 +1,5 @@
-/* The interaction library (DESIGN.md §7): for every kind, the forces equal minus the
+/* The interaction library (DESIGN.md §7): for every kind, the energy is the formula
+ * of DESIGN.md §7 (computed here independently), the forces equal minus the
  * central finite-difference gradient of the energy and sum to zero, the virial is
  * sum r (x) f, and a structure's forces do not depend on where it sits: translated,
  * straddling the periodic and Lees-Edwards boundaries, with particles in other
@@ -93,6 +94,62 @@ static void check_kind(selm_ix_kind kind, const selm_lattice *lat) {
   selm_ix_list_free(&l);
 }
 
+static double dist(const double *a, const double *b) {
+  return sqrt(pow(a[0] - b[0], 2) + pow(a[1] - b[1], 2) + pow(a[2] - b[2], 2));
+}
+
+/* The energies against DESIGN.md §7's formulas, written out here, at random
+ * configurations (F = -grad E alone holds for any E, of either sign): harmonic
+ * K/2 (r - l)^2, FENE -K r0^2/2 log(1 - r^2/r0^2), tangent bending K/2 |t1 - t2|^2
+ * (t the unit tangents of the triple), Gaussian well -sigma^2 K exp(-(r - r0)^2 /
+ * 2 sigma^2), cosine angle -K cos(theta - theta0) with theta at the middle member. */
+static void check_energies(void) {
+  const double params[5][4] = {{2.0, 0.8, 0, 0},
+                               {1.5, 2.0, 0, 0},
+                               {0.7, 0, 0, 0},
+                               {1.2, 0.9, 0.3, 0.9},
+                               {0.9, 1.2, 0, 0}};
+  double worst[SELM_IX_KINDS] = {0};
+  for (int trial = 0; trial < 50; trial++) {
+    double x[9], f[9];
+    for (int i = 0; i < 9; i++) x[i] = 0.6 * (urand() - 0.5) + (i == 3 ? 0.5 : 0.0);
+    const double r01 = dist(x, x + 3);
+    double t1[3], t2[3], u[3], v[3], tt = 0, cosang = 0;
+    for (int c = 0; c < 3; c++) {
+      t1[c] = (x[3 + c] - x[c]) / r01;
+      t2[c] = (x[6 + c] - x[3 + c]) / dist(x + 3, x + 6);
+      u[c] = (x[c] - x[3 + c]) / r01;                    /* middle member 1 to member 0 */
+      v[c] = (x[6 + c] - x[3 + c]) / dist(x + 3, x + 6); /* and to member 2 */
+      tt += pow(t1[c] - t2[c], 2);
+      cosang += u[c] * v[c];
+    }
+    const double *p;
+    double want[SELM_IX_KINDS];
+    p = params[SELM_IX_HARMONIC];
+    want[SELM_IX_HARMONIC] = 0.5 * p[0] * pow(r01 - p[1], 2);
+    p = params[SELM_IX_FENE];
+    want[SELM_IX_FENE] = -0.5 * p[0] * p[1] * p[1] * log(1 - r01 * r01 / (p[1] * p[1]));
+    p = params[SELM_IX_BENDING];
+    want[SELM_IX_BENDING] = 0.5 * p[0] * tt;
+    p = params[SELM_IX_WELL];
+    want[SELM_IX_WELL] =
+        -p[2] * p[2] * p[0] * exp(-pow(r01 - p[1], 2) / (2 * p[2] * p[2]));
+    p = params[SELM_IX_ANGLE];
+    want[SELM_IX_ANGLE] = -p[0] * cos(acos(cosang) - p[1]);
+    for (int k = 0; k < SELM_IX_KINDS; k++) {
+      double e = NAN;
+      CHECK(selm_ix_eval((selm_ix_kind)k, params[k], x, f, &e), "%s: not evaluated",
+            selm_ix_name((selm_ix_kind)k));
+      worst[k] = fmax(worst[k], fabs(e - want[k]) / fmax(fabs(want[k]), 1e-3));
+    }
+  }
+  for (int k = 0; k < SELM_IX_KINDS; k++) {
+    printf("%-14s energy vs formula: %.2e\n", selm_ix_name((selm_ix_kind)k), worst[k]);
+    CHECK(worst[k] < 1e-12, "%s: the energy is not DESIGN.md's formula (%.3e)",
+          selm_ix_name((selm_ix_kind)k), worst[k]);
+  }
+}
+
 static void check_fene_limit(const selm_lattice *lat) {
   selm_ix_list l;
   selm_ix_list_init(&l, SELM_IX_FENE);
@@ -132,6 +189,7 @@ int main(void) {
   selm_lattice lat;
   REQUIRE_OK(selm_lattice_init(&lat, n, 0.5));
   for (int k = 0; k < SELM_IX_KINDS; k++) check_kind((selm_ix_kind)k, &lat);
+  check_energies();
   check_fene_limit(&lat);
   check_breaking(&lat);
   TEST_END();

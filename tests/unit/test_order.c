@@ -1,8 +1,9 @@
 /* Observed temporal order of the ARKStep IMEX tables on Kelvin shearing modes
  * (DESIGN.md §11): within 0.2 of 3, 4, 5 for ARK324L2SA, ARK436L2SA, ARK548L2SA on a
- * non-stiff problem; stable in a stiff one (a_max h >= 100), whose observed order is
- * printed (order reduction towards the tables' stage order is expected). The
- * reference is the semi-discrete exact solution (tests/reference.c). */
+ * non-stiff problem; stable in a stiff one (a_max h >= 100), oscillatory Lees-Edwards
+ * flow, whose observed order is reduced towards the tables' stage order 2 but must be
+ * at least 1.8, and which a finer step follows to 1e-5. The reference is the
+ * semi-discrete exact solution (tests/reference.c). */
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -13,6 +14,9 @@
 #include "reference.h"
 #include "sim.h"
 #include "testing.h"
+
+/* The least observed order in the stiff regime (stage order 2, less a margin). */
+#define STIFF_ORDER_MIN 1.8
 
 typedef struct {
   int n[3];
@@ -118,9 +122,23 @@ int main(void) {
       CHECK(isfinite(err[i]) && err[i] < 1.0,
             "%s unstable at a_max h = %.0f (error %.3e)", tables[k], amax_h[i], err[i]);
     }
-    printf(
-        "\n    observed order in the stiff regime: %.2f, %.2f (reported, not required)\n",
-        log2(err[0] / err[1]), log2(err[1] / err[2]));
+    const double order = log2(err[1] / err[2]);
+    printf("\n    observed order in the stiff regime: %.2f, %.2f (at least %.1f, at most "
+           "the table's)\n",
+           log2(err[0] / err[1]), order, STIFF_ORDER_MIN);
+    /* Order reduction takes the tables towards their stage order 2 (2.3-2.7 here), but
+     * an error that does not fall with h (a wrong forcing: order 0) fails. */
+    CHECK(order >= STIFF_ORDER_MIN && order <= expected[k] + 0.2,
+          "%s: observed stiff order %.2f outside [%.1f, %d]", tables[k], order,
+          STIFF_ORDER_MIN, expected[k]);
   }
+  /* Nearer resolution (a_max h = 15), the oscillatory Lees-Edwards flow is the
+   * semi-discrete exact solution (forcing g0 omega^2 sin(omega t) times the sawtooth) to
+   * 1e-5: about 2e-6 at order 2.4 from the stiff errors; a wrong forcing is off by 0.1.
+   */
+  double amax_h;
+  const double err = run_error(&stiff, "ARK548L2SA", 256, &amax_h);
+  printf("ARK548L2SA (oscillatory, resolved): a_max h = %.1f: error %.3e\n", amax_h, err);
+  CHECK(err < 1e-5, "the resolved oscillatory flow is off by %.3e", err);
   TEST_END();
 }
