@@ -87,7 +87,8 @@ static int classify(const selm_scene *pt, const char *out, bool force,
   snprintf(ckpt, sizeof ckpt, "%s.ckpt", out);
   const bool have_out = access(out, F_OK) == 0, have_part = access(part, F_OK) == 0,
              have_ckpt = access(ckpt, F_OK) == 0;
-  *act = POINT_NEW;
+  /* Only a checkpoint left (its output deleted): the point is run again over it. */
+  *act = have_ckpt && !have_out && !have_part ? POINT_RESTART : POINT_NEW;
   if (!have_out && !have_part) return SELM_OK;
   if (force) {
     *act = POINT_RESTART;

@@ -5,7 +5,8 @@
 # points done before it untouched (same bytes, same modification time), continue the
 # interrupted point from its checkpoint, and end with every point's output and the
 # summary equal, bit for bit, to an uninterrupted sweep's. A third re-run does nothing,
-# and a changed scene is refused in a directory of another scene's points.
+# a point whose output was deleted runs again, and a changed scene is refused in a
+# directory of another scene's points.
 #   sweep_resume.sh SELM SCENE
 set -euo pipefail
 selm=$1
@@ -72,14 +73,21 @@ echo "killed twice (SIGTERM in point 1, SIGKILL in point 2): outputs and summary
 "$selm" sweep "$scene" -o run 2> rerun3.txt
 [ "$(grep -c "kept (done earlier)" rerun3.txt)" -eq 3 ] || fail "re-run 3 ran something: $(cat rerun3.txt)"
 
-# 5. another scene's points are not mistaken for this one's
+# 5. a point whose output was deleted (its checkpoint left) is run again
+rm run/point_001.h5
+"$selm" sweep "$scene" -o run 2> rerun4.txt
+grep -q "point 2/3.*restarted" rerun4.txt || fail "re-run 4 did not run point 1 again: $(cat rerun4.txt)"
+"$py" "$here/same_output.py" ref/point_001.h5 run/point_001.h5 ||
+  fail "point 1 run again differs from the uninterrupted sweep's"
+
+# 6. another scene's points are not mistaken for this one's
 sed 's/seed: 5}/seed: 6}/' "$scene" > other.yaml
 set +e; "$selm" sweep other.yaml -o run -q 2> other.txt; code=$?; set -e
 [ $code -eq 2 ] && grep -q -- "--force" other.txt ||
   fail "a different scene reused the points (exit $code): $(cat other.txt)"
 echo "a different scene is refused: $(cat other.txt)"
 
-# 6. a value the scene cannot take is rejected before any work, naming the point
+# 7. a value the scene cannot take is rejected before any work, naming the point
 sed 's/values: \[0.05, 0.1, 0.2\]/values: [0.05, -0.1]/' "$scene" > negative.yaml
 set +e; "$selm" sweep negative.yaml -o neg -q 2> neg.txt; code=$?; set -e
 [ $code -eq 2 ] && grep -q "shear.omega: must be positive.*sweep point 1" neg.txt ||
