@@ -133,9 +133,8 @@ int main(void) {
           STIFF_ORDER_MIN, expected[k]);
   }
   /* Nearer resolution (a_max h = 15), the oscillatory Lees-Edwards flow is the
-   * semi-discrete exact solution (forcing g0 omega^2 sin(omega t) times the sawtooth) to
-   * 1e-5: about 2e-6 at order 2.4 from the stiff errors; a wrong forcing is off by 0.1.
-   */
+   * semi-discrete exact solution (forcing g0 omega^2 sin(omega t) times the sawtooth)
+   * to 1e-5: 2e-6 at order 2.4 from the stiff errors; a wrong forcing is 0.1 off. */
   double amax_h;
   const double err = run_error(&stiff, "ARK548L2SA", 256, &amax_h);
   printf("ARK548L2SA (oscillatory, resolved): a_max h = %.1f: error %.3e\n", amax_h, err);
