@@ -206,7 +206,7 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
 static int check_scene(selm_scene *sc, const char *path) {
   sc->fft_planner = SELM_FFT_ESTIMATE; /* planning quality is irrelevant here */
   /* the files a run would write (an existing output is no error here) */
-  int rc = selm_run_check_files(sc, NULL, true, NULL, false);
+  int rc = selm_run_check_scene_files(sc);
   if (rc) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
     return exit_code(rc);

@@ -17,27 +17,37 @@ int selm_file_read(const char *path, const char *what, char **text, size_t *len)
   if (!fp)
     return selm_fail(SELM_EINVAL, "%s: cannot open %s: %s", path, what, strerror(errno));
   struct stat st;
-  if (fstat(fileno(fp), &st) || !S_ISREG(st.st_mode)) {
+  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
     fclose(fp);
-    return selm_fail(SELM_EINVAL, "%s: cannot read %s: %s", path, what,
-                     S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file");
+    return selm_fail(SELM_EINVAL, "%s: cannot read %s: it is a directory", path, what);
   }
-  char *buf = malloc((size_t)st.st_size + 1);
-  if (!buf) {
-    fclose(fp);
-    return selm_fail(SELM_ENOMEM, "%s: out of memory for %s of %lld bytes", path, what,
-                     (long long)st.st_size);
+  /* To the end, not to st_size: a pipe (selm check <(...), /dev/stdin) has none. */
+  char *buf = NULL;
+  size_t n = 0, cap = 0;
+  for (;;) {
+    if (n + 4096 > cap) {
+      cap = cap ? 2 * cap : 8192;
+      char *b = realloc(buf, cap + 1);
+      if (!b) {
+        free(buf);
+        fclose(fp);
+        return selm_fail(SELM_ENOMEM, "%s: out of memory reading %s", path, what);
+      }
+      buf = b;
+    }
+    const size_t got = fread(buf + n, 1, cap - n, fp);
+    n += got;
+    if (got == 0) break;
   }
-  const size_t got = fread(buf, 1, (size_t)st.st_size, fp);
   const bool bad = ferror(fp);
   fclose(fp);
   if (bad) {
     free(buf);
     return selm_fail(SELM_EIO, "%s: read error in %s", path, what);
   }
-  buf[got] = '\0';
+  buf[n] = '\0';
   *text = buf;
-  *len = got;
+  *len = n;
   return SELM_OK;
 }
 

@@ -6,9 +6,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* Read the regular file at path into a NUL-terminated *text of *len bytes (free it).
- * A path that cannot be opened, or that is a directory or a device, is SELM_EINVAL
- * with a message naming it and what (e.g. "the scene file"). */
+/* Read the file (or pipe) at path to its end into a NUL-terminated *text of *len
+ * bytes (free it). A path that cannot be opened, or that is a directory, is
+ * SELM_EINVAL with a message naming it and what (e.g. "the scene file"). */
 int selm_file_read(const char *path, const char *what, char **text, size_t *len);
 
 /* Do a and b name the same file? Existing files are compared by device and inode;

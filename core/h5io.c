@@ -32,7 +32,9 @@ int selm_h5_create(selm_h5 *h, const char *path, bool force) {
   h->part = malloc(strlen(path) + 6);
   if (!h->path || !h->part) return selm_fail(SELM_ENOMEM, "out of memory");
   sprintf(h->part, "%s.part", path);
-  h->file = H5Fcreate(h->part, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  /* Without force, not over a .part another run may have created meanwhile. */
+  h->file =
+      H5Fcreate(h->part, force ? H5F_ACC_TRUNC : H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
   if (h->file < 0) {
     free(h->path);
     free(h->part);

@@ -371,6 +371,7 @@ static int parse_output(const selm_ynode *root, selm_scene *s) {
   s->output.snapshot_every = 0;
   if (have) {
     SELM_YAML_TRY(selm_yaml_string(&o, "file", &s->output.file));
+    s->output.file_given = s->output.file != NULL;
     SELM_YAML_TRY(selm_yaml_double(&o, "every", &s->output.every));
     SELM_YAML_TRY(positive(&o, "every", s->output.every));
     SELM_YAML_TRY(selm_yaml_double(&o, "snapshot_every", &s->output.snapshot_every));
@@ -442,15 +443,13 @@ static char *resolve(const char *scene_path, const char *p) {
   return out;
 }
 
-/* An input file the scene names must be a readable regular file. */
+/* An input file the scene names must be readable, and not a directory. */
 static int readable_file(const selm_ynode *n, const char *key, const char *path) {
   struct stat st;
   if (stat(path, &st) || access(path, R_OK))
     return selm_yaml_error(n, key, "cannot read %s: %s", path, strerror(errno));
-  if (!S_ISREG(st.st_mode))
-    return selm_yaml_error(n, key, "cannot read %s: %s", path,
-                           S_ISDIR(st.st_mode) ? "it is a directory"
-                                               : "not a regular file");
+  if (S_ISDIR(st.st_mode))
+    return selm_yaml_error(n, key, "cannot read %s: it is a directory", path);
   return SELM_OK;
 }
 
@@ -795,8 +794,7 @@ static int parse_sweep(const selm_ynode *root, selm_scene *s) {
     return selm_yaml_error(&sw, "parameter", "'%s' is not a number in the scene", p);
   double base;
   SELM_YAML_TRY(selm_yaml_item_double(&at, &base));
-  s->sweep.span[0] = at.node->start_mark.index;
-  s->sweep.span[1] = at.node->end_mark.index;
+  selm_yaml_node_span(&at, &s->sweep.span[0], &s->sweep.span[1]);
   if (s->text[s->sweep.span[0]] == '&') /* each point rewrites the value's bytes */
     return selm_yaml_error(&sw, "parameter",
                            "'%s' carries an anchor (&): sweep a value without anchors "
@@ -913,7 +911,7 @@ int selm_scene_line(const selm_scene *s, const char *key) {
       if (!strncmp(s->lines[i].path, path, n) && s->lines[i].path[n] == '.')
         return s->lines[i].line;
     char *cut = strrchr(path, '.'), *item = strrchr(path, '[');
-    if (item > cut) cut = item;
+    if (item && (!cut || item > cut)) cut = item;
     if (!cut) return 0;
     *cut = '\0';
   }

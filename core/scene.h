@@ -116,6 +116,7 @@ typedef struct {
 
   struct {
     char *file;
+    bool file_given;       /* named by the scene (else the default) */
     double every;          /* time-series cadence */
     double snapshot_every; /* field snapshots; 0: only the final state */
   } output;

@@ -67,11 +67,36 @@ static int flow_too_deep(const char *text, size_t len, int max) {
   return 0;
 }
 
+/* The byte offset of a mark: libyaml counts characters, so a text with multi-byte
+ * UTF-8 gets a table of the characters' first bytes. */
+static size_t byte_at(const selm_yaml *y, yaml_mark_t m) {
+  if (!y->byte_of) return m.index;
+  return m.index <= y->nchars ? y->byte_of[m.index] : y->len;
+}
+
+static int index_characters(selm_yaml *y) {
+  size_t n = 0;
+  bool ascii = true;
+  for (size_t i = 0; i < y->len; i++) {
+    ascii &= (unsigned char)y->text[i] < 0x80;
+    n += ((unsigned char)y->text[i] & 0xC0) != 0x80;
+  }
+  if (ascii) return SELM_OK;
+  if (!(y->byte_of = malloc(sizeof *y->byte_of * (n + 1))))
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  y->nchars = 0;
+  for (size_t i = 0; i < y->len; i++)
+    if (((unsigned char)y->text[i] & 0xC0) != 0x80) y->byte_of[y->nchars++] = i;
+  y->byte_of[y->nchars] = y->len;
+  return SELM_OK;
+}
+
 int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len) {
   memset(y, 0, sizeof *y);
   y->file = label;
   y->text = text;
   y->len = len;
+  SELM_TRY(index_characters(y));
   enum { MAX_FLOW_DEPTH = 256 };
   const int deep = flow_too_deep(text, len, MAX_FLOW_DEPTH);
   if (deep)
@@ -108,6 +133,8 @@ void selm_yaml_close(selm_yaml *y) {
   y->loaded = false;
   free(y->lines);
   y->lines = NULL;
+  free(y->byte_of);
+  y->byte_of = NULL;
   y->nlines = y->cap = 0;
 }
 
@@ -294,9 +321,14 @@ int selm_yaml_pair_span(const selm_ynode *map, const char *key, size_t *start,
                         size_t *end) {
   yaml_node_pair_t *p = find_pair(map, key);
   if (!p) return SELM_YAML_ABSENT;
-  *start = yaml_document_get_node(&map->y->doc, p->key)->start_mark.index;
-  *end = yaml_document_get_node(&map->y->doc, p->value)->end_mark.index;
+  *start = byte_at(map->y, yaml_document_get_node(&map->y->doc, p->key)->start_mark);
+  *end = byte_at(map->y, yaml_document_get_node(&map->y->doc, p->value)->end_mark);
   return SELM_OK;
+}
+
+void selm_yaml_node_span(const selm_ynode *n, size_t *start, size_t *end) {
+  *start = byte_at(n->y, n->node->start_mark);
+  *end = byte_at(n->y, n->node->end_mark);
 }
 
 /* A plain (unquoted), non-null scalar's text, or an error. */
@@ -313,7 +345,7 @@ static int plain_text(const selm_ynode *v, const char *what, const char **text) 
     return fail_at(v->y, line_of(n), v->path, "has no value (expected %s)", what);
   /* A tag (!!str 1.5, !custom 2) makes the scalar something other than it reads as:
    * the loader leaves no trace of !!str, but the node then starts at its '!'. */
-  const size_t at = n->start_mark.index;
+  const size_t at = byte_at(v->y, n->start_mark);
   if (at < v->y->len && v->y->text[at] == '!') {
     const char *tag = (const char *)n->tag, *core = "tag:yaml.org,2002:";
     const bool short_form = !strncmp(tag, core, strlen(core));

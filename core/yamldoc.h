@@ -19,6 +19,8 @@ typedef struct {
   const char *file;
   const char *text; /* the source, while the document is read */
   size_t len;
+  size_t *byte_of; /* libyaml's marks count characters: their bytes (NULL: ASCII) */
+  size_t nchars;
   yaml_document_t doc;
   bool loaded;
   selm_scene_keyline *lines; /* every key read, with its line (handed to the scene) */
@@ -65,6 +67,9 @@ int selm_yaml_enum(const selm_ynode *map, const char *key, const char *const nam
 /* The node at a dotted path below map, with list items as key[i] (for example
  * "structures[0].bond.K"); SELM_YAML_ABSENT, nothing recorded, if there is none. */
 int selm_yaml_locate(const selm_ynode *map, const char *path, selm_ynode *out);
+
+/* The bytes [start, end) of node n in the text (its anchor or tag included). */
+void selm_yaml_node_span(const selm_ynode *n, size_t *start, size_t *end);
 
 /* The bytes [start, end) of map's pair key: value in the text (key to value's end);
  * SELM_YAML_ABSENT if there is no such key. */

@@ -55,6 +55,11 @@ typedef struct {
 int selm_run_check_files(const selm_scene *scene, const char *output, bool force,
                          const char *resume, bool append);
 
+/* The same for selm check: the files the scene names (output.file, checkpoint.file)
+ * must be writable, and no output may be another file of the run; nothing about
+ * existing outputs or the default output's directory; nothing for a sweep. */
+int selm_run_check_scene_files(const selm_scene *scene);
+
 /* Run the scene. stats may be NULL. Returns SELM_OK, SELM_EINVAL for a scene that
  * cannot be built (nothing written), SELM_ENUMERIC for a numerical failure (output
  * kept, marked failed), or another code. */

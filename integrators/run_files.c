@@ -24,11 +24,14 @@ static int refuse(const selm_scene *sc, const named_file *f, const char *msg) {
                 : selm_fail(SELM_EINVAL, "%s", msg);
 }
 
-int selm_run_check_files(const selm_scene *sc, const char *output, bool force,
-                         const char *resume, bool append) {
+/* The checks of selm_run_check_files; named_only: only where the scene named the file
+ * (selm check: the default output's directory is the run's business). */
+static int check_files(const selm_scene *sc, const char *output, bool force,
+                       const char *resume, bool append, bool named_only) {
+  const char *out_key = !output && sc->output.file_given ? "output.file" : NULL;
   named_file w[4] = {
-      {"", "the output file", output ? NULL : "output.file"},
-      {"", "the output's temporary file", output ? NULL : "output.file"},
+      {"", "the output file", out_key},
+      {"", "the output's temporary file", out_key},
       {"", "the checkpoint file", sc->checkpoint.file ? "checkpoint.file" : NULL},
       {"", "the checkpoint's temporary file",
        sc->checkpoint.file ? "checkpoint.file" : NULL}};
@@ -41,8 +44,8 @@ int selm_run_check_files(const selm_scene *sc, const char *output, bool force,
     snprintf(w[2].path, NAME_CAP, "%s.ckpt", out);
   snprintf(w[3].path, NAME_CAP, "%s.part", w[2].path);
   char msg[3 * NAME_CAP];
-  for (int i = 0; i < 4; i += 2)
-    if (selm_file_check_writable(w[i].path, w[i].what)) {
+  for (int i = 0; i < 4; i++)
+    if ((w[i].key || !named_only) && selm_file_check_writable(w[i].path, w[i].what)) {
       snprintf(msg, sizeof msg, "%s", selm_last_error());
       return refuse(sc, &w[i], msg);
     }
@@ -105,4 +108,14 @@ int selm_run_check_files(const selm_scene *sc, const char *output, bool force,
              f->path, f->what, f->path);
   }
   return f ? refuse(sc, f, msg) : SELM_OK;
+}
+
+int selm_run_check_files(const selm_scene *sc, const char *output, bool force,
+                         const char *resume, bool append) {
+  return check_files(sc, output, force, resume, append, false);
+}
+
+int selm_run_check_scene_files(const selm_scene *sc) {
+  /* a sweep writes its points to its directory, not to these */
+  return sc->sweep.parameter ? SELM_OK : check_files(sc, NULL, true, NULL, false, true);
 }

@@ -41,6 +41,9 @@ refused "would overwrite the scene file" run s.yaml -o s.yaml --force
 mkdir d
 refused "cannot be a directory" run s.yaml -o d --force
 [ -z "$(ls d)" ] && [ ! -e d.part ] || fail "a refused run wrote next to the directory"
+mkdir q.h5.part
+refused "temporary file cannot be a directory" run s.yaml -o q.h5 --force
+rmdir q.h5.part
 mkfifo pipe
 refused "cannot be a device or special file" run s.yaml -o pipe --force
 [ -p pipe ] || fail "the pipe was replaced"
@@ -66,4 +69,6 @@ refused "continue that run with --resume first.h5.ckpt" run s.yaml -o first.h5
   fail "resuming from the run's own checkpoint was refused"
 "$selm" run s.yaml -o first.h5 -q --force || fail "--force did not start again"
 refused "writes nothing" check s.yaml -o x.h5
+# a scene read from a pipe (not a regular file) is fine
+"$selm" check <(cat s.yaml) > /dev/null || fail "a scene from a pipe was refused"
 echo "every refusal left the files as they were"

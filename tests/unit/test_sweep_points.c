@@ -2,7 +2,8 @@
  * by value i, integers written as integers (integer keys take them), and the sweep
  * section blanked with its line breaks kept, so a point is a plain scene and every
  * message about it names the line of the user's file; a value the scene cannot take
- * is rejected naming the point. Also the log and linear ranges. */
+ * is rejected naming the point (the value found by its bytes after multi-byte UTF-8).
+ * Also the log and linear ranges. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,7 +13,8 @@
 #include "testing.h"
 
 static const char text[] =
-    "units: reduced\n"
+    "units: reduced # \u00a7 Gr\u00fc\u00dfe: libyaml's marks count characters, not "
+    "bytes\n"
     "regime: overdamped\n"
     "grid: {N: 8, dx: 1}\n"
     "sweep:\n"
