@@ -1,16 +1,21 @@
-/* Tracer diffusion: the fluctuating regime's exp noise layer at a_max h >= 10^3 against
+/* Tracer diffusion: the fluctuating regime's exp noise layer at a_max h >= 10^4 against
  * the overdamped regime (DESIGN.md §5, §6). Eight free particles diffuse in the same
- * periodic box at zero shear in both regimes; at a_min h = 15 every fluid mode relaxes
- * within a fluctuating step, so that regime must reproduce the overdamped diffusion
- * coefficient. The overdamped reference steps at h = 1 (a displacement of 0.26 dx per
- * step): its random finite difference adds a variance O(h^2) per step, which at the
- * fluctuating run's h = 100 (2.6 dx per step) would raise the MSD by 10%. D = MSD(lag)/(6
- * lag) at a lag of 5 steps, averaged over particles and all time origins; its standard
- * error comes from the integrated autocorrelation time (Geyer) of the per-origin
- * estimates, which accounts for the overlap of the windows and for the particles'
- * hydrodynamic correlation within an origin. The two must agree within 3 combined
- * standard errors (the issue's bound); Stokes-Einstein with the Hasimoto mobility of a
- * = 1.2522 dx is printed beside. */
+ * periodic box at zero shear in both regimes. At a_min h = 154 every fluid mode relaxes
+ * within a fluctuating step, and the fluctuating D approaches the overdamped one as
+ * 1/h: a mode-sum model of the exp scheme (and 10 seeds of 30000 steps, to 0.1%) puts
+ * the fluctuating MSD/(6 lag) at lag 5 below kT <M> by 1.6% at h = 100 (a_min h = 15;
+ * a fifth of it the modes' relaxation within the lag, the rest the particles' move of
+ * 2.6 dx a step, which decorrelates the next step's velocity) and by 0.24% at
+ * h = 1000, far below this test's 1% standard error (at h = 100 the default seed
+ * passed, seed 10 was 3.6 SE off). The overdamped reference steps at h = 1 (a
+ * displacement of 0.26 dx per step): its random finite difference adds a variance O(h^2)
+ * per step, which at the fluctuating run's step (2.6 dx per step at h = 100) would raise
+ * the MSD by 10%. D = MSD(lag)/(6 lag) at a lag of 5 steps, averaged over particles and
+ * all time origins; its standard error comes from the integrated autocorrelation time
+ * (Geyer) of the per-origin estimates, which accounts for the overlap of the windows and
+ * for the particles' hydrodynamic correlation within an origin. The two must agree within
+ * 3 combined standard errors (the issue's bound); Stokes-Einstein with the Hasimoto
+ * mobility of a = 1.2522 dx is printed beside. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,8 +71,8 @@ static int diffusion(const char *regime, long steps, double *D, double *se) {
 
 int main(void) {
   /* mu = rho = dx = 1: a_max = 12 (the 7-point Laplacian's largest symbol), a_min =
-   * (2 pi/16)^2; h = 100 gives a_max h = 1200 and a_min h = 15.4 */
-  const double h = 100;
+   * (2 pi/16)^2; h = 1000 gives a_max h = 12000 and a_min h = 154 */
+  const double h = 1000;
   const long steps = 3000;
   char fluct[512], over[512];
   snprintf(fluct, sizeof fluct,
