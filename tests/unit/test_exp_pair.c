@@ -5,7 +5,9 @@
  * The decay exponents A span the slow modes of a fine step (1e-9), the switch of the
  * series at A = 2 and the modes an unresolved step resamples (40). Each amplitude must
  * lie within 4e-15 of its value relative (a few roundings of double precision; the
- * differences the formulas avoid would lose up to all digits as A -> 0). */
+ * differences the formulas avoid would lose up to all digits as A -> 0). The variances
+ * and the covariance they imply are also checked against DESIGN.md §5's closed forms,
+ * evaluated here independently of the 50-digit table. */
 #include <math.h>
 
 #include "splitting.h"
@@ -53,5 +55,32 @@ int main(void) {
     }
   }
   printf("largest relative error %.1e\n", worst);
+  /* The covariances the amplitudes imply against DESIGN.md §5's closed forms, written
+   * out here in long double (direct, so only where they keep 1e-11: A >= 0.01):
+   * Var w = C0 (1 - e^{-2A}), Var W = C0 (2A - 3 + 4e^{-A} - e^{-2A}) / a^2,
+   * Cov(w, W) = C0 (1 - e^{-A})^2 / a, with a = A / h. */
+  const double h = 0.01, C0 = 2.9, As[5] = {0.01, 0.5, 2.0, 7.5, 40.0};
+  double worst_cov = 0;
+  for (int i = 0; i < 5; i++) {
+    double amp[4];
+    selm_splitting_exp_pair(As[i], h, C0, amp);
+    const long double A = As[i], a = A / h, e1 = expl(-A), e2 = expl(-2 * A);
+    const long double want[3] = {C0 * (1 - e2), C0 * (2 * A - 3 + 4 * e1 - e2) / (a * a),
+                                 C0 * (1 - e1) * (1 - e1) / a};
+    const double have[3] = {amp[0] * amp[0] + amp[1] * amp[1],
+                            amp[2] * amp[2] + amp[3] * amp[3],
+                            amp[0] * amp[2] + amp[1] * amp[3]};
+    for (int k = 0; k < 3; k++) {
+      const double rel = (double)fabsl((have[k] - want[k]) / want[k]);
+      worst_cov = fmax(worst_cov, rel);
+      CHECK(rel <= 1e-11, "A = %g: %s = %.17g, DESIGN's formula %.17Lg", As[i],
+            k == 0   ? "Var w"
+            : k == 1 ? "Var W"
+                     : "Cov(w, W)",
+            have[k], want[k]);
+    }
+  }
+  printf("covariances against DESIGN.md's closed forms: largest relative error %.1e\n",
+         worst_cov);
   TEST_END();
 }
