@@ -57,15 +57,19 @@ else()
   add_compile_options(-Wno-unknown-pragmas)
 endif()
 
-# The version string is compiled in (selm --version, HDF5 attributes).
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SELM_GIT_DESCRIBE
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SELM_GIT_DESCRIBE)
-  set(SELM_GIT_DESCRIBE "unknown")
-endif()
-configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/selm_version.h)
+# The version string is compiled in (selm --version, HDF5 attributes), with the
+# sources' git describe taken at every build (core/version.cmake).
+set(SELM_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DVERSION_IN=${CMAKE_SOURCE_DIR}/core/version.h.in
+    -DVERSION_OUT=${CMAKE_BINARY_DIR}/generated/selm_version.h
+    -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${SELM_VERSION_ARGS}
+                -P ${CMAKE_SOURCE_DIR}/core/version.cmake)
+add_custom_target(selm_version ALL
+                  COMMAND ${CMAKE_COMMAND} ${SELM_VERSION_ARGS}
+                          -P ${CMAKE_SOURCE_DIR}/core/version.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/selm_version.h
+                  COMMENT "git describe of the sources")
 
 add_subdirectory(core)
 add_subdirectory(models)

@@ -3,6 +3,7 @@
 add_library(selm_core STATIC
   error.c lattice.c symbols.c shear.c fft.c remap.c units.c
   yamldoc.c scene.c files.c h5io.c progress.c rng.c philox16.c)
+add_dependencies(selm_core selm_version)
 target_include_directories(selm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${RANDOM123_INCLUDE_DIR}
                                             ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(selm_core PUBLIC PkgConfig::FFTW3 PkgConfig::HDF5 PkgConfig::YAML
