@@ -35,6 +35,23 @@ static int read_shear(hid_t f, selm_shear *sh) {
   return selm_h5_read_attr_double(f, "/shear", "omega", &sh->omega);
 }
 
+/* The penetration depth of the oscillatory shear against the box height; none in the
+ * overdamped regime (no fluid inertia; /integrator/method "overdamped ..."). */
+static int read_penetration(hid_t f, selm_rheo_output *r) {
+  char *method = NULL;
+  double mu, rho, L[3];
+  SELM_TRY(selm_h5_read_attr_string(f, "/integrator", "method", &method));
+  const bool overdamped = !strncmp(method, "overdamped", 10);
+  free(method);
+  if (overdamped) return SELM_OK;
+  SELM_TRY(selm_h5_read_attr_double(f, "/fluid", "viscosity", &mu));
+  SELM_TRY(selm_h5_read_attr_double(f, "/fluid", "density", &rho));
+  SELM_TRY(selm_h5_read_attr_doubles(f, "/grid", "L", L, 3));
+  r->penetration = sqrt(2 * mu / (rho * r->shear.omega));
+  r->height = L[2];
+  return SELM_OK;
+}
+
 /* The fits the protocol allows, on columns col (absent ones NULL) of n rows. */
 static int fit(selm_rheo_output *r, double *const col[NCOL], size_t n, double transient) {
   const selm_shear *sh = &r->shear;
@@ -69,6 +86,7 @@ int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r
   int rc = read_shear(f, &r->shear);
   if (!rc && !(rc = selm_h5_read_attr_string(f, "/", "status", &status)))
     snprintf(r->status, sizeof r->status, "%s", status);
+  if (!rc && r->shear.kind == SELM_SHEAR_OSCILLATORY) rc = read_penetration(f, r);
   for (int c = 0; c < NCOL && !rc; c++) {
     char name[64];
     size_t m;
@@ -130,6 +148,13 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
   }
   fprintf(to, "  oscillatory shear, amplitude %g, omega %g\n", r->shear.amplitude,
           r->shear.omega);
+  if (r->penetration > 0 && r->penetration < r->height)
+    fprintf(to,
+            "  warning: the viscous penetration depth sqrt(2 mu / (rho omega)) = %.3g is "
+            "below the box height %.3g: the fluid's inertia makes the shear across the "
+            "box non-uniform and out of phase, so G' and G'' below are responses to the "
+            "imposed strain, not material moduli\n",
+            r->penetration, r->height);
   if (r->has_polymer) {
     const selm_rheo_oscillatory *p = &r->polymer;
     fprintf(to, "  polymer: from t = %g (%s), %d periods, %d blocks\n", p->t_transient,

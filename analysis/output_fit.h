@@ -17,6 +17,9 @@
 
 typedef struct {
   selm_shear shear; /* from /shear */
+  /* The viscous penetration depth sqrt(2 mu / (rho omega)) of oscillatory shear in the
+   * fluctuating regime (0 otherwise) and the box height L3 it is compared with. */
+  double penetration, height;
   char status[128]; /* the run's status attribute (truncated) */
   bool has_polymer; /* the output has a polymer stress (structures) */
   int fit_rc;       /* SELM_OK, or why there is no fit (fit_error says) */

@@ -87,7 +87,8 @@ static void scene_text(char *text, size_t size, int n, int regime, double T) {
              thermal ? "initial: {type: zero, thermal: true}\n"
                      : "initial:\n  type: modes\n  modes:\n"
                        "    - {m: [1, 0, 1], amplitude: [0.1, 0.0, -0.1]}\n");
-  /* scenes/dimers.yaml's dimers; overdamped, a FENE bond this soft (K r0^2 / 2kT =
+  /* scenes/dimers.yaml's dimers, with r0 = 100 nm below half the smallest box
+   * (152 nm at N = 27); overdamped, a FENE bond this soft (K r0^2 / 2kT =
    * 0.07) puts many of 500 bonds within one step's Brownian displacement of r0 and
    * the trapezoidal predictor fails in the first step at h = 200 (bond past r0), so
    * there the bond is a Hookean one of the same K (same relaxation time, same work
@@ -96,7 +97,7 @@ static void scene_text(char *text, size_t size, int n, int regime, double T) {
     snprintf(structures, sizeof structures,
              "structures: [{type: dimers, count: 500, seed: 2, bond: {type: %s, "
              "K: 8.9796e3%s}}]\n",
-             od ? "harmonic" : "fene", od ? "" : ", r0: 200");
+             od ? "harmonic" : "fene", od ? "" : ", r0: 100");
   snprintf(text, size,
            "units: paper\n%sgrid: {N: %d, dx: 11.25}\n"
            "fluid: {viscosity: 6.0221e5%s}\ntemperature: %g\n"

@@ -97,6 +97,8 @@ static int exit_code(int rc) {
 static void print_stats(const selm_run_stats *s) {
   const long n = s->steps - s->step0; /* steps taken by this process */
   const double per = n > 0 ? 1.0 / (double)n : 0.0;
+  /* the variates (like steps and remaps) count the whole run, also after --resume */
+  const double per_run = s->steps > 0 ? 1.0 / (double)s->steps : 0.0;
   fprintf(stderr,
           "selm: run statistics\n"
           "  method               %s\n"
@@ -118,7 +120,7 @@ static void print_stats(const selm_run_stats *s) {
           "  last step size       %.6g\n"
           "  wall time            %.3f s (%.1f steps/s)\n",
           s->remaps, s->removed_energy_max, s->ffts_step, s->ffts_step * per,
-          s->ffts_output, s->variates, s->variates * per, s->integrator.last_step,
+          s->ffts_output, s->variates, s->variates * per_run, s->integrator.last_step,
           s->wall_seconds, s->wall_seconds > 0 ? n / s->wall_seconds : 0.0);
 }
 

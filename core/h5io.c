@@ -376,6 +376,23 @@ int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, doub
   return read_attr(file, obj, name, H5T_NATIVE_DOUBLE, v);
 }
 
+int selm_h5_read_attr_doubles(hid_t file, const char *obj, const char *name, double *v,
+                              size_t n) {
+  hid_t a = H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return selm_fail(SELM_EIO, "no attribute %s on %s", name, obj);
+  hid_t sp = H5Aget_space(a);
+  const hssize_t m = H5Sget_simple_extent_npoints(sp);
+  H5Sclose(sp);
+  int rc = m == (hssize_t)n
+               ? SELM_OK
+               : selm_fail(SELM_EIO, "attribute %s on %s has %lld values, not %zu", name,
+                           obj, (long long)m, n);
+  if (!rc && H5Aread(a, H5T_NATIVE_DOUBLE, v) < 0)
+    rc = selm_fail(SELM_EIO, "cannot read attribute %s", name);
+  H5Aclose(a);
+  return rc;
+}
+
 int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *v) {
   return read_attr(file, obj, name, H5T_NATIVE_LONG, v);
 }

@@ -84,6 +84,9 @@ int selm_h5_open_read(const char *path, hid_t *file);
 /* Read a 1-D double dataset that must hold exactly n values. */
 int selm_h5_read_doubles(hid_t file, const char *path, double *v, size_t n);
 int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, double *v);
+/* An attribute of exactly n doubles (an array such as /grid/L). */
+int selm_h5_read_attr_doubles(hid_t file, const char *obj, const char *name, double *v,
+                              size_t n);
 int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *v);
 /* *v is malloc'd; the caller frees it. */
 int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char **v);

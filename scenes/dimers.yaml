@@ -1,12 +1,15 @@
 # Polymeric fluid of FENE dimers under steady shear (paper §6.1, Table 6.2), scaled
-# down to run in seconds: a 16^3 box (180 nm) with 20 dimers in water at 300 K. The
+# down to run in seconds: the paper's 36^3 box (405 nm: r0 = 200 nm must stay below
+# half the box) with 20 dimers in water at 300 K. The
 # bond lengths start from their equilibrium distribution and the fluid from an
 # equilibrium sample; the exp scheme moves the particles by the exact integral of
 # the thermal velocity, so the step can be large. Stress and orientation follow in
-# the time series (stress_xz / shear rate = polymer viscosity).
+# the time series (stress_xz / shear rate = polymer viscosity). `selm rheology` needs
+# several hundred ns of them (the stress decorrelates in ~13 ns and the fit wants 5
+# blocks of 10 such times): raise run.duration to 1000 for a fit (a few minutes).
 name: dimers
 units: paper
-grid: {N: 16, dx: 11.25}
+grid: {N: 36, dx: 11.25}
 fluid: {viscosity: 6.0221e5, density: 6.0221e2}
 temperature: 300
 shear: {protocol: steady, rate: 0.05, start: sheared}

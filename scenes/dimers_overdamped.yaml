@@ -1,23 +1,28 @@
-# The dimers scene in the overdamped regime (DESIGN.md §6, paper §4.2): the fluid
-# relaxes instantly, so there is no fluid state and the step is limited only by the
-# bonds' own relaxation time, zeta/(2K) = 6 pi mu a/(2K) = 8.9 us with the kernel's
-# radius a = 1.2522 dx: the step is a fiftieth of it, and the run 11 relaxation
-# times (dimers.yaml, which resolves the fluid's inertia, covers 20 ns).
+# FENE dimers in the overdamped regime (DESIGN.md §6, paper §4.2): the fluid relaxes
+# instantly, so there is no fluid state and the step is limited only by the bonds'
+# own relaxation, lambda ~ zeta/(4K) = 6 pi mu a/(4K) = 4.5 us with the kernel's radius
+# a = 1.2522 dx: the step is 1/20 of it, the run about 200 lambda, long enough for
+# `selm rheology` to fit eta_p and Psi_1 (a few seconds). Not the paper's r0 = 200 nm:
+# at K r0^2 / kT = 0.14 that FENE bond is so soft that most bonds sit within one
+# step's Brownian displacement of r0 and any fixed explicit step overshoots it;
+# r0 = 60 nm (K r0^2 / kT = 13, rms extension 29 nm) is a standard FENE dumbbell, below
+# half the box (90 nm). The shear rate puts it at Weissenberg number ~ 1 (dimers.yaml
+# runs the paper's dimers, with the fluid's inertia, at Wi ~ 450).
 name: dimers_overdamped
 units: paper
 regime: overdamped
 grid: {N: 16, dx: 11.25}
 fluid: {viscosity: 6.0221e5}
 temperature: 300
-shear: {protocol: steady, rate: 0.05}
+shear: {protocol: steady, rate: 2e-4}
 integrator: {method: trapezoidal, step: 200}
 noise: {seed: 1}
-run: {duration: 100000}
+run: {duration: 1000000}
 output: {file: dimers_overdamped.h5, every: 1000}
-checkpoint: {every: 50000}
+checkpoint: {every: 500000}
 structures:
   - type: dimers
     count: 20
     seed: 2
-    bond: {type: fene, K: 8.9796e3, r0: 200}
+    bond: {type: fene, K: 8.9796e3, r0: 60}
 fft: {planner: estimate}

@@ -3,7 +3,11 @@
 # amplitude 1/2 at omega = 1 / ns, water at 300 K. The bending energy of the paper
 # (6.5) has no reference angle, so the sphere starts with bending forces and every
 # bond at its rest length; the mesh relaxes to a shape where the stretching bonds
-# balance the bending (docs/structures.md, "Prestress").
+# balance the bending (docs/structures.md, "Prestress"). The run is one period; for
+# `selm rheology` raise run.duration to 25.2 (four periods, ~20 s). At omega = 1 the
+# viscous penetration depth sqrt(2 nu / omega) = 45 nm is below the box (202 nm): the
+# shear at the vesicle lags the imposed one, and the fitted G', G'' (G'' < 0 here)
+# are responses to the imposed strain, not moduli of the material (rheology warns).
 name: vesicle
 units: paper
 grid: {N: 27, dx: 7.5}
