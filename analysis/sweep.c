@@ -184,6 +184,23 @@ static const char *unit_of(char k, const selm_units *u, char *buf, size_t cap) {
   }
 }
 
+/* The unit of the swept scalar where the key fixes it (else unit_of's note). */
+static const char *value_unit(const selm_scene *sc, char *buf, size_t cap) {
+  static const struct {
+    const char *key;
+    int m, l, t;
+  } dims[] = {{"shear.omega", 0, 0, -1},      {"shear.rate", 0, 0, -1},
+              {"shear.amplitude", 0, 0, 0},   {"grid.dx", 0, 1, 0},
+              {"fluid.viscosity", 1, -1, -1}, {"fluid.density", 1, -3, 0},
+              {"integrator.step", 0, 0, 1},   {"run.duration", 0, 0, 1}};
+  const char *p = sc->sweep.parameter;
+  for (size_t i = 0; i < sizeof dims / sizeof dims[0]; i++)
+    if (!strcmp(p, dims[i].key))
+      return selm_units_text(&sc->units, dims[i].m, dims[i].l, dims[i].t, buf, cap);
+  if (!strcmp(p, "temperature")) return sc->units.temperature;
+  return unit_of('-', &sc->units, buf, cap);
+}
+
 static void summary_row(const selm_rheo_output *r, bool have, double value, int ncol,
                         double *row) {
   for (int c = 0; c < ncol; c++) row[c] = NAN;
@@ -230,7 +247,9 @@ static int write_summary(const selm_scene *base, const char *dir,
   char unit_text[32][64];
   const char *units[32];
   for (int c = 0; c < ncol; c++)
-    units[c] = unit_of(kinds[c], &base->units, unit_text[c], sizeof unit_text[c]);
+    units[c] = c == 0
+                   ? value_unit(base, unit_text[c], sizeof unit_text[c])
+                   : unit_of(kinds[c], &base->units, unit_text[c], sizeof unit_text[c]);
   char h5path[PATH_CAP + 16], csv[PATH_CAP + 16], csv_part[PATH_CAP + 24];
   snprintf(h5path, sizeof h5path, "%s/summary.h5", dir);
   snprintf(csv, sizeof csv, "%s/summary.csv", dir);

@@ -1,7 +1,6 @@
 #include "units.h"
 
 #include <stdio.h>
-
 #include <string.h>
 
 #include "error.h"
@@ -29,7 +28,8 @@ const char *selm_units_text(const selm_units *u, int m, int l, int t, char *buf,
   size_t used = 0;
   buf[0] = '\0';
   for (int k = 0; k < 3; k++) {
-    if (power[k] == 0 || used >= cap) continue;
+    /* reduced units name every base unit "1": no "1 1^-1 1^-2" */
+    if (power[k] == 0 || !strcmp(name[k], "1") || used >= cap) continue;
     const char *sep = used ? " " : "";
     used +=
         (size_t)(power[k] == 1 ? snprintf(buf + used, cap - used, "%s%s", sep, name[k])
