@@ -122,6 +122,11 @@ static void print_stats(const selm_run_stats *s) {
           s->remaps, s->removed_energy_max, s->ffts_step, s->ffts_step * per,
           s->ffts_output, s->variates, s->variates * per_run, s->integrator.last_step,
           s->wall_seconds, s->wall_seconds > 0 ? n / s->wall_seconds : 0.0);
+  if (s->bond_reach > 0) /* harmonic or Gaussian-well bonds */
+    fprintf(stderr,
+            "  bond reach           %.3g of half the box at most, %.3g%% of samples "
+            "beyond 0.9\n",
+            s->bond_reach, 100 * s->bond_near_fraction);
 }
 
 typedef struct {
@@ -200,6 +205,15 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
     print_stats(&stats);
     if (access(out, F_OK) == 0) fprintf(stderr, "selm: wrote %s\n", out);
   }
+  /* shown also with -q: it says whether the stress can be trusted */
+  if (stats.bond_near_fraction > 0)
+    fprintf(
+        stderr,
+        "selm: warning: %.3g%% of the bond samples (bonds x rows) came within 10%% of "
+        "half the box (largest reach %.3g): a bond longer than half the box is "
+        "taken by its other image, which falsifies its force and the stress "
+        "(enlarge the box; docs/structures.md)\n",
+        100 * stats.bond_near_fraction, stats.bond_reach);
   return exit_code(rc);
 }
 

@@ -323,6 +323,10 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
       selm_stress_orientation(&sim->structures, &f->lat, s, X, r->is_dimers, M, &count);
       for (int q = 0; q < 6; q++) row[k++] = M[3 * ij[q][0] + ij[q][1]];
     }
+    r->bond_reach =
+        fmax(r->bond_reach, selm_structures_bond_reach(&sim->structures, &f->lat, s, X,
+                                                       SELM_BOND_REACH_NEAR,
+                                                       &r->bonds_near, &r->bonds_seen));
     SELM_TRY(selm_h5_frames_append(&r->positions, X));
     SELM_TRY(append_events(r, sim));
   }
@@ -372,6 +376,8 @@ static int write_stats(selm_record *r, const selm_run_stats *st) {
   SELM_TRY(selm_h5_attr_long(h, g, "particles", st->particles));
   SELM_TRY(selm_h5_attr_long(h, g, "bond_breaks", st->bond_breaks));
   SELM_TRY(selm_h5_attr_long(h, g, "fene_retries", st->fene_retries));
+  SELM_TRY(selm_h5_attr_double(h, g, "bond_reach_max", st->bond_reach));
+  SELM_TRY(selm_h5_attr_double(h, g, "bond_reach_near_fraction", st->bond_near_fraction));
   SELM_TRY(selm_h5_attr_long(h, g, "ffts_step", st->ffts_step));
   SELM_TRY(selm_h5_attr_long(h, g, "ffts_output", st->ffts_output));
   SELM_TRY(selm_h5_attr_double(h, g, "wall_seconds", st->wall_seconds));

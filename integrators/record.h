@@ -10,19 +10,24 @@
 #include "run.h"
 #include "sim.h"
 
+/* A bond reach above this fraction of half the box counts as near it. */
+#define SELM_BOND_REACH_NEAR 0.9
+
 typedef struct {
   selm_h5 h5;
-  selm_h5_series series;    /* /timeseries */
-  selm_h5_series snap_meta; /* /fields: t, strain, ... per snapshot */
-  selm_h5_frames velocity;  /* /fields/velocity */
-  selm_h5_frames positions; /* /particles/positions, with each row (structures) */
-  selm_h5_series breaks;    /* /events/bond_breaks */
-  double *xyz;              /* one snapshot in output layout */
-  unsigned char *is_dimers; /* per scene structure (NULL: no dimers) */
-  int ncol;                 /* time-series columns */
-  bool append;              /* an earlier output continued: never deleted */
-  long ffts;                /* FFTs spent on output */
-  long last_row_step;       /* the step of the last row written by this run, or -1 */
+  selm_h5_series series;       /* /timeseries */
+  selm_h5_series snap_meta;    /* /fields: t, strain, ... per snapshot */
+  selm_h5_frames velocity;     /* /fields/velocity */
+  selm_h5_frames positions;    /* /particles/positions, with each row (structures) */
+  selm_h5_series breaks;       /* /events/bond_breaks */
+  double *xyz;                 /* one snapshot in output layout */
+  unsigned char *is_dimers;    /* per scene structure (NULL: no dimers) */
+  int ncol;                    /* time-series columns */
+  bool append;                 /* an earlier output continued: never deleted */
+  long ffts;                   /* FFTs spent on output */
+  long last_row_step;          /* the step of the last row written by this run, or -1 */
+  double bond_reach;           /* largest selm_structures_bond_reach over the rows */
+  long bonds_near, bonds_seen; /* bond samples (bonds x rows) beyond 0.9, and all */
 } selm_record;
 
 /* A new output file, or (append) an earlier output continued at the simulation's

@@ -27,6 +27,9 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   st->particles = (long)sim->structures.np;
   st->bond_breaks = sim->breaks_total;
   st->fene_retries = sim->fene_retries;
+  st->bond_reach = rec->bond_reach;
+  st->bond_near_fraction =
+      rec->bonds_seen ? (double)rec->bonds_near / (double)rec->bonds_seen : 0.0;
   st->rhs_explicit = sim->sys.n_explicit;
   st->rhs_implicit = sim->sys.n_implicit;
   st->linear_solves = sim->sys.n_solves;

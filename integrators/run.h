@@ -39,6 +39,8 @@ typedef struct {
   long checkpoints;            /* checkpoint files written */
   long step0;                  /* the step the run started from */
   long particles, bond_breaks, fene_retries; /* structures */
+  double bond_reach; /* largest bond reach over the rows (selm_structures_bond_reach) */
+  double bond_near_fraction; /* of the bond samples of the rows, those beyond 0.9 */
   double wall_seconds;
   double t_final;
   char method[96];

@@ -60,6 +60,28 @@ int selm_structures_forces(const selm_structures *s, const selm_lattice *lat,
   return rc;
 }
 
+double selm_structures_bond_reach(const selm_structures *s, const selm_lattice *lat,
+                                  double strain, const double *X, double near,
+                                  long *beyond, long *bonds) {
+  /* not FENE: its r < r0 < L/2 (checked at build) cannot wrap */
+  static const selm_ix_kind pairs[2] = {SELM_IX_HARMONIC, SELM_IX_WELL};
+  double reach = 0;
+  for (int k = 0; k < 2; k++) {
+    const selm_ix_list *l = &s->ix[pairs[k]];
+    for (size_t n = 0; n < l->n; n++) {
+      if (!l->alive[n]) continue;
+      double x[6], r = 0;
+      selm_ix_members(l, n, lat, strain, X, x);
+      for (int c = 0; c < 3; c++)
+        r = fmax(r, fabs(x[3 + c] - x[c]) / (0.5 * lat->len[c]));
+      reach = fmax(reach, r);
+      *beyond += r > near;
+      ++*bonds;
+    }
+  }
+  return reach;
+}
+
 int selm_structures_check(const selm_structures *s, const selm_lattice *lat,
                           double strain, const double *X, selm_ix_violation *viol) {
   const selm_ix_list *l = &s->ix[SELM_IX_FENE];

@@ -44,6 +44,15 @@ int selm_structures_forces(const selm_structures *s, const selm_lattice *lat,
 int selm_structures_check(const selm_structures *s, const selm_lattice *lat,
                           double strain, const double *X, selm_ix_violation *viol);
 
+/* The bonds' reach at X: the largest |r_c| / (L_c / 2) over the minimum-image vectors
+ * r of the harmonic and Gaussian-well bonds (a FENE bond's r0 is below half the box).
+ * It is at most 1; near 1 a bond may be longer than half the box and taken by its
+ * other image (a harmonic bond has no maximum length). 0 without such bonds. Adds the
+ * number of these bonds to *bonds and of those whose reach exceeds near to *beyond. */
+double selm_structures_bond_reach(const selm_structures *s, const selm_lattice *lat,
+                                  double strain, const double *X, double near,
+                                  long *beyond, long *bonds);
+
 /* Break the gaussian_well bonds stretched beyond their break distance, and with each
  * the angle terms that span it; on_break is called for each. Returns the count. */
 int selm_structures_break(selm_structures *s, const selm_lattice *lat, double strain,

@@ -13,10 +13,10 @@ set_tests_properties(kill_resume_breaks PROPERTIES LABELS trust ENVIRONMENT OMP_
 add_test(NAME files_guard
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/files_guard.sh $<TARGET_FILE:selm>)
 set_tests_properties(files_guard PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
-# selm rheology warns when the viscous penetration depth is below the box height.
-add_test(NAME rheology_warning
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rheology_warning.sh $<TARGET_FILE:selm>)
-set_tests_properties(rheology_warning PROPERTIES LABELS "rheology;trust"
+# Warnings about numbers not to trust, when they apply and only then: selm rheology's
+# (penetration depth below the box height), selm run's (bonds near half the box).
+add_test(NAME warnings COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/warnings.sh $<TARGET_FILE:selm>)
+set_tests_properties(warnings PROPERTIES LABELS "rheology;trust"
                      ENVIRONMENT OMP_NUM_THREADS=1)
 # A checkpoint is refused by another scene (other structures, another temperature).
 add_test(NAME resume_mismatch

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The warnings about numbers that cannot be trusted, given when they apply and only
+# then: selm rheology's, when oscillatory shear in the fluctuating regime has a
+# viscous penetration depth sqrt(2 mu / (rho omega)) below the box height (the fitted
+# moduli are then the response to the imposed strain, not material moduli); selm
+# run's, when bonds come within 10% of half the box (one longer is taken by its other
+# image).
+#   warnings.sh SELM
+set -euo pipefail
+selm=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+# scene OMEGA STEP: an 8^3 box of height 8 (mu = rho = 1), two periods
+scene() {
+  local duration
+  duration=$(awk -v w="$1" 'BEGIN { printf "%.10g", 4 * atan2(0, -1) / w }')
+  cat <<EOT
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 0
+shear: {protocol: oscillatory, amplitude: 0.5, omega: $1}
+integrator: {method: imex, step: $2}
+run: {duration: $duration}
+output: {every: $2}
+fft: {planner: estimate}
+EOT
+}
+scene 2 0.0314159265358979 > fast.yaml # depth 1 < 8
+scene 0.01 6.28318530717959 > slow.yaml # depth 14 > 8
+for s in fast slow; do
+  "$selm" run $s.yaml -o $s.h5 -q
+  "$selm" rheology $s.h5 > $s.txt || fail "no fit of $s.h5: $(cat $s.txt)"
+done
+grep -q "warning: the viscous penetration depth .* = 1 is below the box height 8" fast.txt ||
+  fail "no warning at depth 1 in a box of 8: $(cat fast.txt)"
+! grep -q "warning" slow.txt || fail "a warning at depth 14 in a box of 8: $(cat slow.txt)"
+echo "warned at depth 1 (box 8), not at depth 14"
+
+# bonds K: overdamped Hookean dumbbells in a box of half-width 4, sigma = sqrt(kT/K)
+bonds() {
+  cat <<EOT
+units: reduced
+regime: overdamped
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1}
+temperature: 1
+integrator: {method: trapezoidal, step: 0.5}
+noise: {seed: 2}
+run: {steps: 200}
+output: {every: 5}
+structures: [{type: dimers, count: 8, seed: 1, bond: {type: harmonic, K: $1, rest: 0}}]
+fft: {planner: estimate}
+EOT
+}
+bonds 0.05 > soft.yaml # sigma 4.5: past half the box
+bonds 5 > stiff.yaml   # sigma 0.45
+"$selm" run soft.yaml -o soft.h5 -q 2> soft.txt
+"$selm" run stiff.yaml -o stiff.h5 -q 2> stiff.txt
+grep -q "warning: .* of the bond samples .* came within 10% of half the box" soft.txt ||
+  fail "no warning for bonds of sigma 4.5 in a box of half-width 4: $(cat soft.txt)"
+! grep -q "warning" stiff.txt || fail "a warning for bonds of sigma 0.45: $(cat stiff.txt)"
+/usr/bin/python3 - <<'EOT' || fail "bond_reach_* in /run_statistics"
+import h5py, sys
+soft = h5py.File("soft.h5")["run_statistics"].attrs
+stiff = h5py.File("stiff.h5")["run_statistics"].attrs
+ok = soft["bond_reach_near_fraction"] > 0.01 and 0.9 < soft["bond_reach_max"] <= 1
+ok = ok and stiff["bond_reach_near_fraction"] == 0 and stiff["bond_reach_max"] < 0.9
+print("soft:", soft["bond_reach_max"], soft["bond_reach_near_fraction"],
+      "stiff:", stiff["bond_reach_max"], stiff["bond_reach_near_fraction"])
+sys.exit(0 if ok else 1)
+EOT
+echo "warned for bonds past half the box, not for short ones"
