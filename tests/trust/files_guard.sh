@@ -7,10 +7,7 @@
 #   files_guard.sh SELM
 set -euo pipefail
 selm=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/common.sh"
 
 cat > s.yaml <<'EOF'
 units: reduced

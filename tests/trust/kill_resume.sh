@@ -9,9 +9,7 @@ selm=$1
 scene=$2
 py=/usr/bin/python3
 here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$0")/common.sh"
 
 start=$(date +%s.%N)
 "$selm" run "$scene" -o ref.h5 -q

@@ -9,12 +9,9 @@
 set -euo pipefail
 selm=$1
 scene=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 dir=$(cd "$(dirname "$scene")" && pwd)
-cp "$dir"/*.yaml "$work"/
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/common.sh"
+cp "$dir"/*.yaml .
 name=$(basename "$scene")
 set +e; timeout -s TERM 1 "$selm" run "$name" -o out.h5 -q 2> /dev/null; set -e
 [ -f out.h5.ckpt ] || fail "the stopped run left no checkpoint"

@@ -8,10 +8,7 @@
 #   warnings.sh SELM
 set -euo pipefail
 selm=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/common.sh"
 
 # scene OMEGA STEP: an 8^3 box of height 8 (mu = rho = 1), two periods
 scene() {
