@@ -362,22 +362,10 @@ int selm_h5_read_doubles(hid_t file, const char *path, double *v, size_t n) {
   return rc;
 }
 
-static int read_attr(hid_t file, const char *obj, const char *name, hid_t type, void *v) {
-  hid_t a = H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
-  if (a < 0) return selm_fail(SELM_EIO, "no attribute %s on %s", name, obj);
-  const int rc = H5Aread(a, type, v) < 0
-                     ? selm_fail(SELM_EIO, "cannot read attribute %s", name)
-                     : SELM_OK;
-  H5Aclose(a);
-  return rc;
-}
-
-int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, double *v) {
-  return read_attr(file, obj, name, H5T_NATIVE_DOUBLE, v);
-}
-
-int selm_h5_read_attr_doubles(hid_t file, const char *obj, const char *name, double *v,
-                              size_t n) {
+/* An attribute of exactly n values of type (1 for a scalar), read into v: a count
+ * that differs is an error, so a scalar read never overruns on an array attribute. */
+static int read_attr(hid_t file, const char *obj, const char *name, hid_t type, void *v,
+                     size_t n) {
   hid_t a = H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) return selm_fail(SELM_EIO, "no attribute %s on %s", name, obj);
   hid_t sp = H5Aget_space(a);
@@ -387,14 +375,23 @@ int selm_h5_read_attr_doubles(hid_t file, const char *obj, const char *name, dou
                ? SELM_OK
                : selm_fail(SELM_EIO, "attribute %s on %s has %lld values, not %zu", name,
                            obj, (long long)m, n);
-  if (!rc && H5Aread(a, H5T_NATIVE_DOUBLE, v) < 0)
+  if (!rc && H5Aread(a, type, v) < 0)
     rc = selm_fail(SELM_EIO, "cannot read attribute %s", name);
   H5Aclose(a);
   return rc;
 }
 
+int selm_h5_read_attr_double(hid_t file, const char *obj, const char *name, double *v) {
+  return read_attr(file, obj, name, H5T_NATIVE_DOUBLE, v, 1);
+}
+
+int selm_h5_read_attr_doubles(hid_t file, const char *obj, const char *name, double *v,
+                              size_t n) {
+  return read_attr(file, obj, name, H5T_NATIVE_DOUBLE, v, n);
+}
+
 int selm_h5_read_attr_long(hid_t file, const char *obj, const char *name, long *v) {
-  return read_attr(file, obj, name, H5T_NATIVE_LONG, v);
+  return read_attr(file, obj, name, H5T_NATIVE_LONG, v, 1);
 }
 
 int selm_h5_read_string(hid_t file, const char *path, char **v) {
