@@ -14,8 +14,13 @@
  * all time origins; its standard error comes from the integrated autocorrelation time
  * (Geyer) of the per-origin estimates, which accounts for the overlap of the windows and
  * for the particles' hydrodynamic correlation within an origin. The two must agree within
- * 3 combined standard errors (the issue's bound); Stokes-Einstein with the Hasimoto
- * mobility of a = 1.2522 dx is printed beside. */
+ * 3 combined standard errors (the issue's bound). Each must also agree within 3 of its
+ * standard errors with Stokes-Einstein, kT <M>, where <M> is the discrete self-mobility
+ * Gamma (-mu P L)^-1 Lambda of a particle (the diagonal of H, independent of the other
+ * particles), averaged over the 8 starting positions and 3 directions (it varies with the
+ * position relative to the lattice by 0.9% from least to most, printed, so the mean of
+ * 24 samples stands for the average over positions to a few 0.1%, within 1 SE); the
+ * Hasimoto law with a = 1.2522 dx (test_mobility) is printed beside. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,8 +36,26 @@ static const char *const positions =
     "[[2.1, 3.3, 4.0], [10.2, 2.7, 5.1], [6.5, 9.8, 1.2], [13.4, 12.1, 3.3], "
     "[1.7, 11.2, 10.6], [9.3, 6.6, 12.8], [5.2, 1.4, 14.9], [14.6, 8.1, 9.7]]";
 
-/* D and its standard error from a run of `steps` steps of the scene's regime. */
-static int diffusion(const char *regime, long steps, double *D, double *se) {
+/* The self-mobility H_ii averaged over the particles at their positions and the three
+ * directions, and its relative spread (max - min over mean). */
+static double self_mobility(selm_sim *sim, double *spread) {
+  const double *X = selm_sim_positions(sim);
+  double F[3 * NP], V[3 * NP], sum = 0, lo = INFINITY, hi = 0;
+  for (int k = 0; k < 3 * NP; k++) {
+    memset(F, 0, sizeof F);
+    F[k] = 1;
+    selm_overdamped_mobility(&sim->od, 0, X, F, V);
+    sum += V[k];
+    lo = fmin(lo, V[k]);
+    hi = fmax(hi, V[k]);
+  }
+  *spread = (hi - lo) / (sum / (3 * NP));
+  return sum / (3 * NP);
+}
+
+/* D and its standard error from a run of `steps` steps of the scene's regime; *M is the
+ * mean self-mobility when the regime is overdamped (untouched otherwise). */
+static int diffusion(const char *regime, long steps, double *D, double *se, double *M) {
   char text[2048];
   snprintf(text, sizeof text,
            "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s\n"
@@ -43,6 +66,11 @@ static int diffusion(const char *regime, long steps, double *D, double *se) {
   selm_sim sim;
   REQUIRE_OK(selm_scene_parse("tracers", text, strlen(text), &sc));
   REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
+  if (sim.overdamped) {
+    double spread;
+    *M = self_mobility(&sim, &spread);
+    printf("self-mobility <H_ii> = %.5e (spread over positions %.2e)\n", *M, spread);
+  }
   double *X = malloc(sizeof *X * 3 * NP * (steps + 1));
   memcpy(X, selm_sim_positions(&sim), sizeof *X * 3 * NP);
   for (long n = 1; n <= steps; n++) {
@@ -83,14 +111,20 @@ int main(void) {
   snprintf(over, sizeof over,
            "regime: overdamped\nfluid: {viscosity: 1.0}\n"
            "integrator: {method: em, step: 1}\nnoise: {seed: 3}");
-  double Df, sf, Do, so;
-  if (diffusion(fluct, steps, &Df, &sf) || diffusion(over, steps, &Do, &so)) return 1;
+  double Df, sf, Do, so, M = NAN;
+  if (diffusion(fluct, steps, &Df, &sf, &M) || diffusion(over, steps, &Do, &so, &M))
+    return 1;
+  const double kT = 1, zf = (Df - kT * M) / sf, zo = (Do - kT * M) / so;
   const double a = 1.2522, L = 16, x = a / L;
   const double se_law = (1 - 2.837297 * x + 4 * M_PI / 3 * x * x * x) / (6 * M_PI * a);
   const double z = fabs(Df - Do) / sqrt(sf * sf + so * so);
   printf("fluctuating (exp, a_max h = %.0f) against overdamped: %.2f combined SE; "
-         "kT mu(L) = %.5e\n",
-         12 * h, z, se_law);
+         "kT <M> = %.5e (fluctuating %+.2f SE, overdamped %+.2f SE); Hasimoto kT mu(L) = "
+         "%.5e\n",
+         12 * h, z, kT * M, zf, zo, se_law);
   CHECK(z < 3, "the tracer diffusion coefficients differ by %.2f standard errors", z);
+  CHECK(fabs(zf) < 3 && fabs(zo) < 3,
+        "Stokes-Einstein: D - kT <M> is %.2f SE (fluctuating), %.2f SE (overdamped)", zf,
+        zo);
   TEST_END();
 }
