@@ -141,7 +141,7 @@ int selm_coupling_rhs(selm_coupling *c, const selm_fluid *f, double t,
   const double s = selm_fluid_strain(f, t), rate = selm_shear_rate(&f->shear, t);
   const size_t np = c->st->np;
   interpolate(c, f, s, w, X, Xdot);
-  for (size_t j = 0; j < np; j++) Xdot[3 * j] += rate * (X[3 * j + 2] - f->zbar);
+  for (size_t j = 0; j < np; j++) Xdot[3 * j] += rate * X[3 * j + 2]; /* U */
   if (!c->forces_on) return SELM_OK;
   const int rc = selm_coupling_forces(c, f, s, X);
   if (rc) return rc;

@@ -111,7 +111,7 @@ static int drift(selm_overdamped *od, double t, const double *X, double *A) {
   } else {
     memset(A, 0, sizeof *A * 3 * np);
   }
-  for (size_t j = 0; j < np; j++) A[3 * j] += rate * (X[3 * j + 2] - f->zbar);
+  for (size_t j = 0; j < np; j++) A[3 * j] += rate * X[3 * j + 2]; /* U */
   return SELM_OK;
 }
 

@@ -19,7 +19,6 @@ int selm_fluid_init(selm_fluid *f, const int n[3], double dx, double mu, double 
   f->rho = rho;
   f->shear = *shear;
   f->branch = 0;
-  f->zbar = 0.5 * (n[2] - 1) * dx;
   const int n3 = n[2];
   f->sawtooth = calloc((size_t)n3, sizeof *f->sawtooth);
   f->work = malloc(sizeof *f->work * (size_t)n3 * (size_t)f->lat.n2h);
@@ -27,13 +26,14 @@ int selm_fluid_init(selm_fluid *f, const int n[3], double dx, double mu, double 
     selm_fluid_free(f);
     return selm_fail(SELM_ENOMEM, "fluid: out of memory");
   }
-  /* Unitary DFT of q3 - zbar over all nodes: only m1 = m2 = 0 survive, with
-   * N^{-1/2} N1 N2 sum_i3 (i3 dx - zbar) e^{-2 pi i m3 i3 / N3}. */
+  /* Unitary DFT of q3 over all nodes: only m1 = m2 = 0 survive, with
+   * N^{-1/2} N1 N2 sum_i3 i3 dx e^{-2 pi i m3 i3 / N3}; m3 = 0, U's mean, is not a
+   * degree of freedom of w' (k = 0 is held at zero). */
   const double scale = (double)n[0] * n[1] / sqrt((double)f->lat.nreal);
   for (int m3 = 0; m3 < n3; m3++) {
     double complex acc = 0;
     for (int i3 = 0; i3 < n3; i3++)
-      acc += (i3 * dx - f->zbar) * cexp(-2.0 * M_PI * I * (double)m3 * i3 / n3);
+      acc += i3 * dx * cexp(-2.0 * M_PI * I * (double)m3 * i3 / n3);
     f->sawtooth[m3] = m3 == 0 ? 0 : scale * acc;
   }
   return SELM_OK;

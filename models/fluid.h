@@ -2,10 +2,15 @@
  *
  * The state is w' = u - U, the periodic part of the velocity on the q-lattice, as the
  * unitary half spectrum of its three components (component-major, see lattice.h).
- * The background shear is U = rate(t) (z - zbar) e_x, with zbar = (N3 - 1) dx / 2
- * the mean height of the lattice's z-planes, so that U has zero lattice mean and the
- * k = 0 mode (held at zero) is exactly zero total momentum. Per mode, with
- * a = -mu l / rho:
+ * The background shear is U = rate(t) z e_x, zero on the plane z = 0 where the
+ * lattice is at rest: the lattice moves at U (x = q1 + s q3) and w' evolves at fixed
+ * q, so w' is carried at U, and the particles, which move at U + Gamma w', move with
+ * their own flow. (Before 2026-12-17 U was rate (z - zbar), zero mid-box, with zbar =
+ * (N3 - 1) dx / 2, while the lattice still carried w' at rate z: every particle slipped
+ * at rate zbar past its own flow, an Oseen drag at Reynolds number rho rate zbar a / mu,
+ * 10% off the mobility at N = 16, rate 0.05; test_sheared_mobility.) The k = 0 mode of
+ * w' is held at zero, so the fluid's mean velocity is U's lattice mean,
+ * rate (N3 - 1) dx / 2. Per mode, with a = -mu l / rho:
  *
  *   dw/dt = (mu/rho) l(k, s) w                       implicit (stiff) part
  *         + rate s1 w3 d / |d|^2                     constraint motion, dP/dt w
@@ -29,8 +34,7 @@ typedef struct {
   double mu, rho;
   selm_shear shear;
   int branch;               /* remap branch: s = S(t) - branch */
-  double zbar;              /* U = rate (z - zbar) e_x */
-  double complex *sawtooth; /* unitary spectrum of (q3 - zbar) on modes (0, 0, m3) */
+  double complex *sawtooth; /* unitary spectrum of q3 on modes (0, 0, m3), m3 != 0 */
   double complex *work;     /* one (m1) block of a spectrum, for the remap */
 } selm_fluid;
 

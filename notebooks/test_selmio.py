@@ -7,7 +7,8 @@ first, the Green-Kubo helpers on a synthetic stress whose G(t) is known.
 
 Checks the metadata and units, the shapes, that the helpers agree with the raw file
 (u = w + U, node coordinates, profiles), and, for the start-up problem, that the
-fluid is at rest in the lab at t = 0 (which fixes the sign and origin of U).
+fluid is at rest at t = 0 in the frame of its mean velocity rate (N3 - 1) dx / 2,
+U = rate z's node mean (which fixes the sign and origin of U).
 Exits non-zero on the first failure.
 """
 
@@ -51,8 +52,7 @@ def main(path):
         n1, n2, n3 = g["N"]
         dx = g["dx"]
         check(np.allclose(g["L"], np.array(g["N"]) * dx), "L = N dx")
-        check(abs(g["zbar"] - (n3 - 1) * dx / 2) < 1e-12 * g["L"][2],
-              "zbar = (N3 - 1) dx / 2")
+        check(g["zbar"] == 0, "zbar = 0 (U = rate z)")
         check({"viscosity", "density", "temperature"} <= set(out.fluid), "fluid keys")
         check({"protocol", "rate", "amplitude", "omega", "start"} <= set(out.shear),
               "shear keys")
@@ -139,12 +139,14 @@ def main(path):
         xw = out.node_coordinates(k, wrap=True)[0]
         check(np.all((xw >= 0) & (xw < g["L"][0])), "wrapped x in [0, L1)")
 
-        # --- the start-up problem: at rest in the lab at t = 0
+        # --- the start-up problem: at rest at t = 0, moving at U's node mean
         if out.shear["start"] == "rest" and out.snapshot_times[0] == 0:
             V = abs(out.shear_rate(0.0)) * g["L"][2]
             u0 = out.velocity(0)
-            check(np.max(np.abs(u0[0])) < 1e-12 * V and np.max(np.abs(u0[2])) < 1e-12 * V,
-                  "fluid at rest at t = 0 (u_x = u_z = 0)")
+            mean = out.shear_rate(0.0) * (n3 - 1) * dx / 2
+            check(np.max(np.abs(u0[0] - mean)) < 1e-12 * V
+                  and np.max(np.abs(u0[2])) < 1e-12 * V,
+                  "fluid at rest at t = 0 (u_x = rate (N3 - 1) dx / 2, u_z = 0)")
             if out.name == "demo":  # the scene's shearing wave: u_y = cos(2 pi (i + 2k)/N)
                 wave = np.cos(2 * np.pi * (ii / n1 + 2 * kk / n3))
                 check(np.allclose(u0[1], wave, atol=1e-12), "demo's initial Kelvin wave")

@@ -2,7 +2,7 @@
 # paper's strain amplitude 1/2, so the lattice never remaps). The viscous
 # penetration depth sqrt(2 nu / w) = 63 nm is below the box (360 nm): the imposed
 # shear does not reach the middle of the box, which the time-dependent background
-# term -rho rate'(t) (z - zbar) e_x captures (DESIGN.md §2).
+# term -rho rate'(t) z e_x captures (DESIGN.md §2).
 name: oscillatory
 units: paper
 grid:

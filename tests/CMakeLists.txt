@@ -55,6 +55,8 @@ target_compile_definitions(test_builders PRIVATE SELM_SOURCE_DIR="${CMAKE_SOURCE
 selm_test(test_structures_dynamics structures)
 target_compile_definitions(test_structures_dynamics PRIVATE SELM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 selm_test(test_mobility structures)
+selm_test(test_sheared_mobility structures)
+set_tests_properties(test_sheared_mobility PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 selm_test(test_dimer_equilibrium structures)
 set_tests_properties(test_dimer_equilibrium PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 add_subdirectory(trust)

@@ -1,7 +1,9 @@
 /* Start-up Couette flow under Lees-Edwards shear (DESIGN.md §11): the fluid at rest
- * in the lab at t = 0 with the top image moving at V = rate L. The integrated
- * lattice solution matches the semi-discrete exact solution (each sawtooth mode
- * decays at its own rate -nu l) to the integrator's accuracy, and the continuous
+ * at t = 0 with the top image moving at V = rate L past the bottom one. "At rest" is in
+ * the frame of the fluid's mean velocity, rate (N - 1) dx / 2, U = rate z's lattice
+ * mean (w's k = 0 mode is held at zero), in which the series below is written. The
+ * integrated lattice solution matches the semi-discrete exact solution (each sawtooth
+ * mode decays at its own rate -nu l) to the integrator's accuracy, and the continuous
  * series
  *   u_x / V = (z'/L - 1/2) + sum_k exp(-nu (2 pi k / L)^2 t) sin(2 pi k z'/L) / (pi k)
  * to O(dx^2). On the lattice the Lees-Edwards plane lies halfway between the top and
@@ -58,8 +60,9 @@ static double couette_error(int n, double rate, double t_end, double *semi,
   double err = 0;
   for (int k = 0; k < n; k++) {
     const double z = k * dx;
-    const double ux = sim.fft.real[selm_lattice_real_index(&sim.fluid.lat, 0, 0, k)] +
-                      rate * (z - sim.fluid.zbar);
+    const double mean = rate * 0.5 * (n - 1) * dx;
+    const double ux =
+        sim.fft.real[selm_lattice_real_index(&sim.fluid.lat, 0, 0, k)] + rate * z - mean;
     err = fmax(err, fabs(ux / V - series(z + 0.5 * dx, L, nu, t_end)));
   }
   free(ref);

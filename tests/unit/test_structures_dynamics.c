@@ -74,14 +74,17 @@ static int check_fene_fixed(void) {
 }
 
 /* Advect particles at T = 0 under steady shear (fluid already in linear shear) and
- * return the final positions; zint gets int z dt of the last particle. */
+ * return the final positions; zint gets int z dt of the last particle. The density is
+ * small (Re = rho rate a^2 / mu = 8e-4) so that a pushed particle's own wake, carried by
+ * the shear, does not move it in x (at rho = 1 it did, by 3.4e-3 of the shear
+ * displacement: the physics of the O(Re) advection, not of the boundary crossing). */
 static int advect(const char *particles, int np, double T, double *X0, double *X,
-                  double *zint, double *zbar) {
+                  double *zint) {
   const double rate = 0.05, h = 0.05;
   char text[2048];
   snprintf(
       text, sizeof text,
-      "units: reduced\ngrid: {N: 16, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
+      "units: reduced\ngrid: {N: 16, dx: 1.0}\nfluid: {viscosity: 1.0, density: 0.01}\n"
       "shear: {protocol: steady, rate: %g, start: sheared}\n"
       "integrator: {method: imex, table: ARK436L2SA, step: %g}\nrun: {duration: %g}\n"
       "structures:\n%sfft: {planner: estimate}\n",
@@ -100,7 +103,6 @@ static int advect(const char *particles, int np, double T, double *X0, double *X
     zprev = z;
   }
   memcpy(X, selm_sim_positions(&sim), sizeof *X * 3 * np);
-  *zbar = sim.fluid.zbar;
   selm_sim_free(&sim);
   selm_scene_free(&sc);
   return 0;
@@ -110,14 +112,14 @@ static int advect(const char *particles, int np, double T, double *X0, double *X
  * a particle pushed up across z = L by a constant force moves in x by int U(z(t)) dt. */
 static int check_shear_advection(void) {
   const double rate = 0.05, T = 40.0, L = 16.0, shear_disp = rate * L * T;
-  double X0[9], X[9], zint, zbar;
+  double X0[9], X[9], zint;
   if (advect("  - {type: particles, positions: [[3.3, 4.0, 0.2], [7.7, 8.2, 8.1], "
              "[11.0, 2.0, 15.8]]}\n",
-             3, T, X0, X, &zint, &zbar))
+             3, T, X0, X, &zint))
     return 1;
   double worst = 0, drift = 0;
   for (int p = 0; p < 3; p++) {
-    worst = fmax(worst, fabs(X[3 * p] - (X0[3 * p] + rate * (X0[3 * p + 2] - zbar) * T)));
+    worst = fmax(worst, fabs(X[3 * p] - (X0[3 * p] + rate * X0[3 * p + 2] * T)));
     drift = fmax(drift,
                  fabs(X[3 * p + 1] - X0[3 * p + 1]) + fabs(X[3 * p + 2] - X0[3 * p + 2]));
   }
@@ -129,9 +131,9 @@ static int check_shear_advection(void) {
   CHECK(drift < 1e-12, "a free particle drifted across the flow (%.3e)", drift);
   if (advect("  - {type: particles, positions: [[5.0, 5.0, 12.0]], force: [0.0, 0.0, "
              "4.0]}\n",
-             1, T, X0, X, &zint, &zbar))
+             1, T, X0, X, &zint))
     return 1;
-  const double expect = X0[0] + rate * (zint - zbar * T);
+  const double expect = X0[0] + rate * zint;
   printf("pushed particle rose from z = %.1f to %.2f (across z = L = %.0f); |x - int U "
          "dt| = "
          "%.2e = %.1e of the shear displacement\n",
