@@ -1,7 +1,7 @@
 # Lees-Edwards start-up Couette flow: water at rest at t = 0 (in the frame of its
 # mean velocity) while the periodic images move at V = rate L; the profile
-# relaxes to linear shear with the series of DESIGN.md §11 (the tests check it to O(dx^2)). y carries no structure,
-# so N2 = 4 suffices.
+# relaxes to linear shear with the series of DESIGN.md §11 (the tests check it
+# to O(dx^2)). y carries no structure, so N2 = 4 suffices.
 name: couette
 units: paper
 grid:
