@@ -2,7 +2,8 @@
 # A 32^3 box (360 nm) of water, at rest at t = 0 (in the frame of its mean
 # velocity), is sheared at 0.1 / ns; the fluid picks up the Couette profile over
 # a few viscous times (L^2 / (4 pi^2 nu) = 3.3 ns) while a superposed Fourier
-# mode is sheared into a Kelvin wave and decays. The strain passes 1/2 at t = 5 ns: one remap.
+# mode is sheared into a Kelvin wave and decays. The strain passes 1/2 at
+# t = 5 ns: one remap.
 name: demo
 units: paper              # amu, nm, ns, K
 grid:
