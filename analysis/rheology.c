@@ -188,35 +188,37 @@ int selm_rheo_oscillatory_fit(const double *t, size_t n, const double *txz, doub
   out->detected = t_transient < 0;
   out->t_transient = t0 + k0 * period;
   const int P = K - k0;
-  /* blocks of round(2 tau) whole periods, 2 tau the statistical inefficiency of the
-   * per-period fits (Geyer; taken as 1 below 16 periods): one period each while the
-   * periods are uncorrelated */
-  size_t len = 1;
-  if (P >= 16) {
-    selm_stats_summary s1, s2;
-    rc = selm_stats_summarize(g + k0, (size_t)P, &s1);
-    if (!rc) rc = selm_stats_summarize(g + K + k0, (size_t)P, &s2);
-    if (!rc) len = (size_t)fmax(1.0, round(2 * fmax(s1.tau, s2.tau)));
-  }
-  int B = (int)((size_t)P / len);
-  if (B > MAX_BLOCKS) {
-    B = MAX_BLOCKS;
-    len = (size_t)P / MAX_BLOCKS;
-  }
-  if (rc || B < 2) {
+  if (P < 2) {
     free(g);
-    return rc ? rc
-              : selm_fail(
-                    SELM_EINVAL,
-                    "oscillatory fit: %d whole periods after the transient are fewer "
-                    "than 2 blocks: run longer",
-                    P);
+    return selm_fail(
+        SELM_EINVAL,
+        "oscillatory fit: %d whole period%s after the transient (at t = %g): "
+        "at least 2 are needed; run longer",
+        P, P == 1 ? "" : "s", out->t_transient);
   }
-  out->periods = B * (int)len;
-  out->blocks = B;
-  out->G1 = block_estimate(g + k0, len, B);
-  out->G2 = block_estimate(g + K + k0, len, B);
-  out->offset = block_estimate(g + 2 * K + k0, len, B);
+  /* The means of the per-period fits, with SE = sd sqrt(2 tau / P) from the integrated
+   * autocorrelation time tau (Geyer) of each per-period series, which accounts for the
+   * correlation between periods. (Block means of round(2 tau) periods, used before
+   * 2026-12-17, were 25% low for correlated periods, as blocks about one inefficiency
+   * long are correlated with their neighbours; test_rheology_fit's "correlated" case.)
+   * Below 16 periods tau cannot be estimated and the periods count as independent.
+   * blocks is the number of independent samples the SE stands on, P / (2 tau) (for
+   * Student-t intervals with blocks - 1 degrees of freedom). */
+  out->periods = P;
+  double inefficiency = 1;
+  selm_estimate *const est[3] = {&out->G1, &out->G2, &out->offset};
+  for (int j = 0; j < 3 && !rc; j++) {
+    const double *x = g + (size_t)j * K + k0;
+    if (P >= 16) {
+      selm_stats_summary s;
+      rc = selm_stats_summarize(x, (size_t)P, &s);
+      *est[j] = (selm_estimate){s.mean, s.se};
+      if (j < 2) inefficiency = fmax(inefficiency, 2 * s.tau);
+    } else {
+      *est[j] = block_estimate(x, 1, P);
+    }
+  }
+  out->blocks = (int)fmax(2.0, floor(P / inefficiency));
   free(g);
-  return SELM_OK;
+  return rc;
 }

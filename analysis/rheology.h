@@ -9,10 +9,10 @@
  *
  * Oscillatory shear with strain g0 sin(w t): tau_xz(t) ~ g0 [G' sin(w t) + G'' cos(w t)]
  * + c by linear least squares (GSL) over each whole period after a transient; G', G''
- * are the means of the per-period fits and their errors sd/sqrt(B) of B block means,
- * which accounts for correlation between periods: blocks of round(2 tau) periods, 2 tau
- * the statistical inefficiency (Geyer) of the per-period fits (one period each while
- * they are uncorrelated); at most 50 blocks, at least 2 (B - 1 degrees of freedom).
+ * are the means of the P per-period fits and their errors sd sqrt(2 tau / P), 2 tau
+ * the statistical inefficiency (Geyer) of each per-period series, which accounts for
+ * correlation between periods (below 16 periods they count as independent); B =
+ * P / (2 tau) independent samples, at least 2 (B - 1 degrees of freedom).
  *
  * The transient, unless given, is detected by MSER-5 (White 1997): the series (for
  * steady shear tau_xz, for oscillatory shear the per-period fits of G' and G'', the

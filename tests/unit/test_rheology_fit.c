@@ -6,13 +6,16 @@
  * nominal rate: the count is binomial(R, 0.95), and we accept within 4 of its
  * standard deviations (0.95 +- 0.044). The mean of the R estimates must lie within 4
  * standard errors of the truth (no bias), and a purely viscous signal must give G'
- * consistent with zero. Steady: the same for the block-averaged mean of an AR(1)
- * series, the integrated autocorrelation time against its exact value
- * (1 + phi) / (2 (1 - phi)), and MSER-5 must cut an exponential start-up transient.
- * MSER-5 must leave two batches: a series of two batches (10-14 values, e.g. the
- * per-period fits of a 10-period run) is not cut (a lone batch has statistic 0, so
- * the rule without that bound always cut such a run at half), while three batches
- * with an outlying first one are. */
+ * consistent with zero. In a fourth case the response's amplitude fluctuates slowly:
+ * noise a(t) sin wt + b(t) cos wt with a, b AR(1) of correlation 0.8 from one period
+ * to the next (2 tau = 9 periods of the per-period fits), over 200 periods, and the SE
+ * must account for that correlation. Steady: the
+ * same for the block-averaged mean of an AR(1) series, the integrated autocorrelation
+ * time against its exact value (1 + phi) / (2 (1 - phi)), and MSER-5 must cut an
+ * exponential start-up transient. MSER-5 must leave two batches: a series of two batches
+ * (10-14 values, e.g. the per-period fits of a 10-period run) is not cut (a lone batch
+ * has statistic 0, so the rule without that bound always cut such a run at half), while
+ * three batches with an outlying first one are. */
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -36,18 +39,26 @@ static void ar1(gsl_rng *rng, double phi, double sd, size_t n, double *e) {
 
 typedef struct {
   double G1, G2, c, gamma0, omega, phi, sd, transient;
+  int periods;      /* 0: PERIODS */
+  double mphi, msd; /* amplitude noise: lag-one correlation (rows), sd */
 } signal;
 
 static void oscillatory_signal(gsl_rng *rng, const signal *s, size_t n, double *t,
                                double *x) {
   ar1(rng, s->phi, s->sd, n, x);
+  double *a = calloc(2 * n, sizeof *a), *b = a + n;
+  if (s->msd > 0) {
+    ar1(rng, s->mphi, s->msd, n, a);
+    ar1(rng, s->mphi, s->msd, n, b);
+  }
   const double dt = 2 * M_PI / s->omega / ROWS_PER_PERIOD;
   for (size_t i = 0; i < n; i++) {
     t[i] = i * dt;
     const double wt = s->omega * t[i];
-    x[i] += s->gamma0 * (s->G1 * sin(wt) + s->G2 * cos(wt)) + s->c +
+    x[i] += s->gamma0 * ((s->G1 + a[i]) * sin(wt) + (s->G2 + b[i]) * cos(wt)) + s->c +
             s->transient * exp(-t[i] / (3 * 2 * M_PI / s->omega));
   }
+  free(a);
 }
 
 static int covers(selm_estimate e, int blocks, double truth) {
@@ -58,7 +69,7 @@ static int covers(selm_estimate e, int blocks, double truth) {
 /* Coverage of the 95% intervals for G', G'' over R realizations; mean within 4 SE. */
 static int check_oscillatory(gsl_rng *rng, const signal *s, double t_transient,
                              const char *what) {
-  const size_t n = (size_t)ROWS_PER_PERIOD * PERIODS + 1;
+  const size_t n = (size_t)ROWS_PER_PERIOD * (s->periods ? s->periods : PERIODS) + 1;
   double *t = malloc(sizeof *t * n), *x = malloc(sizeof *x * n);
   int cover1 = 0, cover2 = 0;
   double sum1 = 0, sum2 = 0, sq1 = 0, sq2 = 0, tt = 0;
@@ -183,6 +194,12 @@ int main(void) {
   signal tr = ve;
   tr.transient = 3.0;
   if (check_oscillatory(rng, &tr, -1, "transient")) return 1;
+  /* amplitudes correlated 0.8 from one period to the next */
+  signal co = ve;
+  co.mphi = pow(0.8, 1.0 / ROWS_PER_PERIOD);
+  co.msd = 0.5;
+  co.periods = 200;
+  if (check_oscillatory(rng, &co, 0, "correlated")) return 1;
   if (check_steady(rng)) return 1;
   check_mser_short(rng);
   gsl_rng_free(rng);
