@@ -76,6 +76,21 @@ static int fit(selm_rheo_output *r, double *const col[NCOL], size_t n, double tr
                                    sh->amplitude, t_solvent, &r->solvent);
 }
 
+/* A selm file that is not a run's output gets a message saying what it is (the caller
+ * prefixes the path). */
+static int check_kind(hid_t f) {
+  if (selm_h5_exists(f, "/shear") && selm_h5_exists(f, "/timeseries")) return SELM_OK;
+  if (selm_h5_exists(f, "/checkpoint"))
+    return selm_fail(SELM_EINVAL,
+                     "a selm checkpoint, not a run's output: fit the output it belongs "
+                     "to (or continue the run with selm run SCENE --resume this file)");
+  if (selm_h5_exists(f, "/summary"))
+    return selm_fail(SELM_EINVAL,
+                     "a sweep summary, which holds the fits already (and summary.csv "
+                     "beside it): fit one point with selm rheology point_<i>.h5");
+  return selm_fail(SELM_EINVAL, "not a selm run output (no /shear and /timeseries)");
+}
+
 int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r) {
   memset(r, 0, sizeof *r);
   hid_t f;
@@ -83,10 +98,17 @@ int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r
   double *col[NCOL] = {0};
   size_t n = 0;
   char *status = NULL;
-  int rc = read_shear(f, &r->shear);
+  int rc = check_kind(f);
+  if (!rc) rc = read_shear(f, &r->shear);
   if (!rc && !(rc = selm_h5_read_attr_string(f, "/", "status", &status)))
     snprintf(r->status, sizeof r->status, "%s", status);
   if (!rc && r->shear.kind == SELM_SHEAR_OSCILLATORY) rc = read_penetration(f, r);
+  if (!rc && selm_h5_exists(f, "/run_statistics")) { /* absent in a killed run's .part */
+    rc = selm_h5_read_attr_double(f, "/run_statistics", "bond_reach_max", &r->bond_reach);
+    if (!rc)
+      rc = selm_h5_read_attr_double(f, "/run_statistics", "bond_reach_near_fraction",
+                                    &r->bond_near_fraction);
+  }
   for (int c = 0; c < NCOL && !rc; c++) {
     char name[64];
     size_t m;

@@ -24,6 +24,8 @@ typedef struct {
   bool has_polymer; /* the output has a polymer stress (structures) */
   int fit_rc;       /* SELM_OK, or why there is no fit (fit_error says) */
   char fit_error[256];
+  /* /run_statistics' bond_reach_max and bond_reach_near_fraction (0 if absent) */
+  double bond_reach, bond_near_fraction;
   selm_rheo_steady steady;                /* steady shear, polymer */
   selm_rheo_oscillatory polymer, solvent; /* oscillatory shear */
 } selm_rheo_output;

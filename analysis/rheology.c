@@ -71,13 +71,23 @@ static size_t first_at(const double *t, size_t n, double t0) {
 int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const double *txx,
                          const double *tzz, const double *const M[6], double rate,
                          double t_transient, selm_rheo_steady *out) {
-  if (n < 16) return selm_fail(SELM_EINVAL, "steady-shear fit: %zu rows are too few", n);
+  if (n < 16)
+    return selm_fail(SELM_EINVAL, "steady-shear fit: %zu rows are too few (at least 16)",
+                     n);
   const size_t i0 =
       t_transient < 0 ? selm_rheo_mser5(txz, n) : first_at(t, n, t_transient);
   out->detected = t_transient < 0;
-  if (i0 + 16 > n)
-    return selm_fail(SELM_EINVAL, "steady-shear fit: too few rows after t = %g",
-                     t_transient);
+  if (i0 + 16 > n) {
+    if (i0 >= n)
+      return selm_fail(SELM_EINVAL,
+                       "steady-shear fit: no rows after the transient t = %g (the run "
+                       "ends at t = %g)",
+                       t_transient, t[n - 1]);
+    return selm_fail(SELM_EINVAL,
+                     "steady-shear fit: %zu rows after the transient (t = %g, %s) are "
+                     "too few (at least 16; the run ends at t = %g): run longer",
+                     n - i0, t[i0], t_transient < 0 ? "detected" : "given", t[n - 1]);
+  }
   out->t_transient = t[i0];
   const size_t m = n - i0;
   selm_stats_summary s;
@@ -87,9 +97,9 @@ int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const dou
   if (!block_layout(m, s.tau, &len, &out->blocks))
     return selm_fail(
         SELM_EINVAL,
-        "steady-shear fit: %zu rows after t = %g are fewer than %d blocks of "
-        "10 autocorrelation times (%.3g rows): run longer",
-        m, t[i0], MIN_BLOCKS, s.tau);
+        "steady-shear fit: %zu rows after t = %g are fewer than %d blocks of 10 "
+        "autocorrelation times (tau = %.3g rows: at least %.0f rows): run longer",
+        m, t[i0], MIN_BLOCKS, s.tau, MIN_BLOCKS * ceil(10 * s.tau));
   out->samples = len * (size_t)out->blocks;
   double *n1 = malloc(sizeof *n1 * m);
   if (!n1) return selm_fail(SELM_ENOMEM, "out of memory");

@@ -122,7 +122,7 @@ static int classify(const selm_scene *pt, const char *out, bool force,
 }
 
 static int run_point(const selm_sweep_options *opt, const selm_scene *pt, const char *out,
-                     point_action act) {
+                     point_action act, selm_run_stats *stats) {
   char ckpt[PATH_CAP + 8];
   snprintf(ckpt, sizeof ckpt, "%s.ckpt", out);
   selm_run_options ro = {.output = out,
@@ -131,7 +131,7 @@ static int run_point(const selm_sweep_options *opt, const selm_scene *pt, const 
                          .print_stats = false,
                          .resume = act == POINT_RESUME ? ckpt : NULL,
                          .stop = opt->stop};
-  return selm_run(pt, &ro, NULL);
+  return selm_run(pt, &ro, stats);
 }
 
 /* The summary's columns for the protocol, parameter first, then the fits; kinds[c]
@@ -287,7 +287,13 @@ static int write_summary(const selm_scene *base, const char *dir,
     fprintf(fc, ",");
     csv_quoted(fc, have ? r.status : "not run");
     fprintf(fc, ",%s,", base_name ? base_name + 1 : outs[i]);
-    csv_quoted(fc, have ? r.fit_error : "");
+    char note[1024], warning[512];
+    const bool warn = have && selm_run_bond_warning(r.bond_near_fraction, r.bond_reach,
+                                                    warning, sizeof warning);
+    snprintf(note, sizeof note, "%s%s%s%s", have ? r.fit_error : "",
+             have && r.fit_error[0] && warn ? "; " : "", warn ? "warning: " : "",
+             warn ? warning : "");
+    csv_quoted(fc, note);
     fputc('\n', fc);
   }
   selm_h5_series_close(&series);
@@ -346,7 +352,13 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
       st.kept++;
       continue;
     }
-    rc = run_point(opt, &pts[i], outs[i], acts[i]);
+    selm_run_stats run;
+    memset(&run, 0, sizeof run);
+    rc = run_point(opt, &pts[i], outs[i], acts[i], &run);
+    char warning[512]; /* shown also with -q, as by selm run */
+    if (selm_run_bond_warning(run.bond_near_fraction, run.bond_reach, warning,
+                              sizeof warning))
+      fprintf(stderr, "selm sweep: point %d: warning: %s\n", i + 1, warning);
     if (rc == SELM_ENUMERIC) { /* the point's output says why; the sweep goes on */
       if (!opt->quiet) fprintf(stderr, "selm sweep: %s\n", selm_last_error());
       st.failed++;

@@ -88,11 +88,10 @@ static void scene_text(char *text, size_t size, int n, int regime, double T) {
                      : "initial:\n  type: modes\n  modes:\n"
                        "    - {m: [1, 0, 1], amplitude: [0.1, 0.0, -0.1]}\n");
   /* scenes/dimers.yaml's dimers, with r0 = 100 nm below half the smallest box
-   * (152 nm at N = 27); overdamped, a FENE bond this soft (K r0^2 / 2kT =
-   * 0.07) puts many of 500 bonds within one step's Brownian displacement of r0 and
-   * the trapezoidal predictor fails in the first step at h = 200 (bond past r0), so
-   * there the bond is a Hookean one of the same K (same relaxation time, same work
-   * per step) */
+   * (152 nm at N = 27); overdamped, the shear rate 0.05 at h = 200 is a strain of 10
+   * per step, which stretches FENE bonds past r0 in the first step (the trapezoidal
+   * predictor stops there), so there the bond is a Hookean one of the same K (same
+   * relaxation time, same work per step) */
   if (regime != REGIME_FLUID)
     snprintf(structures, sizeof structures,
              "structures: [{type: dimers, count: 500, seed: 2, bond: {type: %s, "

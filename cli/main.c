@@ -206,14 +206,10 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
     if (access(out, F_OK) == 0) fprintf(stderr, "selm: wrote %s\n", out);
   }
   /* shown also with -q: it says whether the stress can be trusted */
-  if (stats.bond_near_fraction > 0)
-    fprintf(
-        stderr,
-        "selm: warning: %.3g%% of the bond samples (bonds x rows) came within 10%% of "
-        "half the box (largest reach %.3g): a bond longer than half the box is "
-        "taken by its other image, which falsifies its force and the stress "
-        "(enlarge the box; docs/structures.md)\n",
-        100 * stats.bond_near_fraction, stats.bond_reach);
+  char warning[512];
+  if (selm_run_bond_warning(stats.bond_near_fraction, stats.bond_reach, warning,
+                            sizeof warning))
+    fprintf(stderr, "selm: warning: %s\n", warning);
   return exit_code(rc);
 }
 
@@ -241,8 +237,10 @@ static int check_scene(selm_scene *sc, const char *path) {
       return exit_code(rc_sweep);
     }
   }
-  printf("%s: ok (%s, %d x %d x %d, %.6g %s)\n", path, selm_sim_method(&sim), sc->n[0],
-         sc->n[1], sc->n[2], sc->duration, sc->units.time);
+  const bool reduced = !strcmp(sc->units.time, "1"); /* "8000 1" reads as a typo */
+  printf("%s: ok (%s, %d x %d x %d, duration %.6g%s%s)\n", path, selm_sim_method(&sim),
+         sc->n[0], sc->n[1], sc->n[2], sc->duration, reduced ? "" : " ",
+         reduced ? " (reduced units)" : sc->units.time);
   selm_sim_free(&sim);
   if (sc->sweep.parameter)
     printf("%s: its %d sweep points (%s) are ok too\n", path, sc->sweep.nvalues,
@@ -271,6 +269,9 @@ static int rheology(const cli_args *a) {
   }
   printf("%s:\n", a->scene);
   selm_rheo_output_print(&r, stdout);
+  char warning[512];
+  if (selm_run_bond_warning(r.bond_near_fraction, r.bond_reach, warning, sizeof warning))
+    fprintf(stderr, "selm: warning: %s: %s\n", a->scene, warning);
   return r.fit_rc ? EXIT_RUNTIME : 0;
 }
 

@@ -35,9 +35,11 @@ static int parse_units(const selm_ynode *root, selm_scene *s) {
   if (rc == SELM_YAML_ABSENT) return selm_units_lookup("paper", &s->units);
   if (rc) return rc;
   rc = selm_units_lookup(name, &s->units);
+  if (rc)
+    rc = selm_yaml_error(root, "units", "must be one of: paper, si, reduced (not %s)",
+                         name);
   free(name);
-  if (rc) return selm_yaml_error(root, "units", "must be one of: paper, si, reduced");
-  return SELM_OK;
+  return rc;
 }
 
 static int parse_grid(const selm_ynode *root, selm_scene *s) {

@@ -110,6 +110,10 @@ static int write_all(const selm_sim *sim, selm_h5 *h) {
   SELM_TRY(selm_h5_attr_long(h, g, "bond_breaks", sim->breaks_total));
   SELM_TRY(selm_h5_attr_double(h, g, "removed_energy_max", sim->removed_energy_max));
   SELM_TRY(selm_h5_attr_double(h, g, "removed_energy_sum", sim->removed_energy_sum));
+  SELM_TRY(selm_h5_attr_long(h, g, "fene_retries", sim->fene_retries));
+  SELM_TRY(selm_h5_attr_double(h, g, "bond_reach", sim->bond_tally.reach));
+  SELM_TRY(selm_h5_attr_long(h, g, "bonds_near", sim->bond_tally.near));
+  SELM_TRY(selm_h5_attr_long(h, g, "bonds_seen", sim->bond_tally.seen));
   const long *variates = selm_sim_variates((selm_sim *)sim);
   SELM_TRY(selm_h5_attr_long(h, g, "variates", variates ? *variates : 0));
   if (sim->have_fft) { /* the plans, so a resumed run takes the same transforms */
@@ -210,6 +214,10 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
       selm_h5_read_attr_double(f, g, "removed_energy_max", &sim->removed_energy_max));
   SELM_TRY(
       selm_h5_read_attr_double(f, g, "removed_energy_sum", &sim->removed_energy_sum));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "fene_retries", &sim->fene_retries));
+  SELM_TRY(selm_h5_read_attr_double(f, g, "bond_reach", &sim->bond_tally.reach));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "bonds_near", &sim->bond_tally.near));
+  SELM_TRY(selm_h5_read_attr_long(f, g, "bonds_seen", &sim->bond_tally.seen));
   sim->step = step;
   sim->fluid.branch = (int)branch;
   sim->remaps = remaps;

@@ -262,6 +262,7 @@ int selm_record_open(selm_record *r, const char *path, bool force, bool append,
   make_columns(sim, &c);
   r->ncol = c.n;
   r->append = append;
+  if (append) r->bonds = r->bonds_before = sim->bond_tally; /* the rows kept */
   int rc =
       append ? selm_h5_open_append(&r->h5, path) : selm_h5_create(&r->h5, path, force);
   if (rc) {
@@ -325,10 +326,11 @@ int selm_record_row(selm_record *r, selm_sim *sim) {
       selm_stress_orientation(&sim->structures, &f->lat, s, X, r->is_dimers, M, &count);
       for (int q = 0; q < 6; q++) row[k++] = M[3 * ij[q][0] + ij[q][1]];
     }
-    r->bond_reach =
-        fmax(r->bond_reach, selm_structures_bond_reach(&sim->structures, &f->lat, s, X,
-                                                       SELM_BOND_REACH_NEAR,
-                                                       &r->bonds_near, &r->bonds_seen));
+    r->bonds_before = r->bonds;
+    r->bonds.reach =
+        fmax(r->bonds.reach, selm_structures_bond_reach(&sim->structures, &f->lat, s, X,
+                                                        SELM_BOND_REACH_NEAR,
+                                                        &r->bonds.near, &r->bonds.seen));
     SELM_TRY(selm_h5_frames_append(&r->positions, X));
     SELM_TRY(append_events(r, sim));
   }

@@ -15,19 +15,19 @@
 
 typedef struct {
   selm_h5 h5;
-  selm_h5_series series;       /* /timeseries */
-  selm_h5_series snap_meta;    /* /fields: t, strain, ... per snapshot */
-  selm_h5_frames velocity;     /* /fields/velocity */
-  selm_h5_frames positions;    /* /particles/positions, with each row (structures) */
-  selm_h5_series breaks;       /* /events/bond_breaks */
-  double *xyz;                 /* one snapshot in output layout */
-  unsigned char *is_dimers;    /* per scene structure (NULL: no dimers) */
-  int ncol;                    /* time-series columns */
-  bool append;                 /* an earlier output continued: never deleted */
-  long ffts;                   /* FFTs spent on output */
-  long last_row_step;          /* the step of the last row written by this run, or -1 */
-  double bond_reach;           /* largest selm_structures_bond_reach over the rows */
-  long bonds_near, bonds_seen; /* bond samples (bonds x rows) beyond 0.9, and all */
+  selm_h5_series series;        /* /timeseries */
+  selm_h5_series snap_meta;     /* /fields: t, strain, ... per snapshot */
+  selm_h5_frames velocity;      /* /fields/velocity */
+  selm_h5_frames positions;     /* /particles/positions, with each row (structures) */
+  selm_h5_series breaks;        /* /events/bond_breaks */
+  double *xyz;                  /* one snapshot in output layout */
+  unsigned char *is_dimers;     /* per scene structure (NULL: no dimers) */
+  int ncol;                     /* time-series columns */
+  bool append;                  /* an earlier output continued: never deleted */
+  long ffts;                    /* FFTs spent on output */
+  long last_row_step;           /* the step of the last row written by this run, or -1 */
+  selm_bond_tally bonds;        /* over the rows (a resumed run's from its checkpoint) */
+  selm_bond_tally bonds_before; /* the same without the last row */
 } selm_record;
 
 /* A new output file, or (append) an earlier output continued at the simulation's

@@ -27,9 +27,9 @@ static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats 
   st->particles = (long)sim->structures.np;
   st->bond_breaks = sim->breaks_total;
   st->fene_retries = sim->fene_retries;
-  st->bond_reach = rec->bond_reach;
+  st->bond_reach = rec->bonds.reach;
   st->bond_near_fraction =
-      rec->bonds_seen ? (double)rec->bonds_near / (double)rec->bonds_seen : 0.0;
+      rec->bonds.seen ? (double)rec->bonds.near / (double)rec->bonds.seen : 0.0;
   st->rhs_explicit = sim->sys.n_explicit;
   st->rhs_implicit = sim->sys.n_implicit;
   st->linear_solves = sim->sys.n_solves;
@@ -85,9 +85,25 @@ static bool due(const selm_scene *sc, long n, double t, cadence *c) {
  * resumed from it keeps the output's events up to its step. */
 static int checkpoint(selm_record *rec, selm_sim *sim, const char *path, long *count) {
   SELM_TRY(selm_record_events(rec, sim));
+  /* the rows before this step: a run resumed here writes the row at this step again */
+  sim->bond_tally = rec->last_row_step == sim->step ? rec->bonds_before : rec->bonds;
   SELM_TRY(selm_checkpoint_write(sim, path));
   ++*count;
   return SELM_OK;
+}
+
+bool selm_run_bond_warning(double near_fraction, double reach, char *buf, size_t size) {
+  if (!(near_fraction > 0)) {
+    if (size) buf[0] = 0;
+    return false;
+  }
+  snprintf(buf, size,
+           "%.3g%% of the bond samples (bonds x rows) came within 10%% of half the box "
+           "(largest reach %.3g): a bond longer than half the box is taken by its other "
+           "image, which falsifies its force and the stress (enlarge the box; "
+           "docs/structures.md)",
+           100 * near_fraction, reach);
+  return true;
 }
 
 int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *out) {

@@ -62,6 +62,12 @@ int selm_run_check_files(const selm_scene *scene, const char *output, bool force
  * existing outputs or the default output's directory; nothing for a sweep. */
 int selm_run_check_scene_files(const selm_scene *scene);
 
+/* The warning for bonds that came near half the box (near_fraction of the bond samples
+ * of the rows within 10% of it, the largest reach `reach` in half boxes) into buf, or
+ * "" and false when there were none: such a bond may be taken by its other image, which
+ * falsifies its force and the stress. One text for selm run, sweep and rheology. */
+bool selm_run_bond_warning(double near_fraction, double reach, char *buf, size_t size);
+
 /* Run the scene. stats may be NULL. Returns SELM_OK, SELM_EINVAL for a scene that
  * cannot be built (nothing written), SELM_ENUMERIC for a numerical failure (output
  * kept, marked failed), or another code. */

@@ -21,6 +21,14 @@
 #include "system.h"
 
 /* A bond that broke (gaussian_well past its break distance). */
+/* Bond samples (bonds x rows) of an output: the largest reach
+ * (selm_structures_bond_reach), how many were beyond SELM_BOND_REACH_NEAR, and how many
+ * there were. */
+typedef struct {
+  double reach;
+  long near, seen;
+} selm_bond_tally;
+
 typedef struct {
   double t;
   long step;
@@ -49,7 +57,11 @@ typedef struct {
   selm_break_event *breaks; /* bond breaks not yet written out */
   size_t nbreaks, cap_breaks;
   long breaks_total;
-  long fene_retries;   /* adaptive steps retried for a FENE bond past r0 */
+  long fene_retries; /* adaptive steps retried for a FENE bond past r0 */
+  /* The output's bond reach (selm_record keeps it) over the rows before the step of
+   * the checkpoint written or resumed: a checkpoint carries it, as it carries the
+   * counters above, so a resumed run's /run_statistics cover the whole run. */
+  selm_bond_tally bond_tally;
   double t_integrator; /* the integrator's own time (fixed steps: its running sum) */
   selm_overdamped od;  /* regime: overdamped only (no fluid state, no stepper) */
   bool overdamped;

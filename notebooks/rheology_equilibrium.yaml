@@ -5,7 +5,7 @@
 name: rheology_equilibrium
 units: reduced
 regime: overdamped
-grid: {N: 8, dx: 1}
+grid: {N: 10, dx: 1}
 fluid: {viscosity: 1}
 temperature: 1
 integrator: {method: trapezoidal, step: 0.5}
@@ -13,5 +13,5 @@ noise: {seed: 6}
 run: {duration: 20000}
 output: {every: 1}
 structures:
-  - {type: dimers, count: 16, seed: 3, bond: {type: harmonic, K: 1, rest: 0}}
+  - {type: dimers, count: 16, seed: 3, bond: {type: harmonic, K: 3, rest: 0}}
 fft: {planner: estimate}

@@ -3,10 +3,10 @@
 # own relaxation, lambda ~ zeta/(4K) = 6 pi mu a/(4K) = 4.5 us with the kernel's radius
 # a = 1.2522 dx: the step is 1/20 of it, the run about 200 lambda, long enough for
 # `selm rheology` to fit eta_p and Psi_1 (a few seconds). Not the paper's r0 = 200 nm:
-# at K r0^2 / kT = 0.14 that FENE bond is so soft that most bonds sit within one
-# step's Brownian displacement of r0 and any fixed explicit step overshoots it;
-# r0 = 60 nm (K r0^2 / kT = 13, rms extension 29 nm) is a standard FENE dumbbell, below
-# half the box (90 nm). The shear rate puts it at Weissenberg number ~ 1 (dimers.yaml
+# a FENE r0 must be below half the box (90 nm here; the paper's needs N = 36), and at
+# 300 K that bond (K r0^2 / kT = 144) is nearly Hookean, its rms extension 29 nm far
+# below r0. r0 = 60 nm (K r0^2 / kT = 13) is a standard FENE dumbbell whose finite
+# extension shows. The shear rate puts it at Weissenberg number ~ 1 (dimers.yaml
 # runs the paper's dimers, with the fluid's inertia, at Wi ~ 450).
 name: dimers_overdamped
 units: paper

@@ -11,8 +11,17 @@
 # at amplitude 0.5 it is about 6% below the linear response at w l ~ 1 to 2, at
 # amplitude 1 up to 19%. Each point runs 8000 (about 130 l and 10 to 42 periods),
 # with a row every 4 (at least 47 per period; 25 MB per point) and a checkpoint every
-# 2000. Measured: G' = 0.0089 +- 0.0008 ... 0.0411 +- 0.0010, G'' = 0.0229 +- 0.0010
-# ... 0.0242 +- 0.0009, crossing near w = 0.016 (n kT = 0.0625).
+# 2000. Measured (2026-12-17): G' = 0.0130 +- 0.0011 ... 0.0422 +- 0.0011, G'' =
+# 0.0202 +- 0.0010 ... 0.0233 +- 0.0008 (0.0258 at w = 0.0128), crossing near
+# w = 0.015 (n kT = 0.0625).
+# selm warns for each point that ~0.1% of the bond samples came within 10% of half
+# the box: the rest-0 bonds (sigma = 2 a component) reach 8 = L/2 now and then, and a
+# bond that does is taken by its other image. Its effect on the stress is of order
+# that fraction (the moduli's errors are ~4%), but by the end 8-20% of the dumbbells
+# have switched image once, so bond vectors must be taken as minimum images, not as
+# differences of positions (docs/output-format.md). A 20^3 box would not silence it
+# (Gaussian tails); it is kept at 16^3 so that the numbers here stay comparable with
+# test_hookean.c's Green-Kubo reference.
 #
 #   OMP_NUM_THREADS=1 selm sweep scenes/hookean_sweep.yaml    # -> hookean_sweep/
 #

@@ -34,6 +34,11 @@ for sig in TERM KILL; do
     if [ ! -f out.h5.ckpt ]; then
       echo "  $sig at ${frac}: no checkpoint yet (exit $code), skipped"; continue
     fi
+    # selm rheology on the checkpoint says what it is
+    if "$selm" rheology out.h5.ckpt > /dev/null 2> rheo.txt ||
+      ! grep -q "out.h5.ckpt: a selm checkpoint, not a run's output" rheo.txt; then
+      echo "  FAIL: selm rheology on a checkpoint: $(cat rheo.txt)"; failures=$((failures + 1))
+    fi
     "$selm" run "$scene" -o out.h5 -q --resume out.h5.ckpt
     if "$py" "$here/same_output.py" ref.h5 out.h5; then
       echo "  $sig at ${frac} of the run (exit $code): resumed output identical"

@@ -64,6 +64,9 @@ for i in 000 001 002; do
     fail "point $i differs from the uninterrupted sweep's"
 done
 cmp ref/summary.csv run/summary.csv || fail "the summaries differ"
+! "$selm" rheology run/summary.h5 > /dev/null 2> rheo.txt &&
+  grep -q "run/summary.h5: a sweep summary" rheo.txt ||
+  fail "selm rheology on a sweep summary: $(cat rheo.txt)"
 echo "killed twice (SIGTERM in point 1, SIGKILL in point 2): outputs and summary identical"
 
 # 4. nothing left to do

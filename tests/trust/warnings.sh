@@ -71,3 +71,24 @@ print("soft:", soft["bond_reach_max"], soft["bond_reach_near_fraction"],
 sys.exit(0 if ok else 1)
 EOT
 echo "warned for bonds past half the box, not for short ones"
+
+# the same warning from selm rheology on such an output, and from selm sweep, per point
+# on stderr and in the summary's note (sweeping K: soft past half the box, stiff not)
+sed 's/^run: {steps: 200}/shear: {protocol: steady, rate: 0.01}\nrun: {steps: 200}/' \
+  soft.yaml > sheared.yaml
+printf 'sweep: {parameter: "structures[0].bond.K", values: [0.05, 5], directory: sw}\n' \
+  >> sheared.yaml
+"$selm" run sheared.yaml -o sheared.h5 -q 2> /dev/null
+"$selm" rheology sheared.h5 > /dev/null 2> rheology.txt || true
+grep -q "warning: sheared.h5: .* came within 10% of half the box" rheology.txt ||
+  fail "selm rheology did not warn: $(cat rheology.txt)"
+"$selm" sweep sheared.yaml -q 2> sweep.txt
+grep -q "point 1: warning: .* came within 10% of half the box" sweep.txt &&
+  ! grep -q "point 2: warning" sweep.txt || fail "sweep warnings: $(cat sweep.txt)"
+/usr/bin/python3 - <<'EOT' || fail "the sweep summary's notes: $(cat sw/summary.csv)"
+import csv, sys
+rows = list(csv.DictReader(open("sw/summary.csv")))
+ok = "came within 10% of half the box" in rows[0]["note"] and "warning" not in rows[1]["note"]
+sys.exit(0 if ok else 1)
+EOT
+echo "selm rheology and selm sweep (stderr and summary note) warn too"
