@@ -103,12 +103,12 @@ int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r
   if (!rc && !(rc = selm_h5_read_attr_string(f, "/", "status", &status)))
     snprintf(r->status, sizeof r->status, "%s", status);
   if (!rc && r->shear.kind == SELM_SHEAR_OSCILLATORY) rc = read_penetration(f, r);
-  if (!rc && selm_h5_exists(f, "/run_statistics")) { /* absent in a killed run's .part */
+  /* absent in a killed run's .part and in outputs of versions before the bond reach */
+  if (!rc && selm_h5_attr_exists(f, "/run_statistics", "bond_reach_max"))
     rc = selm_h5_read_attr_double(f, "/run_statistics", "bond_reach_max", &r->bond_reach);
-    if (!rc)
-      rc = selm_h5_read_attr_double(f, "/run_statistics", "bond_reach_near_fraction",
-                                    &r->bond_near_fraction);
-  }
+  if (!rc && selm_h5_attr_exists(f, "/run_statistics", "bond_reach_near_fraction"))
+    rc = selm_h5_read_attr_double(f, "/run_statistics", "bond_reach_near_fraction",
+                                  &r->bond_near_fraction);
   for (int c = 0; c < NCOL && !rc; c++) {
     char name[64];
     size_t m;
@@ -179,8 +179,8 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
             r->penetration, r->height);
   if (r->has_polymer) {
     const selm_rheo_oscillatory *p = &r->polymer;
-    fprintf(to, "  polymer: from t = %g (%s), %d periods, %d blocks\n", p->t_transient,
-            p->detected ? "detected" : "given", p->periods, p->blocks);
+    fprintf(to, "  polymer: from t = %g (%s), %d periods, %d independent\n",
+            p->t_transient, p->detected ? "detected" : "given", p->periods, p->blocks);
     line(to, "G'", p->G1);
     line(to, "G''", p->G2);
   }

@@ -208,12 +208,13 @@ int selm_rheo_oscillatory_fit(const double *t, size_t n, const double *txz, doub
   }
   /* The means of the per-period fits, with SE = sd sqrt(2 tau / P) from the integrated
    * autocorrelation time tau (Geyer) of each per-period series, which accounts for the
-   * correlation between periods. (Block means of round(2 tau) periods, used before
-   * 2026-12-17, were 25% low for correlated periods, as blocks about one inefficiency
-   * long are correlated with their neighbours; test_rheology_fit's "correlated" case.)
+   * correlation between periods. (Block means of round(2 tau) periods, used before,
+   * were 25% low for correlated periods, as blocks about one inefficiency long are
+   * correlated with their neighbours; test_rheology_fit's "correlated" case.)
    * Below 16 periods tau cannot be estimated and the periods count as independent.
    * blocks is the number of independent samples the SE stands on, P / (2 tau) (for
-   * Student-t intervals with blocks - 1 degrees of freedom). */
+   * Student-t intervals with blocks - 1 degrees of freedom); fewer than 2 is an error,
+   * as tau itself is then not estimated. */
   out->periods = P;
   double inefficiency = 1;
   selm_estimate *const est[3] = {&out->G1, &out->G2, &out->offset};
@@ -228,7 +229,14 @@ int selm_rheo_oscillatory_fit(const double *t, size_t n, const double *txz, doub
       *est[j] = block_estimate(x, 1, P);
     }
   }
-  out->blocks = (int)fmax(2.0, floor(P / inefficiency));
+  out->blocks = (int)floor(P / inefficiency);
   free(g);
+  if (!rc && out->blocks < 2)
+    rc =
+        selm_fail(SELM_EINVAL,
+                  "oscillatory fit: %d whole periods after the transient (at t = %g) are "
+                  "fewer than 2 independent samples (the per-period fits are correlated "
+                  "over %.3g periods): run longer",
+                  P, out->t_transient, inefficiency);
   return rc;
 }

@@ -103,7 +103,15 @@ static int classify(const selm_scene *pt, const char *out, bool force,
   char *text = NULL, *status = NULL;
   int rc = selm_h5_read_string(f, "/scene", &text);
   if (!rc) rc = selm_h5_read_attr_string(f, "/", "status", &status);
+  double zbar = 0; /* the height where U vanishes: 0 now, mid-box in earlier versions */
+  if (!rc) rc = selm_h5_read_attr_double(f, "/grid", "zbar", &zbar);
   H5Fclose(f);
+  if (!rc && zbar != 0)
+    rc = selm_fail(SELM_EINVAL,
+                   "%s was written by an earlier selm, whose particles moved with a "
+                   "background zero mid-box (/grid/zbar = %g; docs/output-format.md): "
+                   "use --force to run every point again, or another sweep directory",
+                   out, zbar);
   if (!rc && strcmp(text, pt->text))
     rc = selm_fail(SELM_EINVAL,
                    "%s was written by a different scene (its /scene differs from this "
@@ -358,7 +366,8 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
     char warning[512]; /* shown also with -q, as by selm run */
     if (selm_run_bond_warning(run.bond_near_fraction, run.bond_reach, warning,
                               sizeof warning))
-      fprintf(stderr, "selm sweep: point %d: warning: %s\n", i + 1, warning);
+      fprintf(stderr, "selm sweep: point %d/%d (%s): warning: %s\n", i + 1, n, outs[i],
+              warning);
     if (rc == SELM_ENUMERIC) { /* the point's output says why; the sweep goes on */
       if (!opt->quiet) fprintf(stderr, "selm sweep: %s\n", selm_last_error());
       st.failed++;

@@ -423,6 +423,11 @@ bool selm_h5_exists(hid_t file, const char *path) {
   }
 }
 
+bool selm_h5_attr_exists(hid_t file, const char *path, const char *name) {
+  return selm_h5_exists(file, path) &&
+         H5Aexists_by_name(file, path, name, H5P_DEFAULT) > 0;
+}
+
 int selm_h5_read_column(hid_t file, const char *path, double **v, size_t *n) {
   *v = NULL;
   *n = 0;

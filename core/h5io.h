@@ -94,6 +94,8 @@ int selm_h5_read_attr_string(hid_t file, const char *obj, const char *name, char
 int selm_h5_read_string(hid_t file, const char *path, char **v);
 /* Does the object at path exist (its parent groups too)? */
 bool selm_h5_exists(hid_t file, const char *path);
+/* Whether the object at path exists and has the attribute name. */
+bool selm_h5_attr_exists(hid_t file, const char *path, const char *name);
 /* A whole 1-D double dataset of any length; *v malloc'd (NULL when empty). */
 int selm_h5_read_column(hid_t file, const char *path, double **v, size_t *n);
 

@@ -99,7 +99,7 @@ typedef struct {
   double viscosity, density, temperature;
 
   selm_shear shear;
-  bool start_at_rest; /* fluid at rest in the lab at t = 0 (w' = -U) */
+  bool start_at_rest; /* fluid at rest at t = 0 (w' = -(U - <U>)) */
 
   struct {
     selm_method method;

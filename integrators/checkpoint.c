@@ -17,7 +17,7 @@ typedef struct {
   double value;
 } fp_entry;
 
-enum { FP_ENTRIES = 23 };
+enum { FP_ENTRIES = 24 };
 
 /* FNV-1a over n bytes, continuing from h. */
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
@@ -72,6 +72,9 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
       {"structures", (double)sim->structures.np},
       {"structures.make_up", structures_hash(&sim->structures)},
       {"coupling.kernel_width", sc->kernel_width},
+      /* the height where U vanishes (fluid.h): 0; mid-box in earlier versions, whose
+       * checkpoints hold particles moved with another background */
+      {"background.zero_height", 0.0},
   };
   memcpy(fp, v, sizeof v);
 }

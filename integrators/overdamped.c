@@ -217,9 +217,15 @@ static int step_trapezoidal(selm_overdamped *od, double t, uint64_t n) {
     memset(od->D, 0, sizeof *od->D * m);
   }
   for (size_t i = 0; i < m; i++) Xt[i] = X[i] + h * A[i] + od->D[i];
-  /* the same field at the predicted point, at the same strain: still on the nodes,
-   * so without another transform (before the drift at Xt reuses them) */
-  if (od->kT > 0) selm_coupling_interpolate_again(od->c, od->fluid, s, Xt, od->B);
+  /* the same field at the predicted point: still on the nodes, so without another
+   * transform (before the drift at Xt reuses them), on the lattice moved on to t + h as
+   * the drift there is. The lattice moves at U, so Xt's own advection h U(X) does not
+   * displace it against the field: at strain s the field was sampled h rate z off in x,
+   * so the scheme depended on where U vanishes (0.26 dx at the top of hookean_sweep's
+   * box at w = 0.033) */
+  if (od->kT > 0)
+    selm_coupling_interpolate_again(od->c, od->fluid, selm_fluid_strain(od->fluid, t + h),
+                                    Xt, od->B);
   if ((rc = drift_at(od, t + h, Xt, At))) return rc;
   for (size_t i = 0; i < m; i++) X[i] += 0.5 * h * (A[i] + At[i]);
   if (od->kT > 0)

@@ -40,7 +40,7 @@ static int write_metadata(selm_record *r, const selm_sim *sim) {
   SELM_TRY(selm_h5_attr_ints(h, "/grid", "N", lat->n, 3));
   SELM_TRY(selm_h5_attr_double(h, "/grid", "dx", lat->dx));
   SELM_TRY(selm_h5_attr_doubles(h, "/grid", "L", lat->len, 3));
-  /* the height where U vanishes (fluid.h), 0; files before 2026-12-17 had
+  /* the height where U vanishes (fluid.h), 0; earlier versions wrote
    * (N3 - 1) dx / 2, so readers that use it read either */
   SELM_TRY(selm_h5_attr_double(h, "/grid", "zbar", 0.0));
   SELM_TRY(selm_h5_attr_string(

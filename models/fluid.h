@@ -5,7 +5,7 @@
  * The background shear is U = rate(t) z e_x, zero on the plane z = 0 where the
  * lattice is at rest: the lattice moves at U (x = q1 + s q3) and w' evolves at fixed
  * q, so w' is carried at U, and the particles, which move at U + Gamma w', move with
- * their own flow. (Before 2026-12-17 U was rate (z - zbar), zero mid-box, with zbar =
+ * their own flow. (Earlier versions had U = rate (z - zbar), zero mid-box, with zbar =
  * (N3 - 1) dx / 2, while the lattice still carried w' at rate z: every particle slipped
  * at rate zbar past its own flow, an Oseen drag at Reynolds number rho rate zbar a / mu,
  * 10% off the mobility at N = 16, rate 0.05; test_sheared_mobility.) The k = 0 mode of
@@ -104,7 +104,8 @@ double selm_fluid_max_divergence(const selm_fluid *f, double s, const double com
 void selm_fluid_add_mode(const selm_fluid *f, double complex *w, const int m[3],
                          const double complex a[3]);
 
-/* Add -U(t) (the start-up problem: fluid at rest in the lab). */
+/* Add -(U(t) - <U>) (the start-up problem: the fluid at rest in the frame of its mean
+ * velocity, U's node mean, which w' cannot cancel). */
 void selm_fluid_add_rest(const selm_fluid *f, double t, double complex *w);
 
 /* The exact motion of the constraint for one mode (storage indices m) between branch

@@ -13,9 +13,9 @@ The file layout is documented in docs/output-format.md. In short:
 
 The stored velocity is **w**, the periodic part of the velocity on the sheared
 lattice. The lab velocity is u = w + U with the background shear
-U = shear_rate(t) (z - zbar) e_x, with zbar from /grid (0 since 2026-12-17:
-U = shear_rate(t) z, zero on the plane where the lattice is at rest; earlier files
-have (N3 - 1) dx / 2). Node (i, j, k) sits at q = (i, j, k) dx in the
+U = shear_rate(t) (z - zbar) e_x, with zbar from /grid (0: U = shear_rate(t) z,
+zero on the plane where the lattice is at rest; files of earlier versions have
+(N3 - 1) dx / 2). Node (i, j, k) sits at q = (i, j, k) dx in the
 sheared frame, i.e. at the lab point x = q1 + s q3, y = q2, z = q3, where s is the
 *lattice* strain of the snapshot (the unwrapped strain minus the number of remaps,
 in [-1/2, 1/2]).
@@ -136,7 +136,7 @@ def background_velocity(grid, rate):
     """Background shear U = rate (z - zbar) e_x on the nodes, shape (3, N1, N2, N3).
 
     rate is the shear rate at the time of interest; zbar is read from the grid dict
-    (0 in files since 2026-12-17, (N3 - 1) dx / 2 before).
+    (0, or (N3 - 1) dx / 2 in files of earlier versions).
     """
     n1, n2, n3 = (int(n) for n in grid["N"])
     z = np.arange(n3) * float(grid["dx"]) - float(grid["zbar"])

@@ -83,8 +83,8 @@ printf 'sweep: {parameter: "structures[0].bond.K", values: [0.05, 5], directory:
 grep -q "warning: sheared.h5: .* came within 10% of half the box" rheology.txt ||
   fail "selm rheology did not warn: $(cat rheology.txt)"
 "$selm" sweep sheared.yaml -q 2> sweep.txt
-grep -q "point 1: warning: .* came within 10% of half the box" sweep.txt &&
-  ! grep -q "point 2: warning" sweep.txt || fail "sweep warnings: $(cat sweep.txt)"
+grep -q "point 1/2 (sw/point_000.h5): warning: .* came within 10% of half the box" sweep.txt &&
+  ! grep -q "point 2/2 (sw/point_001.h5): warning" sweep.txt || fail "sweep warnings: $(cat sweep.txt)"
 /usr/bin/python3 - <<'EOT' || fail "the sweep summary's notes: $(cat sw/summary.csv)"
 import csv, sys
 rows = list(csv.DictReader(open("sw/summary.csv")))

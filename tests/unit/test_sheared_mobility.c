@@ -6,17 +6,16 @@
  * mobility times the force, at the same positions and strains.
  *
  * N = 16, dx = mu = 1, rate 0.05, F = e_y at (8.3, 8.2, 7.5); velocities over t = 36 to
- * 60 (strains 1.8 to 3, two remaps), after the fluid's slowest mode has decayed by
- * e^-5.5 (nu k_min^2 = 0.154). Measured: |v_x - U|, |v_z| = 9e-7 v_y; at rho = 0.01,
- * v_y 1.2e-4 from the overdamped one (transients and the ARK step); at rho = 1, 0.77%
- * below, the O(Re) effect of the shear advection on the particle's wake (Re =
- * rho rate a^2 / mu = 0.08). Before 2026-12-17 the particles moved at
- * rate (z - zbar), zbar = (N - 1) dx / 2, while the lattice carried their flow at
- * rate z: every particle slipped at rate zbar past its own flow (an Oseen drag at
- * Re = rho rate zbar a / mu = 0.47), and this test read |v_x - U| = 2.3e-3 v_y and
- * v_y 9.9% below the overdamped one at rho = 1. The bounds: 1e-5 v_y for the
- * symmetry, 1e-3 at rho = 0.01, 2% at rho = 1 (between the physical 0.77% and the
- * defect's 9.9%). */
+ * 60 (strains 1.8 to 3, across the remap at 2.5), after the fluid's slowest mode has
+ * decayed by e^-5.5 (nu k_min^2 = 0.154). Measured: |v_x - U|, |v_z| = 9e-7 v_y; at rho =
+ * 0.01, v_y 1.2e-4 from the overdamped one (transients and the ARK step); at rho = 1,
+ * 0.77% below, the O(Re) effect of the shear advection on the particle's wake (Re = rho
+ * rate a^2 / mu = 0.08). Earlier versions moved the particles at rate (z - zbar), zbar =
+ * (N - 1) dx / 2, while the lattice carried their flow at rate z: every particle slipped
+ * at rate zbar past its own flow (an Oseen drag at Re = rho rate zbar a / mu = 0.47), and
+ * this test read |v_x - U| = 2.3e-3 v_y and v_y 9.9% below the overdamped one at rho = 1.
+ * The bounds: 1e-5 v_y for the symmetry, 1e-3 at rho = 0.01, 2% at rho = 1 (between the
+ * physical 0.77% and the defect's 9.9%). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
