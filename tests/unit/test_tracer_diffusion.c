@@ -37,11 +37,12 @@ static const char *const positions =
     "[1.7, 11.2, 10.6], [9.3, 6.6, 12.8], [5.2, 1.4, 14.9], [14.6, 8.1, 9.7]]";
 
 /* The self-mobility H_ii averaged over the particles at their positions and the three
- * directions, and its relative spread (max - min over mean). */
-static double self_mobility(selm_sim *sim, double *spread) {
+ * directions (y_only: y), and its relative spread (max - min over mean). */
+static double self_mobility(selm_sim *sim, bool y_only, double *spread) {
   const double *X = selm_sim_positions(sim);
   double F[3 * NP], V[3 * NP], sum = 0, lo = INFINITY, hi = 0;
-  for (int k = 0; k < 3 * NP; k++) {
+  const int first = y_only, stride = y_only ? 3 : 1, count = y_only ? NP : 3 * NP;
+  for (int k = first; k < 3 * NP; k += stride) {
     memset(F, 0, sizeof F);
     F[k] = 1;
     selm_overdamped_mobility(&sim->od, 0, X, F, V);
@@ -49,13 +50,15 @@ static double self_mobility(selm_sim *sim, double *spread) {
     lo = fmin(lo, V[k]);
     hi = fmax(hi, V[k]);
   }
-  *spread = (hi - lo) / (sum / (3 * NP));
-  return sum / (3 * NP);
+  *spread = (hi - lo) / (sum / count);
+  return sum / count;
 }
 
-/* D and its standard error from a run of `steps` steps of the scene's regime; *M is the
- * mean self-mobility when the regime is overdamped (untouched otherwise). */
-static int diffusion(const char *regime, long steps, double *D, double *se, double *M) {
+/* D and its standard error from a run of `steps` steps of the scene's regime, from the
+ * displacements along y only if y_only; *M is the mean self-mobility (the same
+ * components) when the regime is overdamped (untouched otherwise). */
+static int diffusion(const char *regime, long steps, bool y_only, double *D, double *se,
+                     double *M) {
   char text[2048];
   snprintf(text, sizeof text,
            "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s\n"
@@ -68,7 +71,7 @@ static int diffusion(const char *regime, long steps, double *D, double *se, doub
   REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
   if (sim.overdamped) {
     double spread;
-    *M = self_mobility(&sim, &spread);
+    *M = self_mobility(&sim, y_only, &spread);
     printf("self-mobility <H_ii> = %.5e (spread over positions %.2e)\n", *M, spread);
   }
   double *X = malloc(sizeof *X * 3 * NP * (steps + 1));
@@ -81,9 +84,9 @@ static int diffusion(const char *regime, long steps, double *D, double *se, doub
   double *est = malloc(sizeof *est * origins);
   for (size_t o = 0; o < origins; o++) {
     double msd = 0;
-    for (int i = 0; i < 3 * NP; i++)
+    for (int i = y_only; i < 3 * NP; i += y_only ? 3 : 1)
       msd += pow(X[3 * NP * (o + LAG) + i] - X[3 * NP * o + i], 2);
-    est[o] = msd / NP / (6 * LAG * sc.integrator.step);
+    est[o] = msd / NP / ((y_only ? 2 : 6) * LAG * sc.integrator.step);
   }
   selm_stats_summary st;
   REQUIRE_OK(selm_stats_summarize(est, origins, &st));
@@ -112,7 +115,8 @@ int main(void) {
            "regime: overdamped\nfluid: {viscosity: 1.0}\n"
            "integrator: {method: em, step: 1}\nnoise: {seed: 3}");
   double Df, sf, Do, so, M = NAN;
-  if (diffusion(fluct, steps, &Df, &sf, &M) || diffusion(over, steps, &Do, &so, &M))
+  if (diffusion(fluct, steps, false, &Df, &sf, &M) ||
+      diffusion(over, steps, false, &Do, &so, &M))
     return 1;
   const double kT = 1, zf = (Df - kT * M) / sf, zo = (Do - kT * M) / so;
   const double a = 1.2522, L = 16, x = a / L;
@@ -126,5 +130,20 @@ int main(void) {
   CHECK(fabs(zf) < 3 && fabs(zo) < 3,
         "Stokes-Einstein: D - kT <M> is %.2f SE (fluctuating), %.2f SE (overdamped)", zf,
         zo);
+  /* Under steady shear the diffusion along y (the vorticity direction) is unchanged:
+   * trapezoidal steps h = 1 at rate 1/16 advect a particle at height z by z/16 dx a
+   * step, up to 0.93 dx at the top. The corrector samples the step's Brownian field at
+   * the predicted point on the lattice moved on with the flow; sampled at the start's
+   * strain (earlier versions) the field was z/16 dx off there, its two samples less
+   * correlated, and D_y came out 7% low (-4.3 SE; now -1.3 SE). */
+  double Ds, ss, Ms = NAN;
+  if (diffusion("regime: overdamped\nfluid: {viscosity: 1.0}\n"
+                "shear: {protocol: steady, rate: 0.0625}\n"
+                "integrator: {method: trapezoidal, step: 1}\nnoise: {seed: 4}",
+                steps, true, &Ds, &ss, &Ms))
+    return 1;
+  const double zs = (Ds - kT * Ms) / ss;
+  printf("sheared (trapezoidal): D_y - kT <M_yy> = %+.2f SE\n", zs);
+  CHECK(fabs(zs) < 3, "under shear D_y - kT <M_yy> is %.2f SE", zs);
   TEST_END();
 }
