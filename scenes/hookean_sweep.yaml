@@ -11,9 +11,9 @@
 # at amplitude 0.5 it is about 6% below the linear response at w l ~ 1 to 2, at
 # amplitude 1 up to 19%. Each point runs 8000 (about 130 l and 10 to 42 periods),
 # with a row every 4 (at least 47 per period; 25 MB per point) and a checkpoint every
-# 2000. Measured (2026-12-17): G' = 0.0130 +- 0.0011 ... 0.0422 +- 0.0011, G'' =
-# 0.0202 +- 0.0010 ... 0.0233 +- 0.0008 (0.0258 at w = 0.0128), crossing near
-# w = 0.015 (n kT = 0.0625).
+# 2000. Measured: G' = 0.0101 +- 0.0010 ... 0.0424 +- 0.0006, G'' = 0.0226 +-
+# 0.0013 ... 0.0235 +- 0.0007 (0.0265 at w = 0.013 and 0.021), crossing near
+# w = 0.016 (n kT = 0.0625).
 # selm warns for each point that ~0.1% of the bond samples came within 10% of half
 # the box: the rest-0 bonds (sigma = 2 a component) reach 8 = L/2 now and then, and a
 # bond that does is taken by its other image. Its effect on the stress is of order
