@@ -5,8 +5,12 @@
 # equilibrium sample; the exp scheme moves the particles by the exact integral of
 # the thermal velocity, so the step can be large. Stress and orientation follow in
 # the time series (stress_xz / shear rate = polymer viscosity). `selm rheology` needs
-# several hundred ns of them (the stress decorrelates in ~13 ns and the fit wants 5
-# blocks of 10 such times): raise run.duration to 1000 for a fit (a few minutes).
+# a long run: at this Weissenberg number (rate x zeta/4K = 220) the stress
+# decorrelates over ~200 ns (tau = 414 rows of 0.5 ns, measured in a 3000 ns run,
+# 25 min on one core, whose transient ended near 580 ns), and the fit wants 5 blocks
+# of 10 tau after the transient: raise run.duration to about 12000 (some 1.5-2 h on
+# one core). The 3000 ns run read eta_p = <stress_xz>/rate ~ 660 amu/(nm ns) (716 and
+# 633 over its two halves), shear-thinned from the dumbbell's n kT lambda = 3345.
 name: dimers
 units: paper
 grid: {N: 36, dx: 11.25}
