@@ -94,3 +94,12 @@ set +e; "$selm" sweep negative.yaml -o neg -q 2> neg.txt; code=$?; set -e
   fail "a negative omega was not rejected as point 1 (exit $code): $(cat neg.txt)"
 [ ! -e neg ] || fail "a rejected sweep created its directory"
 echo "an invalid value is rejected: $(cat neg.txt)"
+
+# 8. a point written by an earlier version (U zero mid-box: /grid/zbar != 0) is not
+# kept beside new ones
+cp -r ref old
+"$py" -c "import h5py; h5py.File('old/point_000.h5', 'r+')['grid'].attrs['zbar'] = 1.5"
+set +e; "$selm" sweep "$scene" -o old -q 2> old.txt; code=$?; set -e
+[ $code -ne 0 ] && grep -q "old/point_000.h5 was written by an earlier selm" old.txt ||
+  fail "an earlier version's point was kept (exit $code): $(cat old.txt)"
+echo "an earlier version's point is refused: $(cat old.txt)"
