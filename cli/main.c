@@ -237,10 +237,11 @@ static int check_scene(selm_scene *sc, const char *path) {
       return exit_code(rc_sweep);
     }
   }
-  const bool reduced = !strcmp(sc->units.time, "1"); /* "8000 1" reads as a typo */
-  printf("%s: ok (%s, %d x %d x %d, duration %.6g%s%s)\n", path, selm_sim_method(&sim),
-         sc->n[0], sc->n[1], sc->n[2], sc->duration, reduced ? "" : " ",
-         reduced ? " (reduced units)" : sc->units.time);
+  char unit[64]; /* "8000 1" reads as a typo */
+  snprintf(unit, sizeof unit, strcmp(sc->units.time, "1") ? "%s" : "(reduced units)",
+           sc->units.time);
+  printf("%s: ok (%s, %d x %d x %d, duration %.6g %s)\n", path, selm_sim_method(&sim),
+         sc->n[0], sc->n[1], sc->n[2], sc->duration, unit);
   selm_sim_free(&sim);
   if (sc->sweep.parameter)
     printf("%s: its %d sweep points (%s) are ok too\n", path, sc->sweep.nvalues,

@@ -37,19 +37,25 @@ static const char *const positions =
     "[1.7, 11.2, 10.6], [9.3, 6.6, 12.8], [5.2, 1.4, 14.9], [14.6, 8.1, 9.7]]";
 
 /* The self-mobility H_ii averaged over the particles at their positions and the three
- * directions (y_only: y), and its relative spread (max - min over mean). */
-static double self_mobility(selm_sim *sim, bool y_only, double *spread) {
+ * directions (y_only: y), at lattice strain 0 or (sheared), as steady shear sweeps
+ * them, over the strains in [-1/2, 1/2) by the midpoint rule on 16 points (M_yy there
+ * is 4% lower at s = -1/2 than at 0: the kernel is sheared with the lattice); and its
+ * relative spread (max - min over mean). */
+static double self_mobility(selm_sim *sim, bool y_only, bool sheared, double *spread) {
   const double *X = selm_sim_positions(sim);
   double F[3 * NP], V[3 * NP], sum = 0, lo = INFINITY, hi = 0;
-  const int first = y_only, stride = y_only ? 3 : 1, count = y_only ? NP : 3 * NP;
-  for (int k = first; k < 3 * NP; k += stride) {
-    memset(F, 0, sizeof F);
-    F[k] = 1;
-    selm_overdamped_mobility(&sim->od, 0, X, F, V);
-    sum += V[k];
-    lo = fmin(lo, V[k]);
-    hi = fmax(hi, V[k]);
-  }
+  const int first = y_only, stride = y_only ? 3 : 1, strains = sheared ? 16 : 1;
+  int count = 0;
+  for (int q = 0; q < strains; q++)
+    for (int k = first; k < 3 * NP; k += stride, count++) {
+      memset(F, 0, sizeof F);
+      F[k] = 1;
+      selm_overdamped_mobility(&sim->od, sheared ? (q + 0.5) / strains - 0.5 : 0, X, F,
+                               V);
+      sum += V[k];
+      lo = fmin(lo, V[k]);
+      hi = fmax(hi, V[k]);
+    }
   *spread = (hi - lo) / (sum / count);
   return sum / count;
 }
@@ -71,7 +77,7 @@ static int diffusion(const char *regime, long steps, bool y_only, double *D, dou
   REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
   if (sim.overdamped) {
     double spread;
-    *M = self_mobility(&sim, y_only, &spread);
+    *M = self_mobility(&sim, y_only, sc.shear.kind != SELM_SHEAR_NONE, &spread);
     printf("self-mobility <H_ii> = %.5e (spread over positions %.2e)\n", *M, spread);
   }
   double *X = malloc(sizeof *X * 3 * NP * (steps + 1));
@@ -135,7 +141,7 @@ int main(void) {
    * step, up to 0.93 dx at the top. The corrector samples the step's Brownian field at
    * the predicted point on the lattice moved on with the flow; sampled at the start's
    * strain (earlier versions) the field was z/16 dx off there, its two samples less
-   * correlated, and D_y came out 7% low (-4.3 SE; now -1.3 SE). */
+   * correlated, and D_y came out 6% low (-3.5 SE; now -0.6 SE). */
   double Ds, ss, Ms = NAN;
   if (diffusion("regime: overdamped\nfluid: {viscosity: 1.0}\n"
                 "shear: {protocol: steady, rate: 0.0625}\n"
