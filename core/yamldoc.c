@@ -357,7 +357,7 @@ static int plain_text(const selm_ynode *v, const char *what, const char **text) 
 }
 
 int selm_yaml_item_double(const selm_ynode *v, double *out) {
-  const char *s;
+  const char *s = NULL; /* set by plain_text; -O3 cannot see it */
   int rc = plain_text(v, "a number", &s);
   if (rc) return rc;
   /* YAML's spellings of infinity and NaN (.inf, -.Inf, .NAN, ...). */
@@ -381,7 +381,7 @@ int selm_yaml_item_double(const selm_ynode *v, double *out) {
 }
 
 int selm_yaml_item_long(const selm_ynode *v, long lo, long hi, long *out) {
-  const char *s;
+  const char *s = NULL; /* set by plain_text; -O3 cannot see it */
   int rc = plain_text(v, "an integer", &s);
   if (rc) return rc;
   char *end;
@@ -410,7 +410,7 @@ int selm_yaml_long(const selm_ynode *map, const char *key, long lo, long hi, lon
 
 int selm_yaml_bool(const selm_ynode *map, const char *key, bool *out) {
   selm_ynode v;
-  const char *s;
+  const char *s = NULL; /* set by plain_text; -O3 cannot see it */
   int rc = value_of(map, key, &v);
   if (!rc) rc = plain_text(&v, "true or false", &s);
   if (rc) return rc;
