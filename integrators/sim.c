@@ -119,13 +119,27 @@ int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim) {
   return rc;
 }
 
-/* Go back to the state before the failed step; returns code. */
-static int restore(selm_sim *sim, double t_good, double ti_good, int code) {
+/* Where a step starts: what a failed step goes back to. */
+typedef struct {
+  double t, t_integrator;
+  long step, remaps;
+  int branch;
+} step_start;
+
+static step_start start_of_step(const selm_sim *sim) {
+  return (step_start){sim->t, sim->t_integrator, sim->step, sim->remaps,
+                      sim->fluid.branch};
+}
+
+/* Go back to the state before the failed step (sim->good); returns code. */
+static int restore(selm_sim *sim, const step_start *s0, int code) {
   N_VScale(1.0, sim->good, sim->y);
   if (sim->have_noise) selm_splitting_restore(&sim->noise, sim->fluid.lat.nspec);
-  sim->t = t_good;
-  sim->t_integrator = ti_good;
-  sim->step--;
+  sim->t = s0->t;
+  sim->t_integrator = s0->t_integrator;
+  sim->step = s0->step;
+  sim->remaps = s0->remaps;
+  sim->fluid.branch = s0->branch;
   return code;
 }
 
@@ -200,49 +214,94 @@ static int take_breaks(selm_sim *sim) {
   return n;
 }
 
-/* One integrator step from the current state; on failure the state is restored. */
-static int attempt(selm_sim *sim, double tstop) {
-  const selm_scene *sc = sim->scene;
-  const bool fixed = sc->integrator.step > 0;
-  const double t_good = sim->t, ti_good = sim->t_integrator;
-  if (sim->have_noise) { /* the step the noise layer completes */
-    sim->noise.step = (uint64_t)sim->step;
-    sim->noise.t0 = sim->t;
-    selm_splitting_save(&sim->noise, sim->fluid.lat.nspec);
+/* One integrator step (or the part of a fixed step) from the current state, never
+ * past tstop; a fixed step's part ends at t_end (NAN: the integrator's own time). The
+ * step count advances with the first part only. On failure the state before the step,
+ * s0, is restored. */
+static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *s0) {
+  const double t_part = sim->t;
+  if (sim->step == s0->step) {
+    if (sim->have_noise) { /* the step the noise layer completes */
+      sim->noise.step = (uint64_t)sim->step;
+      sim->noise.t0 = sim->t;
+      selm_splitting_save(&sim->noise, sim->fluid.lat.nspec);
+    }
+    sim->step++;
   }
   if (sim->have_structures) sim->coupling.violation.hit = false;
-  sim->step++;
   double t;
   if (selm_stepper_step(sim->stepper, tstop, sim->y, &t)) {
     if (sim->have_structures && sim->coupling.violation.hit)
-      return restore(sim, t_good, ti_good,
-                     fene_message(sim, &sim->coupling.violation, "at a stage"));
-    return restore(sim, t_good, ti_good,
+      return restore(sim, s0, fene_message(sim, &sim->coupling.violation, "at a stage"));
+    return restore(sim, s0,
                    selm_fail_context(SELM_ESOLVER,
                                      "the integrator failed in step %ld after t = %.9g: ",
-                                     sim->step, t_good));
+                                     sim->step, t_part));
   }
   sim->t_integrator = t;
   /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
-  sim->t = fixed ? sim->step * sc->integrator.step : t;
+  sim->t = isnan(t_end) ? t : t_end;
   if (!isfinite(N_VDotProd(sim->y, sim->y)) ||
       (sim->have_noise && !selm_splitting_finite(&sim->noise, sim->fluid.lat.nspec)))
     return restore(
-        sim, t_good, ti_good,
+        sim, s0,
         selm_fail(SELM_ENUMERIC,
                   "numerical failure in step %ld at t = %.9g: the state (fluid "
                   "velocity or particle positions) is not finite (NaN or Inf); "
                   "the last good state is at t = %.9g",
-                  sim->step, sim->t, t_good));
+                  sim->step, sim->t, s0->t));
   if (sim->have_structures) {
     selm_ix_violation v = {0};
     if (selm_structures_check(&sim->structures, &sim->fluid.lat,
                               selm_fluid_strain(&sim->fluid, sim->t),
                               selm_sim_positions(sim), &v))
-      return restore(sim, t_good, ti_good,
-                     fene_message(sim, &v, "at the end of the step"));
+      return restore(sim, s0, fene_message(sim, &v, "at the end of the step"));
   }
   return SELM_OK;
+}
+
+/* Remap the fluid state to the lattice branch `branch` at the current time. */
+static void remap(selm_sim *sim, int branch) {
+  const int delta = branch - sim->fluid.branch;
+  double removed;
+  double complex *w = selm_sim_fluid_state(sim);
+  selm_fluid_remap(&sim->fluid, sim->t, branch, w, &removed);
+  if (sim->have_noise) {
+    /* the field that carries the noise loses about a fifth of its variance to the
+     * re-projection; the layer puts it back (DESIGN §3) */
+    double complex *noisy = selm_splitting_field(&sim->noise, w);
+    if (noisy != w) removed = selm_fluid_remap_field(&sim->fluid, sim->t, delta, noisy);
+    selm_thermal_restore_remap(&sim->noise.th, &sim->fluid,
+                               selm_fluid_strain(&sim->fluid, sim->t), delta,
+                               (uint64_t)sim->step, noisy);
+  }
+  sim->remaps++;
+  sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
+  sim->removed_energy_sum += removed;
+}
+
+/* A fixed step at T = 0 with a remap strictly inside it, in two parts: to the remap
+ * time, where the lattice remaps at s = +-1/2 exactly, as adaptive runs do, then to
+ * the step's end. Remapping at the end of the step that crossed would integrate up to
+ * a step on the old branch, whose discrete operators differ from the new branch's by
+ * their truncation error: first order in h (ARK436 read order 1.00 through a remap,
+ * test_order's remap case). At T > 0 the noise layer's increments are those of whole
+ * steps, so there the remap waits for the step's end. */
+static int split_step(selm_sim *sim, double t_remap, int next_branch,
+                      const step_start *s0) {
+  const double h = sim->scene->integrator.step, t_end = (s0->step + 1) * h;
+  int rc = selm_stepper_set_fixed_step(sim->stepper, t_remap - sim->t);
+  if (!rc) rc = attempt(sim, INFINITY, t_remap, s0);
+  if (rc) return rc;
+  remap(sim, next_branch);
+  rc = selm_sim_reset(sim);
+  if (!rc) rc = selm_stepper_set_fixed_step(sim->stepper, t_end - t_remap);
+  if (!rc)
+    rc = attempt(sim, INFINITY, t_end, s0);
+  else
+    rc = restore(sim, s0, rc);
+  const int rc_h = selm_stepper_set_fixed_step(sim->stepper, h);
+  return rc ? rc : rc_h;
 }
 
 int selm_sim_step(selm_sim *sim, double tstop) {
@@ -258,49 +317,46 @@ int selm_sim_step(selm_sim *sim, double tstop) {
     return SELM_OK;
   }
   N_VScale(1.0, sim->y, sim->good);
-  /* Adaptive runs stop at the remap so they remap exactly at s = +-1/2; fixed-step
-   * runs remap at the end of the step that crossed. */
+  const step_start s0 = start_of_step(sim);
+  /* Adaptive runs stop at the remap, so they remap exactly at s = +-1/2; fixed steps
+   * at T = 0 split the step that contains one (split_step), and at T > 0 remap at the
+   * end of the step that crossed. A remap within roundoff of the step's end (or the
+   * caller's stop) is taken there, not a step later. */
   const bool fixed = sc->integrator.step > 0;
+  const double h = sc->integrator.step, t_tol = fixed ? 1e-9 * h : 0.0;
   int next_branch;
   const double t_remap =
-      fixed ? INFINITY
-            : selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
-  /* A remap within roundoff of the caller's stop is taken there, not a step later. */
-  if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
-  int rc = attempt(sim, tstop);
-  /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
-   * with a smaller step (the integrator retries by itself when a stage does). */
-  double h = selm_stepper_last_step(sim->stepper);
-  if (!(h > 0)) h = 1e-3 * fmax(tstop - sim->t, 1e-300);
-  for (int retry = 0; rc == SELM_ENUMERIC && !fixed && sim->have_structures && retry < 40;
-       retry++) {
-    h *= 0.25;
-    if (selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, h)) break;
-    sim->fene_retries++;
-    rc = attempt(sim, tstop);
+      selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
+  int rc;
+  if (fixed && !sim->have_noise && t_remap > sim->t + t_tol &&
+      t_remap < (sim->step + 1) * h - t_tol) {
+    rc = split_step(sim, t_remap, next_branch, &s0);
+  } else if (fixed) {
+    rc = attempt(sim, tstop, (sim->step + 1) * h, &s0);
+  } else {
+    if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
+    rc = attempt(sim, tstop, NAN, &s0);
+    /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
+     * with a smaller step (the integrator retries by itself when a stage does). */
+    double hr = selm_stepper_last_step(sim->stepper);
+    if (!(hr > 0)) hr = 1e-3 * fmax(tstop - sim->t, 1e-300);
+    for (int retry = 0; rc == SELM_ENUMERIC && sim->have_structures && retry < 40;
+         retry++) {
+      hr *= 0.25;
+      if (selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, hr)) break;
+      sim->fene_retries++;
+      rc = attempt(sim, tstop, NAN, &s0);
+    }
   }
   if (rc) return rc;
   bool reset = take_breaks(sim) > 0; /* the forces changed discontinuously */
   const int branch =
-      sim->t >= t_remap ? next_branch
-                        : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
+      sim->fluid.branch != s0.branch ? sim->fluid.branch /* split_step remapped */
+      : sim->t >= t_remap - t_tol
+          ? next_branch
+          : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
   if (branch != sim->fluid.branch) {
-    const int delta = branch - sim->fluid.branch;
-    double removed;
-    double complex *w = selm_sim_fluid_state(sim);
-    selm_fluid_remap(&sim->fluid, sim->t, branch, w, &removed);
-    if (sim->have_noise) {
-      /* the field that carries the noise loses about a fifth of its variance to the
-       * re-projection; the layer puts it back (DESIGN §3) */
-      double complex *noisy = selm_splitting_field(&sim->noise, w);
-      if (noisy != w) removed = selm_fluid_remap_field(&sim->fluid, sim->t, delta, noisy);
-      selm_thermal_restore_remap(&sim->noise.th, &sim->fluid,
-                                 selm_fluid_strain(&sim->fluid, sim->t), delta,
-                                 (uint64_t)sim->step, noisy);
-    }
-    sim->remaps++;
-    sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
-    sim->removed_energy_sum += removed;
+    remap(sim, branch);
     reset = true;
   }
   return reset ? selm_sim_reset(sim) : SELM_OK;

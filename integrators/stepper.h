@@ -35,6 +35,9 @@ typedef struct {
   /* Re-initialize at (t, y) after a rejected step and try next the step size h
    * (adaptive integrators; SUNDIALS' reset keeps its planned step size). */
   int (*restart)(selm_stepper st, double t, N_Vector y, double h);
+  /* The size of the next fixed steps (fixed-step steppers; NULL for the others, for
+   * which selm_stepper_set_fixed_step returns -1). */
+  int (*set_fixed_step)(selm_stepper st, double h);
   void (*destroy)(selm_stepper st);
 } selm_stepper_ops;
 
@@ -64,6 +67,9 @@ static inline int selm_stepper_reset(selm_stepper st, double t, N_Vector y) {
 }
 static inline int selm_stepper_restart(selm_stepper st, double t, N_Vector y, double h) {
   return st->ops->restart(st, t, y, h);
+}
+static inline int selm_stepper_set_fixed_step(selm_stepper st, double h) {
+  return st->ops->set_fixed_step ? st->ops->set_fixed_step(st, h) : -1;
 }
 /* The size of the last step taken. */
 static inline double selm_stepper_last_step(selm_stepper st) {

@@ -82,6 +82,12 @@ static int ark_restart(selm_stepper st, double t, N_Vector y, double h) {
   return SELM_OK;
 }
 
+static int ark_set_fixed_step(selm_stepper st, double h) {
+  ark_content *c = st->content;
+  ARK(ARKStepSetFixedStep(c->mem, h));
+  return SELM_OK;
+}
+
 static void ark_destroy(selm_stepper st) {
   ark_content *c = st->content;
   if (st->table) ARKodeButcherTable_Free(st->table);
@@ -95,8 +101,13 @@ static void ark_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops ark_ops = {"arkstep", ark_step,    ark_reset,
-                                         ark_stats, ark_restart, ark_destroy};
+static const selm_stepper_ops ark_ops = {.name = "arkstep",
+                                         .step = ark_step,
+                                         .reset = ark_reset,
+                                         .stats = ark_stats,
+                                         .restart = ark_restart,
+                                         .set_fixed_step = ark_set_fixed_step,
+                                         .destroy = ark_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                      ark_content *c, selm_stepper st) {

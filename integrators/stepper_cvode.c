@@ -81,8 +81,12 @@ static void cv_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops cv_ops = {"cvode",  cv_step,    cv_reset,
-                                        cv_stats, cv_restart, cv_destroy};
+static const selm_stepper_ops cv_ops = {.name = "cvode",
+                                        .step = cv_step,
+                                        .reset = cv_reset,
+                                        .stats = cv_stats,
+                                        .restart = cv_restart,
+                                        .destroy = cv_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
                      cv_content *c, double t0, N_Vector y0) {

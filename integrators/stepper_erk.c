@@ -57,6 +57,12 @@ static int erk_restart(selm_stepper st, double t, N_Vector y, double h) {
   return SELM_OK;
 }
 
+static int erk_set_fixed_step(selm_stepper st, double h) {
+  erk_content *c = st->content;
+  ERK(ERKStepSetFixedStep(c->mem, h));
+  return SELM_OK;
+}
+
 static void erk_destroy(selm_stepper st) {
   erk_content *c = st->content;
   if (st->table) ARKodeButcherTable_Free(st->table);
@@ -68,8 +74,13 @@ static void erk_destroy(selm_stepper st) {
   free(st);
 }
 
-static const selm_stepper_ops erk_ops = {"erkstep", erk_step,    erk_reset,
-                                         erk_stats, erk_restart, erk_destroy};
+static const selm_stepper_ops erk_ops = {.name = "erkstep",
+                                         .step = erk_step,
+                                         .reset = erk_reset,
+                                         .stats = erk_stats,
+                                         .restart = erk_restart,
+                                         .set_fixed_step = erk_set_fixed_step,
+                                         .destroy = erk_destroy};
 
 /* Refuse a fixed step whose largest viscous rate lies outside the stability region. */
 static int check_stability(const selm_scene *sc, const selm_system *sys,

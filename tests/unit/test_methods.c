@@ -155,8 +155,13 @@ static void check_erk_instability(const char *dir) {
         "message does not name the key");
   CHECK(access(path, F_OK) != 0, "a refused scene left an output file");
   selm_scene_free(&sc);
-  /* run anyway: the blow-up stops with a diagnostic, the output has no NaN */
+  /* run anyway: the blow-up stops with a diagnostic, the output has no NaN. At a
+   * tenth of the shear rate: at 0.3 a remap comes every 1.3 steps, and each one
+   * relabels the modes (m1 -> m1 -+ m3), so no mode stays at the largest rate long
+   * enough to grow. */
   scene_text(text, sizeof text, unstable, "stability_check: false");
+  char *rate = strstr(text, "rate: 0.3,");
+  memcpy(rate, "rate: .03,", 10);
   selm_scene_parse("erk-unstable.yaml", text, strlen(text), &sc);
   sc.steps = 2000; /* long enough to overflow */
   sc.duration = sc.steps * sc.integrator.step;

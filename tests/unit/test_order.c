@@ -3,7 +3,8 @@
  * non-stiff problem; stable in a stiff one (a_max h >= 100), oscillatory Lees-Edwards
  * flow, whose observed order is reduced towards the tables' stage order 2 but must be
  * at least 1.8, and which a finer step follows to 1e-5. The reference is the
- * semi-discrete exact solution (tests/reference.c). */
+ * semi-discrete exact solution (tests/reference.c); through a Lees-Edwards remap, an
+ * adaptive run at a tight tolerance, and the orders must stay within 0.3 of 3 and 4. */
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -46,34 +47,56 @@ static const problem stiff = {
     6.283185307179586, "{protocol: oscillatory, amplitude: 0.4, omega: 1.0}",
     "  type: zero\n",  true};
 
-/* Relative error at the end of a fixed-step run with `steps` steps; amax_h gets the
- * lattice's largest decay rate times the step. */
-static double run_error(const problem *p, const char *table, int steps, double *amax_h) {
+/* The scene of problem p integrated with `integrator` (a YAML mapping) for `steps`
+ * output steps of its duration. */
+static int create(const problem *p, const char *integrator, int steps, selm_scene *sc,
+                  selm_sim *sim) {
   char text[2048];
-  const double h = p->duration / steps;
   snprintf(text, sizeof text,
            "grid: {N: [%d, %d, %d], dx: 1.0}\n"
            "fluid: {viscosity: %.17g, density: 1.0}\n"
            "shear: %s\n"
-           "integrator: {method: imex, table: %s, step: %.17g}\n"
-           "run: {steps: %d}\n"
+           "integrator: %s\n"
+           "run: {duration: %.17g}\n"
+           "output: {every: %.17g}\n"
            "initial:\n%s"
            "fft: {planner: estimate}\n",
-           p->n[0], p->n[1], p->n[2], p->viscosity, p->shear, table, h, steps,
-           p->initial);
+           p->n[0], p->n[1], p->n[2], p->viscosity, p->shear, integrator, p->duration,
+           p->duration / steps, p->initial);
+  if (selm_scene_parse("order", text, strlen(text), sc)) return 1;
+  if (selm_sim_create(sc, 0.0, sim)) {
+    selm_scene_free(sc);
+    return 1;
+  }
+  return 0;
+}
+
+static int advance(selm_sim *sim, double t_end) {
+  int rc = 0;
+  while (!rc && sim->t < t_end * (1 - 1e-12)) rc = selm_sim_step(sim, t_end);
+  return rc;
+}
+
+/* Relative error at the end of a fixed-step run with `steps` steps of `table`, against
+ * ref (NULL: the semi-discrete exact solution); amax_h gets the lattice's largest decay
+ * rate times the step. */
+static double run_error(const problem *p, const char *table, int steps,
+                        const double complex *ref_end, double *amax_h) {
+  char integrator[256];
+  const double h = p->duration / steps;
+  snprintf(integrator, sizeof integrator, "{method: imex, table: %s, step: %.17g}", table,
+           h);
   selm_scene sc;
   selm_sim sim;
-  if (selm_scene_parse("order", text, strlen(text), &sc)) return NAN;
-  if (selm_sim_create(&sc, 0.0, &sim)) {
-    selm_scene_free(&sc);
-    return NAN;
-  }
+  if (create(p, integrator, steps, &sc, &sim)) return NAN;
   const size_t len = 3 * sim.fluid.lat.nspec;
   double complex *ref = malloc(sizeof *ref * len);
   memcpy(ref, selm_sim_fluid_state(&sim), sizeof *ref * len);
-  int rc = 0;
-  while (!rc && sim.step < steps) rc = selm_sim_step(&sim, p->duration);
-  if (p->oscillatory) {
+  const int rc = advance(&sim, p->duration);
+  if (ref_end) {
+    memcpy(ref, ref_end, sizeof *ref * len);
+    *amax_h = selm_fluid_max_rate(&sim.fluid, 0.5) * h;
+  } else if (p->oscillatory) {
     ref_propagate_sawtooth(&sim.fluid, ref, 0.0, sim.t);
     /* the largest rate among the forced modes (0, 0, m3) */
     *amax_h = 4.0 * p->viscosity * h;
@@ -88,6 +111,47 @@ static double run_error(const problem *p, const char *table, int steps, double *
   return err;
 }
 
+/* Fixed steps through a Lees-Edwards remap keep the table's order: a step that
+ * contains the remap is split there (sim.c), so the lattice remaps at s = 1/2 exactly.
+ * Remapping at the end of the crossing step instead integrates part of a step with the
+ * old branch's discrete operators, an O(h) error (order 1.00 measured). The reference
+ * is an adaptive ARK548L2SA run at rtol 1e-12, which stops at the remap. */
+static int check_remap_order(void) {
+  /* strain 0..0.9: the remap at t = 5/9 falls inside a step at every step count */
+  problem p = nonstiff;
+  p.shear = "{protocol: steady, rate: 0.9}";
+  selm_scene sc;
+  selm_sim sim;
+  if (create(&p, "{method: imex, table: ARK548L2SA, rtol: 1e-12, atol: 1e-14}", 1, &sc,
+             &sim))
+    return 1;
+  REQUIRE_OK(advance(&sim, p.duration));
+  CHECK(sim.remaps == 1, "the reference run remapped %ld times, not once", sim.remaps);
+  const size_t len = 3 * sim.fluid.lat.nspec;
+  double complex *ref = malloc(sizeof *ref * len);
+  memcpy(ref, selm_sim_fluid_state(&sim), sizeof *ref * len);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  const char *tables[2] = {"ARK324L2SA", "ARK436L2SA"};
+  const int expected[2] = {3, 4}, steps[3] = {8, 16, 32};
+  for (int k = 0; k < 2; k++) {
+    double err[3], amax_h;
+    printf("%s (through a remap):", tables[k]);
+    for (int i = 0; i < 3; i++) {
+      err[i] = run_error(&p, tables[k], steps[i], ref, &amax_h);
+      printf("  h=T/%d: %.3e", steps[i], err[i]);
+    }
+    const double order = log2(err[1] / err[2]);
+    printf("\n    observed order (last pair) %.3f, expected %d\n", order, expected[k]);
+    CHECK(err[2] > 1e-11, "%s: error %.3e too close to the reference's to measure",
+          tables[k], err[2]);
+    CHECK(fabs(order - expected[k]) <= 0.3, "%s through a remap: observed order %.3f",
+          tables[k], order);
+  }
+  free(ref);
+  return 0;
+}
+
 int main(void) {
   const char *tables[3] = {"ARK324L2SA", "ARK436L2SA", "ARK548L2SA"};
   const int expected[3] = {3, 4, 5};
@@ -97,7 +161,7 @@ int main(void) {
     double err[4], amax_h;
     printf("%s (non-stiff):", tables[k]);
     for (int i = 0; i < 4; i++) {
-      err[i] = run_error(&nonstiff, tables[k], steps[i], &amax_h);
+      err[i] = run_error(&nonstiff, tables[k], steps[i], NULL, &amax_h);
       printf("  h=T/%d: %.3e", steps[i], err[i]);
     }
     const double order = log2(err[2] / err[3]);
@@ -116,7 +180,7 @@ int main(void) {
     double err[3], amax_h[3];
     printf("%s (stiff):", tables[k]);
     for (int i = 0; i < 3; i++) {
-      err[i] = run_error(&stiff, tables[k], ssteps[i], &amax_h[i]);
+      err[i] = run_error(&stiff, tables[k], ssteps[i], NULL, &amax_h[i]);
       printf("  a_max h = %.0f: error %.3e", amax_h[i], err[i]);
       CHECK(amax_h[i] >= 100, "the stiff case has a_max h = %.1f < 100", amax_h[i]);
       CHECK(isfinite(err[i]) && err[i] < 1.0,
@@ -136,8 +200,9 @@ int main(void) {
    * semi-discrete exact solution (forcing g0 omega^2 sin(omega t) times the sawtooth)
    * to 1e-5: 2e-6 at order 2.4 from the stiff errors; a wrong forcing is 0.1 off. */
   double amax_h;
-  const double err = run_error(&stiff, "ARK548L2SA", 256, &amax_h);
+  const double err = run_error(&stiff, "ARK548L2SA", 256, NULL, &amax_h);
   printf("ARK548L2SA (oscillatory, resolved): a_max h = %.1f: error %.3e\n", amax_h, err);
   CHECK(err < 1e-5, "the resolved oscillatory flow is off by %.3e", err);
+  if (check_remap_order()) return 1;
   TEST_END();
 }
