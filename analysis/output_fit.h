@@ -12,6 +12,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "error.h"
 #include "rheology.h"
 #include "shear.h"
 
@@ -20,9 +21,9 @@ typedef struct {
   /* The viscous penetration depth sqrt(2 mu / (rho omega)) of oscillatory shear in the
    * fluctuating regime (0 otherwise) and the box height L3 it is compared with. */
   double penetration, height;
-  char status[128]; /* the run's status attribute (truncated) */
-  bool has_polymer; /* the output has a polymer stress (structures) */
-  int fit_rc;       /* SELM_OK, or why there is no fit (fit_error says) */
+  char status[SELM_STATUS_LEN]; /* the run's status attribute */
+  bool has_polymer;             /* the output has a polymer stress (structures) */
+  int fit_rc;                   /* SELM_OK, or why there is no fit (fit_error says) */
   char fit_error[256];
   /* /run_statistics' bond_reach_max and bond_reach_near_fraction (0 if absent) */
   double bond_reach, bond_near_fraction;

@@ -1,6 +1,7 @@
 /* Sweeps: see sweep.h. */
 #include "sweep.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -31,14 +32,16 @@ static void default_directory(const char *scene_path, char *dir, size_t cap) {
   snprintf(dir, cap, "%.*s_sweep", n, base);
 }
 
+/* A path that cannot be the sweep directory is the caller's mistake (exit code 2, as
+ * selm run's unwritable output), like any other bad file name. */
 static int make_directory(const char *dir) {
   struct stat st;
   if (stat(dir, &st) == 0)
     return S_ISDIR(st.st_mode)
                ? SELM_OK
-               : selm_fail(SELM_EIO, "%s: exists and is not a directory", dir);
+               : selm_fail(SELM_EINVAL, "%s: exists and is not a directory", dir);
   if (mkdir(dir, 0777) && errno != EEXIST)
-    return selm_fail(SELM_EIO, "%s: cannot create the sweep directory: %s", dir,
+    return selm_fail(SELM_EINVAL, "%s: cannot create the sweep directory: %s", dir,
                      strerror(errno));
   return SELM_OK;
 }
@@ -71,11 +74,61 @@ static int prepare_points(const selm_scene *base, selm_scene *pts) {
           "needs at omega = %g (sweep point %d, %s = %s)",
           pts[i].output.every, sh->omega, i, base->sweep.parameter, value);
     }
+    if (base->sweep.transient >= pts[i].duration) {
+      char value[32];
+      selm_scene_format_number(base->sweep.values[i], value, sizeof value);
+      return selm_scene_error(base, "sweep.transient",
+                              "%g is not before the run's end, t = %g: nothing would be "
+                              "left to fit (sweep point %d, %s = %s)",
+                              base->sweep.transient, pts[i].duration, i,
+                              base->sweep.parameter, value);
+    }
     /* Each point checkpoints beside its output (selm_run's default). */
     free(pts[i].checkpoint.file);
     pts[i].checkpoint.file = NULL;
   }
   return SELM_OK;
+}
+
+/* The next line of *p that is not blank, with its trailing blanks cut: its start,
+ * length and line number (counted in *line); NULL at the end of the text. */
+static const char *next_line(const char **p, int *line, size_t *len) {
+  while (**p) {
+    const char *start = *p, *end = strchr(start, '\n');
+    if (!end) end = start + strlen(start);
+    *p = *end ? end + 1 : end;
+    ++*line;
+    size_t n = (size_t)(end - start);
+    while (n > 0 && isspace((unsigned char)start[n - 1])) n--;
+    size_t lead = 0;
+    while (lead < n && isspace((unsigned char)start[lead])) lead++;
+    if (lead < n) {
+      *len = n;
+      return start;
+    }
+  }
+  return NULL;
+}
+
+/* Whether two scene texts differ in more than blank lines and trailing blanks (the
+ * sweep section is blanked in a point's text, so editing it changes nothing else);
+ * at the first difference, *line is its line in b and what_a, what_b the two lines
+ * ("the end of the file" past either's end). */
+static bool texts_differ(const char *a, const char *b, int *line, char *what_a,
+                         char *what_b, size_t cap) {
+  int la = 0, lb = 0;
+  for (;;) {
+    size_t na = 0, nb = 0;
+    const char *x = next_line(&a, &la, &na), *y = next_line(&b, &lb, &nb);
+    if (!x && !y) return false;
+    if (!x || !y || na != nb || memcmp(x, y, na)) {
+      static const char end[] = "the end of the file";
+      *line = lb;
+      snprintf(what_a, cap, "%.*s", x ? (int)na : (int)strlen(end), x ? x : end);
+      snprintf(what_b, cap, "%.*s", y ? (int)nb : (int)strlen(end), y ? y : end);
+      return true;
+    }
+  }
 }
 
 /* What to do with point output `out` of scene `pt`, from what an earlier run of the
@@ -112,12 +165,15 @@ static int classify(const selm_scene *pt, const char *out, bool force,
                    "background zero mid-box (/grid/zbar = %g; docs/output-format.md): "
                    "use --force to run every point again, or another sweep directory",
                    out, zbar);
-  if (!rc && strcmp(text, pt->text))
+  int line;
+  char was[160], now[160];
+  if (!rc && texts_differ(text, pt->text, &line, was, now, sizeof was))
     rc = selm_fail(SELM_EINVAL,
-                   "%s was written by a different scene (its /scene differs from this "
-                   "point's): use another sweep directory, or --force to run every point "
+                   "%s was written by a different scene: its /scene has \"%s\" where "
+                   "%s:%d has \"%s\" (edits outside the sweep section make a new "
+                   "scene): use another sweep directory, or --force to run every point "
                    "again",
-                   out);
+                   out, was, pt->file, line, now);
   if (!rc) {
     if (!strcmp(status, "completed") || !strncmp(status, "failed", 6))
       *act = POINT_KEEP;
@@ -214,7 +270,8 @@ static void summary_row(const selm_rheo_output *r, bool have, double value, int 
   for (int c = 0; c < ncol; c++) row[c] = NAN;
   row[0] = value;
   row[1] = have && !strcmp(r->status, "completed");
-  if (!have || r->fit_rc) return;
+  /* a failed or interrupted point's partial fit is not a result (its note says so) */
+  if (!row[1] || r->fit_rc) return;
   if (r->shear.kind == SELM_SHEAR_OSCILLATORY) {
     /* without structures only the solvent is fitted: its periods and blocks */
     const bool P = r->has_polymer;
@@ -298,9 +355,13 @@ static int write_summary(const selm_scene *base, const char *dir,
     char note[1024], warning[512];
     const bool warn = have && selm_run_bond_warning(r.bond_near_fraction, r.bond_reach,
                                                     warning, sizeof warning);
-    snprintf(note, sizeof note, "%s%s%s%s", have ? r.fit_error : "",
-             have && r.fit_error[0] && warn ? "; " : "", warn ? "warning: " : "",
-             warn ? warning : "");
+    const char *why =
+        !have ? ""
+        : strcmp(r.status, "completed")
+            ? "not completed, so not fitted (selm rheology fits the rows it has)"
+            : r.fit_error;
+    snprintf(note, sizeof note, "%s%s%s%s", why, why[0] && warn ? "; " : "",
+             warn ? "warning: " : "", warn ? warning : "");
     csv_quoted(fc, note);
     fputc('\n', fc);
   }
@@ -336,6 +397,7 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
   else
     default_directory(base->file, dir, sizeof dir);
   selm_sweep_stats st = {.points = n};
+  int stopped = 0; /* the point a signal interrupted */
   selm_scene *pts = calloc((size_t)n, sizeof *pts);
   char **outs = calloc((size_t)n, sizeof *outs);
   point_action *acts = calloc((size_t)n, sizeof *acts);
@@ -363,6 +425,7 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
     selm_run_stats run;
     memset(&run, 0, sizeof run);
     rc = run_point(opt, &pts[i], outs[i], acts[i], &run);
+    if (rc == SELM_EINTR) stopped = i;
     char warning[512]; /* shown also with -q, as by selm run */
     if (selm_run_bond_warning(run.bond_near_fraction, run.bond_reach, warning,
                               sizeof warning))
@@ -378,19 +441,21 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
   }
   /* The summary covers what is done, also after an interruption. */
   if (!rc || rc == SELM_EINTR) {
-    char msg[2048];
-    snprintf(msg, sizeof msg, "%s", selm_last_error());
     const int rc_sum = write_summary(base, dir, (const char *const *)outs);
     if (rc_sum)
       rc = rc_sum;
-    else if (rc)
-      selm_fail(rc, "%s", msg);
+    else if (rc) /* the sweep, not selm run --resume, continues the point */
+      selm_fail(rc,
+                "interrupted in point %d/%d (%s, checkpointed); run selm sweep %s -o %s "
+                "again to continue it and the points after it",
+                stopped + 1, n, outs[stopped], base->file, dir);
   }
-  if (!rc && !opt->quiet)
+  if ((!rc || rc == SELM_EINTR) && !opt->quiet)
     fprintf(stderr,
-            "selm sweep: %d points (%d kept, %d resumed, %d run, %d failed); "
+            "selm sweep: %d points (%d kept, %d resumed, %d run, %d failed%s); "
             "summary in %s/summary.h5 and %s/summary.csv\n",
-            n, st.kept, st.resumed, st.ran, st.failed, dir, dir);
+            n, st.kept, st.resumed, st.ran, st.failed, rc ? ", 1 interrupted" : "", dir,
+            dir);
   for (int i = 0; i < n; i++) {
     if (pts) selm_scene_free(&pts[i]);
     if (outs) free(outs[i]);

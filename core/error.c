@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <string.h>
 
-enum { SELM_ERROR_LEN = 2048 };
 static _Thread_local char last_error[SELM_ERROR_LEN];
 
 int selm_fail(int code, const char *fmt, ...) {

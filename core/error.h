@@ -28,6 +28,10 @@ int selm_fail_context(int code, const char *fmt, ...)
 /* The message recorded by the last selm_fail() on this thread ("" if none). */
 const char *selm_last_error(void);
 
+/* The longest error message kept, and the room a run's status attribute needs
+ * ("failed: " or "interrupted at ..." and a message). */
+enum { SELM_ERROR_LEN = 2048, SELM_STATUS_LEN = SELM_ERROR_LEN + 64 };
+
 /* Forget the recorded message. */
 void selm_clear_error(void);
 

@@ -177,7 +177,7 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
   }
   selm_progress_finish(&prog);
 
-  char status[2100] = "completed";
+  char status[SELM_STATUS_LEN] = "completed";
   if (interrupted && !rc) {
     /* Stopped by a signal: the state goes to a checkpoint, and the output says so. */
     rc = checkpoint(&rec, &sim, ckpt, &checkpoints);

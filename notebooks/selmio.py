@@ -157,8 +157,22 @@ class SelmOutput:
 
     def __init__(self, path):
         self.path = str(path)
+        if os.path.isdir(self.path):
+            raise ValueError(f"{self.path}: a directory; a sweep directory is read with "
+                             "selmio.sweep_summary(DIR)")
         self._f = h5py.File(self.path, "r")
         f = self._f
+        if "units" not in f or "grid" not in f:
+            if "checkpoint" in f:
+                what = ("a selm checkpoint, not a run's output: open the output it "
+                        "belongs to (selm run SCENE --resume this file continues it)")
+            elif "summary" in f:
+                what = ("a sweep summary: read its directory with "
+                        "selmio.sweep_summary(DIR), a point with selmio.open(point_<i>.h5)")
+            else:
+                what = "not a selm run output (no /units and /grid)"
+            f.close()
+            raise ValueError(f"{self.path}: {what}")
         root = _attrs(f)
         #: selm version that wrote the file, e.g. "0.1.0".
         self.version = root.get("selm_version", "")
@@ -549,6 +563,12 @@ def sweep_summary(directory):
       fit (empty if it has one), as arrays of str (empty strings without a CSV).
     """
     directory = str(directory)
+    if not os.path.isdir(directory):
+        raise ValueError(f"{directory}: not a sweep directory (selm sweep writes "
+                         "DIR/summary.h5); open one point's output with selmio.open")
+    if not os.path.exists(os.path.join(directory, "summary.h5")):
+        raise ValueError(f"{directory}: no summary.h5 here: not a sweep directory, or "
+                         "its sweep has not written its summary yet")
     out = {}
     with h5py.File(os.path.join(directory, "summary.h5"), "r") as f:
         attrs = _attrs(f)

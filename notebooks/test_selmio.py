@@ -225,6 +225,18 @@ def main_sweep(directory):
                   f"G'' {s['G2_solvent'][i]} vs mu w = {mu * w}")
     check(True, "each point: omega, status, G' and G'' refitted with numpy, "
           "solvent G'' = mu w")
+    # the wrong kind of file or directory is named as such, not a KeyError
+    wrong = [(selmio.open, os.path.join(directory, "summary.h5"), "a sweep summary"),
+             (selmio.open, directory, "a directory"),
+             (selmio.sweep_summary, s["files"][0], "not a sweep directory")]
+    for fn, arg, says in wrong:
+        try:
+            fn(arg)
+            check(False, f"{fn.__name__}({arg}) did not refuse")
+        except ValueError as e:
+            check(says in str(e), f"{fn.__name__}({arg}): {e}")
+    check(True, "selmio.open on a summary or a directory and sweep_summary on a point "
+          "say what they were given")
     print("selmio_sweep: all checks passed")
 
 

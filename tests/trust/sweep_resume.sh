@@ -5,8 +5,9 @@
 # points done before it untouched (same bytes, same modification time), continue the
 # interrupted point from its checkpoint, and end with every point's output and the
 # summary equal, bit for bit, to an uninterrupted sweep's. A third re-run does nothing,
-# a point whose output was deleted runs again, and a changed scene is refused in a
-# directory of another scene's points.
+# a point whose output was deleted runs again, a changed scene is refused in a
+# directory of another scene's points (quoting the first line that differs), and an
+# edit of the sweep section alone keeps them.
 #   sweep_resume.sh SELM SCENE
 set -euo pipefail
 selm=$1
@@ -25,13 +26,15 @@ wait_for() {
 stamp() { stat -c '%Y.%y %s' "$1"; md5sum < "$1"; }
 
 # 1. SIGTERM while point 1 runs
-"$selm" sweep "$scene" -o run -q &
+"$selm" sweep "$scene" -o run -q 2> term.txt &
 pid=$!
 wait_for run/point_001.h5.part
 sleep 0.3
 kill -TERM $pid
 set +e; wait $pid; code=$?; set -e
 [ $code -eq 130 ] || fail "SIGTERM: exit code $code, expected 130"
+grep -q "interrupted in point 2/3 (run/point_001.h5, checkpointed); run selm sweep .* -o run again" term.txt ||
+  fail "the stopped sweep does not say how to continue: $(cat term.txt)"
 [ -f run/point_000.h5 ] || fail "point 0 is not complete after the stop"
 [ -f run/point_001.h5 ] && [ -f run/point_001.h5.ckpt ] ||
   fail "point 1 was not stopped with an output and a checkpoint"
@@ -85,7 +88,20 @@ sed 's/seed: 5}/seed: 6}/' "$scene" > other.yaml
 set +e; "$selm" sweep other.yaml -o run -q 2> other.txt; code=$?; set -e
 [ $code -eq 2 ] && grep -q -- "--force" other.txt ||
   fail "a different scene reused the points (exit $code): $(cat other.txt)"
+grep -q 'its /scene has "noise: {seed: 5}" where other.yaml:10 has "noise: {seed: 6}"' other.txt ||
+  fail "the refusal does not quote the line that differs: $(cat other.txt)"
 echo "a different scene is refused: $(cat other.txt)"
+
+# 6b. editing only the sweep section (here in block style, over more lines, with a
+# transient) keeps the points
+sed 's/^sweep: .*/sweep:\n  parameter: shear.omega\n  values: [0.05, 0.1, 0.2]\n  transient: 100/' \
+  "$scene" > edited.yaml
+"$selm" sweep edited.yaml -o run 2> edited.txt
+[ "$(grep -c "kept (done earlier)" edited.txt)" -eq 3 ] ||
+  fail "an edit of the sweep section alone ran points again: $(cat edited.txt)"
+grep -q '^0,0.05,1,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,100,' run/summary.csv ||
+  fail "the edited sweep's summary does not start at t = 100: $(head -2 run/summary.csv)"
+echo "an edit of the sweep section keeps the points"
 
 # 7. a value the scene cannot take is rejected before any work, naming the point
 sed 's/values: \[0.05, 0.1, 0.2\]/values: [0.05, -0.1]/' "$scene" > negative.yaml
