@@ -70,13 +70,19 @@ static int sites_find(const free_sites *f, int i) {
   return q;
 }
 
+/* +1 if a chain's middle lies at higher indices than its point `site` (of P), else -1:
+ * where the site's inward neighbour is. (P - 1)/2 in integers would put site 1 of
+ * P = 4 at the middle and its neighbour at the chain's end. */
+static int inward(int P, int site) {
+  return 2 * site < P - 1 ? 1 : -1;
+}
+
 /* Add a straight chain whose point `site` sits at x with its inward neighbour (towards
  * the middle) in direction dir; returns the first particle's index or -1. */
 static long add_chain(const selm_scene_structure *g, int owner, selm_structures *s,
                       const double x[3], int site, const double dir[3]) {
-  const int P = g->points, mid = (P - 1) / 2;
-  const double sign =
-      site < mid ? 1.0 : -1.0; /* index increases along +dir if site < mid */
+  const int P = g->points;
+  const double sign = inward(P, site); /* index increases along +dir towards the middle */
   const long first = (long)s->np;
   for (int p = 0; p < P; p++) {
     double q[3];
@@ -135,7 +141,7 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
     const int q = sites_find(&fs, (int)(u[0] * nfree));
     const int host = q / 2, hsite = sites[q % 2];
     const long hi = chain0[host] + hsite;
-    const long ha = chain0[host] + hsite + (hsite < mid ? 1 : -1); /* inward neighbour */
+    const long ha = chain0[host] + hsite + inward(P, hsite); /* inward neighbour */
     double tin[3], link[3], back[3], ndir[3], xj[3];
     for (int c = 0; c < 3; c++) tin[c] = s->x0[3 * ha + c] - s->x0[3 * hi + c];
     normalize(tin);
@@ -151,7 +157,7 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
       break;
     }
     const long j = chain0[k] + sites[nsite];
-    const long b = j + (sites[nsite] < mid ? 1 : -1);
+    const long b = j + inward(P, sites[nsite]);
     const int used[2] = {q, 2 * k + nsite};
     sites_add(&fs, 2 * k, 1);
     sites_add(&fs, 2 * k + 1, 1);

@@ -84,12 +84,17 @@ static int check_vesicle(void) {
   return 0;
 }
 
-static int check_gel(void) {
+/* The gel of `points` points per chain (the paper's 5, and 4, the fewest allowed). */
+static int check_gel(int points) {
   selm_scene sc;
-  REQUIRE_OK(parse(&sc, "  - type: gel\n    chains: 110\n    seed: 7\n"
-                        "    chain: {K: 2.9932e5, rest: 30, bend: 2.9932e8}\n"
-                        "    link: {K: 2.9932e5, rest: 30, sigma: 5}\n"
-                        "    angle: {K: 2.9932e8, theta0: 70}\n"));
+  char text[512];
+  snprintf(text, sizeof text,
+           "  - type: gel\n    chains: 110\n    seed: 7\n    points: %d\n"
+           "    chain: {K: 2.9932e5, rest: 30, bend: 2.9932e8}\n"
+           "    link: {K: 2.9932e5, rest: 30, sigma: 5}\n"
+           "    angle: {K: 2.9932e8, theta0: 70}\n",
+           points);
+  REQUIRE_OK(parse(&sc, text));
   selm_lattice lat;
   selm_structures s, s2;
   REQUIRE_OK(selm_lattice_init(&lat, sc.n, sc.dx));
@@ -97,8 +102,20 @@ static int check_gel(void) {
   selm_structures_init(&s2);
   REQUIRE_OK(selm_build_structures(&sc, &lat, 0.0, &s));
   REQUIRE_OK(selm_build_structures(&sc, &lat, 0.0, &s2));
-  CHECK(s.np == 550 && !memcmp(s.x0, s2.x0, sizeof *s.x0 * 3 * s.np),
+  CHECK(s.np == (size_t)(110 * points) && !memcmp(s.x0, s2.x0, sizeof *s.x0 * 3 * s.np),
         "the gel is not reproducible from its seed");
+  /* each angle term (a, i, j) takes a, the neighbour of binding site i towards the
+   * middle of its chain: site 1's is point 2, site P - 2's is point P - 3 */
+  int outward = 0;
+  for (size_t n = 0; n < s.ix[SELM_IX_ANGLE].n; n++) {
+    const int a = s.ix[SELM_IX_ANGLE].idx[3 * n], i = s.ix[SELM_IX_ANGLE].idx[3 * n + 1];
+    const int site = i % points, expect = site == 1 ? i + 1 : i - 1;
+    outward += a != expect || (site != 1 && site != points - 2);
+  }
+  CHECK(outward == 0,
+        "%d angle terms of the %d-point gel are not taken towards the "
+        "chain's middle",
+        outward, points);
   /* connected through chain bonds and links */
   int *parent = malloc(sizeof *parent * s.np);
   for (size_t i = 0; i < s.np; i++) parent[i] = (int)i;
@@ -117,9 +134,10 @@ static int check_gel(void) {
   for (size_t i = 0; i < 3 * s.np; i++) fmax_ = fmax(fmax_, fabs(F[i]));
   /* force scale: a chain bond stretched by 1% */
   const double scale = 2.9932e5 * 0.3;
-  printf("gel: %zu particles, %zu links, %zu angle terms, %d connected component(s), "
+  printf("gel (%d points per chain): %zu particles, %zu links, %zu angle terms, %d "
+         "connected component(s), "
          "max |F| %.1e (%.1e of a 1%% chain stretch)\n",
-         s.np, s.ix[SELM_IX_WELL].n, s.ix[SELM_IX_ANGLE].n, components, fmax_,
+         points, s.np, s.ix[SELM_IX_WELL].n, s.ix[SELM_IX_ANGLE].n, components, fmax_,
          fmax_ / scale);
   CHECK(components == 1, "the gel has %d components", components);
   CHECK(s.ix[SELM_IX_WELL].n == 109 && s.ix[SELM_IX_ANGLE].n == 218, "gel link counts");
@@ -167,6 +185,7 @@ static int check_dimers_and_file(void) {
 
 int main(void) {
   check_icosphere();
-  if (check_vesicle() || check_gel() || check_dimers_and_file()) return 1;
+  if (check_vesicle() || check_gel(5) || check_gel(4) || check_dimers_and_file())
+    return 1;
   TEST_END();
 }
