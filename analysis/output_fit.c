@@ -103,6 +103,11 @@ int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r
   if (!rc && !(rc = selm_h5_read_attr_string(f, "/", "status", &status)))
     snprintf(r->status, sizeof r->status, "%s", status);
   if (!rc && r->shear.kind == SELM_SHEAR_OSCILLATORY) rc = read_penetration(f, r);
+  char *system = NULL;
+  if (!rc && !(rc = selm_h5_read_attr_string(f, "/units", "system", &system)) &&
+      selm_units_lookup(system, &r->units))
+    rc = selm_fail(SELM_EIO, "unknown unit system \"%s\" in /units", system);
+  free(system);
   /* absent in a killed run's .part and in outputs of versions before the bond reach */
   if (!rc && selm_h5_attr_exists(f, "/run_statistics", "bond_reach_max"))
     rc = selm_h5_read_attr_double(f, "/run_statistics", "bond_reach_max", &r->bond_reach);
@@ -141,11 +146,22 @@ int selm_rheo_output_fit(const char *path, double transient, selm_rheo_output *r
   return SELM_OK;
 }
 
-static void line(FILE *to, const char *name, selm_estimate e) {
-  fprintf(to, "  %-22s %.6g +- %.2g\n", name, e.value, e.se);
+/* A line of the report: name, value +- standard error, and the unit
+ * mass^m length^l time^t of the output's system (none in reduced units). */
+static void line(FILE *to, const selm_units *u, const char *name, selm_estimate e, int m,
+                 int l, int t) {
+  char unit[64];
+  selm_units_text(u, m, l, t, unit, sizeof unit);
+  fprintf(to, "  %-22s %.6g +- %.2g%s%s\n", name, e.value, e.se,
+          strcmp(unit, "1") ? " " : "", strcmp(unit, "1") ? unit : "");
 }
 
 void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
+  const selm_units *u = &r->units;
+  char rate[64], time[64];
+  selm_units_text(u, 0, 0, -1, rate, sizeof rate);
+  selm_units_text(u, 0, 0, 1, time, sizeof time);
+  if (u->kind == SELM_UNITS_REDUCED) rate[0] = time[0] = '\0';
   fprintf(to, "  run status             %s\n", r->status);
   if (r->fit_rc) {
     fprintf(to, "  no fit: %s\n", r->fit_error);
@@ -154,22 +170,23 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
   if (r->shear.kind == SELM_SHEAR_STEADY) {
     const selm_rheo_steady *s = &r->steady;
     fprintf(to,
-            "  steady shear, rate %g; averaged from t = %g (%s), %zu rows, %d blocks\n",
-            r->shear.rate, s->t_transient, s->detected ? "detected" : "given", s->samples,
-            s->blocks);
-    line(to, "eta_p", s->eta_p);
-    line(to, "Psi_1", s->psi1);
-    line(to, "tau_xz", s->tau_xz);
-    line(to, "N_1", s->n1);
+            "  steady shear, rate %g%s%s; averaged from t = %g%s%s (%s), %zu rows, %d "
+            "blocks\n",
+            r->shear.rate, *rate ? " " : "", rate, s->t_transient, *time ? " " : "", time,
+            s->detected ? "detected" : "given", s->samples, s->blocks);
+    line(to, u, "eta_p", s->eta_p, 1, -1, -1);
+    line(to, u, "Psi_1", s->psi1, 1, -1, 0);
+    line(to, u, "tau_xz", s->tau_xz, 1, -1, -2);
+    line(to, u, "N_1", s->n1, 1, -1, -2);
     if (s->have_M) {
       static const char *const m[6] = {"M_xx", "M_yy", "M_zz", "M_xy", "M_xz", "M_yz"};
-      for (int k = 0; k < 6; k++) line(to, m[k], s->M[k]);
-      line(to, "tr M", s->trM);
+      for (int k = 0; k < 6; k++) line(to, u, m[k], s->M[k], 0, 2, 0);
+      line(to, u, "tr M", s->trM, 0, 2, 0);
     }
     return;
   }
-  fprintf(to, "  oscillatory shear, amplitude %g, omega %g\n", r->shear.amplitude,
-          r->shear.omega);
+  fprintf(to, "  oscillatory shear, amplitude %g, omega %g%s%s\n", r->shear.amplitude,
+          r->shear.omega, *rate ? " " : "", rate);
   if (r->penetration > 0 && r->penetration < r->height)
     fprintf(to,
             "  warning: the viscous penetration depth sqrt(2 mu / (rho omega)) = %.3g is "
@@ -179,12 +196,13 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
             r->penetration, r->height);
   if (r->has_polymer) {
     const selm_rheo_oscillatory *p = &r->polymer;
-    fprintf(to, "  polymer: from t = %g (%s), %d periods, %d independent\n",
-            p->t_transient, p->detected ? "detected" : "given", p->periods, p->blocks);
-    line(to, "G'", p->G1);
-    line(to, "G''", p->G2);
+    fprintf(to, "  polymer: from t = %g%s%s (%s), %d periods, %d independent\n",
+            p->t_transient, *time ? " " : "", time, p->detected ? "detected" : "given",
+            p->periods, p->blocks);
+    line(to, u, "G'", p->G1, 1, -1, -2);
+    line(to, u, "G''", p->G2, 1, -1, -2);
   }
   fprintf(to, "  solvent: %d periods\n", r->solvent.periods);
-  line(to, "G'_solvent", r->solvent.G1);
-  line(to, "G''_solvent", r->solvent.G2);
+  line(to, u, "G'_solvent", r->solvent.G1, 1, -1, -2);
+  line(to, u, "G''_solvent", r->solvent.G2, 1, -1, -2);
 }

@@ -15,6 +15,7 @@
 #include "error.h"
 #include "rheology.h"
 #include "shear.h"
+#include "units.h"
 
 typedef struct {
   selm_shear shear; /* from /shear */
@@ -22,6 +23,7 @@ typedef struct {
    * fluctuating regime (0 otherwise) and the box height L3 it is compared with. */
   double penetration, height;
   char status[SELM_STATUS_LEN]; /* the run's status attribute */
+  selm_units units;             /* the output's unit system (/units/system) */
   bool has_polymer;             /* the output has a polymer stress (structures) */
   int fit_rc;                   /* SELM_OK, or why there is no fit (fit_error says) */
   char fit_error[256];
