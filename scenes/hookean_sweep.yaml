@@ -3,8 +3,10 @@
 # bonds of stiffness K = 0.25 and rest length 0 in a 16^3 box (n = 1/16 per unit
 # volume), strain amplitude 0.5, at four frequencies spaced log from 0.008 to 0.033.
 # The dumbbell model (Bird et al. vol. 2, ch. 13) has G' = n kT (w l)^2 / (1 + (w l)^2),
-# G'' = n kT w l / (1 + (w l)^2) with l = zeta / 4K the stress relaxation time; the
-# equilibrium run of tests/unit/test_hookean.c measures l ~ 60 (= 60 steps), so the
+# G'' = n kT w l / (1 + (w l)^2) with l = zeta / 4K the stress relaxation time
+# (23.6 free-draining, zeta = 6 pi mu a, a = 1.2522); the beads' kernels overlap the
+# dumbbell (its rms extension 3.5) and the equilibrium run of
+# tests/unit/test_hookean.c measures l ~ 60 (= 60 steps), so the
 # sweep spans w l ~ 0.5 to 2, across the crossover G' = G''. Hydrodynamic
 # interactions (h* = 0.35, and the dumbbells overlap) put the linear response about
 # 13% below the model (Green-Kubo, test_hookean.c). G' is not linear in the strain:
