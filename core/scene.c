@@ -895,6 +895,7 @@ void selm_scene_free(selm_scene *s) {
   }
   free(s->structures);
   free(s->sweep.parameter);
+  free(s->sweep_point.parameter);
   free(s->sweep.values);
   free(s->sweep.directory);
   free(s->lines);
@@ -962,6 +963,14 @@ int selm_scene_sweep_point(const selm_scene *base, int i, selm_scene *point) {
     snprintf(msg, sizeof msg, "%s", selm_last_error());
     rc = selm_fail(SELM_EINVAL, "%s (sweep point %d: %s = %s)", msg, i,
                    base->sweep.parameter, value);
+  }
+  if (!rc) {
+    point->sweep_point.index = i;
+    point->sweep_point.value = base->sweep.values[i];
+    if (!(point->sweep_point.parameter = strdup(base->sweep.parameter))) {
+      selm_scene_free(point);
+      rc = selm_fail(SELM_ENOMEM, "out of memory");
+    }
   }
   return rc;
 }

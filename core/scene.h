@@ -159,6 +159,14 @@ typedef struct {
     double transient;  /* for the summary's fits; < 0: detected */
   } sweep;
 
+  /* Set on a sweep point (selm_scene_sweep_point) only, so that its output says which
+   * point it is: the base scene's parameter (NULL otherwise), the index, the value. */
+  struct {
+    char *parameter;
+    int index;
+    double value;
+  } sweep_point;
+
   selm_scene_keyline *lines;
   int nlines;
 } selm_scene;

@@ -25,6 +25,11 @@ static int write_metadata(selm_record *r, const selm_sim *sim) {
   SELM_TRY(selm_h5_attr_string(h, "/", "name", sc->name ? sc->name : ""));
   SELM_TRY(selm_h5_attr_string(h, "/", "status", "running"));
   SELM_TRY(selm_h5_dataset_string(h, "/scene", sc->text));
+  if (sc->sweep_point.parameter) { /* a point of selm sweep: which one */
+    SELM_TRY(selm_h5_attr_string(h, "/", "sweep_parameter", sc->sweep_point.parameter));
+    SELM_TRY(selm_h5_attr_long(h, "/", "sweep_index", sc->sweep_point.index));
+    SELM_TRY(selm_h5_attr_double(h, "/", "sweep_value", sc->sweep_point.value));
+  }
 
   const selm_units *u = &sc->units;
   SELM_TRY(selm_h5_group(h, "/units"));

@@ -188,6 +188,10 @@ class SelmOutput:
         #: with --resume CKPT" after SIGINT/SIGTERM; "running" only in a file whose
         #: run did not end.
         self.status = root.get("status", "")
+        #: A point of ``selm sweep``: (parameter, index, value); None otherwise.
+        self.sweep_point = ((root["sweep_parameter"], int(root["sweep_index"]),
+                             float(root["sweep_value"]))
+                            if "sweep_parameter" in root else None)
         #: Full text of the scene (YAML).
         self.scene_text = _value(f["scene"][()]) if "scene" in f else ""
         #: Unit system: system, length, time, mass, temperature (strings), k_B.

@@ -41,6 +41,7 @@ def main(path):
     with selmio.open(path) as out, h5py.File(path, "r") as raw:
         # --- metadata
         check(out.status == "completed" and out.completed, f"status {out.status!r}")
+        check(out.sweep_point is None, "a plain run is no sweep point")
         check(bool(out.version) and bool(out.git) and bool(out.created), "version")
         check(len(out.scene_text) > 0 and isinstance(out.scene_text, str), "scene text")
         u = out.units
@@ -213,6 +214,8 @@ def main_sweep(directory):
             ts = out.timeseries()
             if w != s["value"][i] or out.status != "completed":
                 check(False, f"point {i}: omega {w}, status {out.status!r}")
+            if out.sweep_point != ("shear.omega", i, s["value"][i]):
+                check(False, f"point {i}: sweep_point {out.sweep_point}")
             G1, G2 = period_fits(ts["t"], ts["stress_xz"], w, g0, s["t_transient"][i],
                                  int(s["periods"][i]))
         if not (np.isclose(G1, s["G1"][i], rtol=1e-8, atol=1e-12)
@@ -223,7 +226,7 @@ def main_sweep(directory):
                 and abs(s["G2_solvent"][i] - mu * w) < 1e-9 * mu * w):
             check(False, f"point {i}: solvent G' {s['G1_solvent'][i]}, "
                   f"G'' {s['G2_solvent'][i]} vs mu w = {mu * w}")
-    check(True, "each point: omega, status, G' and G'' refitted with numpy, "
+    check(True, "each point: omega, status, sweep_point, G' and G'' refitted with numpy, "
           "solvent G'' = mu w")
     # the wrong kind of file or directory is named as such, not a KeyError
     wrong = [(selmio.open, os.path.join(directory, "summary.h5"), "a sweep summary"),
