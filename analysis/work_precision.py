@@ -412,7 +412,6 @@ class Run:
         self.order_fluid = None
         self.order_particles = None
         self.output = ""
-        self.atol_derived = False
 
     def entries(self):
         out = [("method", self.method)]
@@ -766,12 +765,24 @@ def study(selm, template, ref, runs, outdir, args):
     if not execute(selm, ref, outdir):
         raise Refusal(f"the reference run {ref.status}: {ref.note}")
     read_output(ref)
+    final = float(np.abs(ref.w_last).max())
+    if "atol" in ref.values and final > 0:
+        floor = float(ref.values["atol"]) / final
+        if floor > 1e-9:
+            print(f"work_precision: warning: the reference's atol is {floor:.1e} of the "
+                  f"largest |w| of its last snapshot ({final:.3g}): the reference may be "
+                  f"that far off, and errors near it mean nothing (lower its atol)",
+                  file=sys.stderr)
+    if final < 1e-3 * ref.vmax:
+        print(f"work_precision: warning: the field decays from {ref.vmax:.3g} to "
+              f"{final:.3g} (largest |w|) by the last snapshot, against which the errors "
+              f"are relative: absolute tolerances set against the early field (atol) "
+              f"are then large errors at the end", file=sys.stderr)
     if pending:
         if ref.vmax <= 0:
             raise Refusal("the reference's velocity is zero everywhere: give atol")
         for r in pending:
             r.values["atol"] = "%.3g" % (float(r.values["rtol"]) * ref.vmax)
-            r.atol_derived = True
             write_scene(template, r, outdir, used)
             check(selm, r, outdir)
         print(f"work_precision: atol = rtol * {ref.vmax:.6g} (the reference's largest "

@@ -371,6 +371,8 @@ static int write_stats(selm_record *r, const selm_run_stats *st) {
   SELM_TRY(selm_h5_attr_long(h, g, "step_attempts", st->integrator.attempts));
   SELM_TRY(selm_h5_attr_long(h, g, "error_test_failures", st->integrator.error_fails));
   SELM_TRY(selm_h5_attr_long(h, g, "nonlinear_iterations", st->integrator.nonlin_iters));
+  SELM_TRY(selm_h5_attr_long(h, g, "nonlinear_convergence_failures",
+                             st->integrator.nonlin_fails));
   SELM_TRY(selm_h5_attr_long(h, g, "rhs_explicit", st->rhs_explicit));
   SELM_TRY(selm_h5_attr_long(h, g, "rhs_implicit", st->rhs_implicit));
   SELM_TRY(selm_h5_attr_long(h, g, "linear_solves", st->linear_solves));

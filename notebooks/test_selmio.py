@@ -26,6 +26,7 @@ import selmio  # noqa: E402
 SERIES = {"step", "t", "strain", "strain_lattice", "shear_rate", "kinetic_energy",
           "max_divergence", "solvent_stress_xz"}
 STATS = {"steps", "step_attempts", "error_test_failures", "nonlinear_iterations",
+         "nonlinear_convergence_failures",
          "rhs_explicit", "rhs_implicit", "linear_solves", "remaps",
          "remap_removed_energy_max", "ffts_step", "ffts_output", "wall_seconds",
          "last_step_size"}

@@ -98,3 +98,11 @@ add_test(NAME study_green_kubo
                  $<TARGET_FILE:selm> ${CMAKE_CURRENT_BINARY_DIR}/study_green_kubo)
 set_tests_properties(study_green_kubo PROPERTIES LABELS "long;heavy" TIMEOUT 3600
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The work-precision harness (analysis/work_precision.py) on a small scene: observed
+# orders of ARK324L2SA and ARK436L2SA within 0.3 of 3 and 4 through a remap, an
+# unstable erk step reported as refused, a scene at T > 0 refused (under a second).
+add_test(NAME study_work_precision
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/work_precision_check.sh
+                 $<TARGET_FILE:selm> ${CMAKE_SOURCE_DIR})
+set_tests_properties(study_work_precision PROPERTIES LABELS foundation TIMEOUT 120
+                     ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
