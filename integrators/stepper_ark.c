@@ -3,6 +3,7 @@
  * ARKODE's Newton iteration with the modal SUNLinearSolver), the constraint motion and
  * forcing explicit (DESIGN.md §3, §10). */
 #include <arkode/arkode_arkstep.h>
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -33,9 +34,9 @@ static int query(void *mem, double *t, double *gamma) {
   return ARKStepGetCurrentTime(mem, t) || ARKStepGetCurrentGamma(mem, gamma);
 }
 
-/* Error weights for fixed steps: ARKODE then runs no error test, and the linear stage
- * solver takes no norm, so nothing reads them; one write instead of the four passes
- * of the default relative/absolute weights. */
+/* Error weights for fixed steps: ARKODE then runs no error test, and neither stage
+ * solver takes a norm with them (the Newton one skips no solve: ARKStepSetEpsLin in
+ * configure); one write instead of the four passes of the default weights. */
 static int unit_weights(N_Vector y, N_Vector ewt, void *sys) {
   N_VConst(1.0, ewt);
   return 0;
@@ -149,6 +150,12 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
     selm_linsol_modal_attach(c->ls, query, mem);
     ARK(ARKStepSetLinearSolver(mem, c->ls, NULL));
     ARK(ARKStepSetLinear(mem, 1));
+    /* ARKODE takes a matrix-embedded solver for an iterative one and skips the solve
+     * when the residual's weighted norm is below eplifac times the Newton tolerance:
+     * with the unit weights of fixed steps that test is absolute, and at velocities
+     * of 1e-3 it skipped solves (an error of 7e-3 for 7e-7, test_stage_solver). The
+     * solve is exact and costs one pass, so it is never skipped. */
+    ARK(ARKStepSetEpsLin(mem, DBL_MIN));
     strncat(st->method, " (Newton stages)", sizeof st->method - strlen(st->method) - 1);
   }
   ARK(ARKStepSetDeduceImplicitRhs(mem, SUNTRUE));
