@@ -325,6 +325,8 @@ static int write_summary(const selm_scene *base, const char *dir,
   selm_h5_series series = {0};
   int rc = fc ? SELM_OK : selm_fail(SELM_EIO, "%s: cannot write", csv_part);
   if (!rc) rc = selm_h5_attr_string(&h, "/", "selm_version", SELM_VERSION);
+  if (!rc) rc = selm_h5_attr_string(&h, "/", "selm_git", SELM_GIT_DESCRIBE);
+  if (!rc) rc = selm_h5_attr_double(&h, "/", "transient", base->sweep.transient);
   if (!rc) rc = selm_h5_attr_string(&h, "/", "scene_file", base->file);
   if (!rc) rc = selm_h5_attr_string(&h, "/", "parameter", base->sweep.parameter);
   if (!rc)
@@ -339,6 +341,9 @@ static int write_summary(const selm_scene *base, const char *dir,
     for (int c = 1; c < ncol; c++) fprintf(fc, ",%s", names[c]);
     fprintf(fc, ",status,file,note\n");
   }
+  /* each point's status and note, for summary.h5 as for the CSV */
+  char **text = calloc(2 * (size_t)n, sizeof *text);
+  if (!text && !rc) rc = selm_fail(SELM_ENOMEM, "out of memory");
   for (int i = 0; i < n && !rc; i++) {
     selm_rheo_output r;
     const bool have = access(outs[i], F_OK) == 0;
@@ -364,8 +369,16 @@ static int write_summary(const selm_scene *base, const char *dir,
              warn ? "warning: " : "", warn ? warning : "");
     csv_quoted(fc, note);
     fputc('\n', fc);
+    if (!(text[i] = strdup(have ? r.status : "not run")) || !(text[n + i] = strdup(note)))
+      rc = selm_fail(SELM_ENOMEM, "out of memory");
   }
   selm_h5_series_close(&series);
+  if (!rc)
+    rc = selm_h5_dataset_strings(&h, "/status", (const char *const *)text, (size_t)n);
+  if (!rc)
+    rc = selm_h5_dataset_strings(&h, "/note", (const char *const *)(text + n), (size_t)n);
+  for (int i = 0; text && i < 2 * n; i++) free(text[i]);
+  free(text);
   if (fc && fclose(fc) && !rc) rc = selm_fail(SELM_EIO, "%s: write error", csv_part);
   const int rc_close = selm_h5_close(&h, !rc);
   if (!rc && rename(csv_part, csv))

@@ -107,22 +107,35 @@ int selm_h5_attr_string(selm_h5 *h, const char *obj, const char *name,
   return rc;
 }
 
-int selm_h5_dataset_string(selm_h5 *h, const char *path, const char *value) {
+/* A UTF-8 string dataset: one string of `size` bytes (n < 0: scalar), or n
+ * variable-length ones (size 0); buf as H5Dwrite takes it. */
+static int string_dataset(selm_h5 *h, const char *path, size_t size, long n,
+                          const void *buf) {
   hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, strlen(value) + 1);
+  H5Tset_size(type, size ? size : H5T_VARIABLE);
   H5Tset_cset(type, H5T_CSET_UTF8);
-  hid_t space = H5Screate(H5S_SCALAR);
+  const hsize_t dims[1] = {n < 0 ? 1 : (hsize_t)n};
+  hid_t space = n < 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, dims, NULL);
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
   hid_t d = H5Dcreate2(h->file, path, type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   int rc = SELM_OK;
-  if (d < 0 || H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value) < 0)
+  if (d < 0 || (n != 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0))
     rc = selm_fail(SELM_EIO, "%s: cannot write dataset %s", h->part, path);
   if (d >= 0) H5Dclose(d);
   H5Pclose(lcpl);
   H5Sclose(space);
   H5Tclose(type);
   return rc;
+}
+
+int selm_h5_dataset_string(selm_h5 *h, const char *path, const char *value) {
+  return string_dataset(h, path, strlen(value) + 1, -1, value);
+}
+
+int selm_h5_dataset_strings(selm_h5 *h, const char *path, const char *const *values,
+                            size_t n) {
+  return string_dataset(h, path, 0, (long)n, values);
 }
 
 static int attr_vector(selm_h5 *h, const char *obj, const char *name, hid_t type,

@@ -55,6 +55,9 @@ int selm_h5_attr_ints(selm_h5 *h, const char *obj, const char *name, const int *
 
 /* A scalar string dataset (for texts too long for an attribute, like the scene). */
 int selm_h5_dataset_string(selm_h5 *h, const char *path, const char *value);
+/* A 1-D dataset of n variable-length UTF-8 strings (h5py reads it as bytes objects). */
+int selm_h5_dataset_strings(selm_h5 *h, const char *path, const char *const *values,
+                            size_t n);
 
 /* A table of ncol columns in group (created); units[i] is stored as each column's
  * "units" attribute (NULL for none). */

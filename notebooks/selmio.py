@@ -562,8 +562,9 @@ def sweep_summary(directory):
       ``scene`` (the sweep scene's text), and ``attrs``, all root attributes;
     * ``columns``: the column names in the file's order (``value`` first);
     * ``files``: the path of each point's output (``DIR/point_<iii>.h5``, which
-      may not exist for a point not run); ``status`` and ``note``: from the CSV,
-      each point's status (``"completed"``, ``"not run"``, ...) and why it has no
+      may not exist for a point not run); ``status`` and ``note``: from
+      summary.h5 (or the CSV for summaries written before it held them), each
+      point's status (``"completed"``, ``"not run"``, ...) and why it has no
       fit (empty if it has one), as arrays of str (empty strings without a CSV).
     """
     directory = str(directory)
@@ -581,6 +582,7 @@ def sweep_summary(directory):
         for name in names:
             out[name] = np.asarray(g[name][()], dtype=float)
         out["scene"] = _value(f["scene"][()]) if "scene" in f else ""
+        h5_text = {k: [_value(x) for x in f[k][()]] for k in ("status", "note") if k in f}
     n = len(out["value"])
     # the CSV has the columns in their order: point, <parameter>, the rest, status,
     # file, note
@@ -602,6 +604,8 @@ def sweep_summary(directory):
     out["completed"] = out["completed"] == 1
     out["columns"] = order
     out["files"] = [os.path.join(directory, name) for name in files]
+    # summary.h5 holds them too (older summaries only in the CSV)
+    status, note = h5_text.get("status", status), h5_text.get("note", note)
     out["status"] = np.array(status, dtype=str)
     out["note"] = np.array(note, dtype=str)
     out["attrs"] = attrs

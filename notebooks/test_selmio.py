@@ -188,6 +188,10 @@ def main_sweep(directory):
           f"protocol {s['protocol']!r}, parameter {s['parameter']!r}")
     check(s["columns"] == OSC_COLUMNS, "oscillatory columns in the file's order")
     check(all(len(s[c]) == n for c in OSC_COLUMNS) and n >= 2, f"{n} points")
+    with h5py.File(os.path.join(directory, "summary.h5"), "r") as f:
+        check([x.decode() for x in f["status"][()]] == ["completed"] * n
+              and len(f["note"]) == n and f.attrs["transient"] == -1
+              and len(f.attrs["selm_git"]) > 0, "summary.h5 status, note, attributes")
     check(s["completed"].dtype == bool and s["completed"].all()
           and list(s["status"]) == ["completed"] * n and not any(s["note"]),
           "every point completed and fitted")
