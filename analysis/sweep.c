@@ -170,9 +170,9 @@ static int classify(const selm_scene *pt, const char *out, bool force,
   if (!rc && texts_differ(text, pt->text, &line, was, now, sizeof was))
     rc = selm_fail(SELM_EINVAL,
                    "%s was written by a different scene: its /scene has \"%s\" where "
-                   "%s:%d has \"%s\" (edits outside the sweep section make a new "
-                   "scene): use another sweep directory, or --force to run every point "
-                   "again",
+                   "%s:%d has \"%s\" (the point's value, or the scene outside the sweep "
+                   "section, changed): use another sweep directory, or --force to run "
+                   "every point again",
                    out, was, pt->file, line, now);
   if (!rc) {
     if (!strcmp(status, "completed") || !strncmp(status, "failed", 6))

@@ -87,9 +87,10 @@ double selm_shear_next_remap(const selm_shear *sh, double t, int n, int *next) {
       const double th = asin(r), period = 2.0 * M_PI;
       const double roots[2] = {th, M_PI - th};
       for (int k = 0; k < 2; k++) {
-        /* the first root time after t */
-        double phase = roots[k] - period * floor((sh->omega * t - roots[k]) / period);
-        if (phase <= sh->omega * t) phase += period;
+        /* the last root at or before w t, then the first whose time is after t (the
+         * division can round a root just past w t back to t itself) */
+        double phase = roots[k] + period * floor((sh->omega * t - roots[k]) / period);
+        while (phase / sh->omega <= t) phase += period;
         const double tc = phase / sh->omega;
         if (tc < best) {
           best = tc;

@@ -14,10 +14,11 @@
 static void collect(const selm_sim *sim, const selm_record *rec, selm_run_stats *st) {
   if (sim->stepper)
     selm_stepper_stats_get(sim->stepper, &st->integrator);
-  else { /* the overdamped regime: fixed steps of our own */
+  else /* the overdamped regime: fixed steps of our own */
     st->integrator.steps = st->integrator.attempts = sim->step;
+  /* a fixed step's size, also where the last step was split at a remap */
+  if (sim->scene->integrator.step > 0)
     st->integrator.last_step = sim->scene->integrator.step;
-  }
   st->steps = sim->step;
   st->remaps = sim->remaps;
   st->removed_energy_max = sim->removed_energy_max;

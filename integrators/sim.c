@@ -121,14 +121,15 @@ int selm_sim_create(const selm_scene *sc, double t0, selm_sim *sim) {
 
 /* Where a step starts: what a failed step goes back to. */
 typedef struct {
-  double t, t_integrator;
+  double t, t_integrator, removed_max, removed_sum;
   long step, remaps;
   int branch;
 } step_start;
 
 static step_start start_of_step(const selm_sim *sim) {
-  return (step_start){sim->t, sim->t_integrator, sim->step, sim->remaps,
-                      sim->fluid.branch};
+  return (step_start){
+      sim->t,    sim->t_integrator, sim->removed_energy_max, sim->removed_energy_sum,
+      sim->step, sim->remaps,       sim->fluid.branch};
 }
 
 /* Go back to the state before the failed step (sim->good); returns code. */
@@ -139,6 +140,8 @@ static int restore(selm_sim *sim, const step_start *s0, int code) {
   sim->t_integrator = s0->t_integrator;
   sim->step = s0->step;
   sim->remaps = s0->remaps;
+  sim->removed_energy_max = s0->removed_max;
+  sim->removed_energy_sum = s0->removed_sum;
   sim->fluid.branch = s0->branch;
   return code;
 }
@@ -280,27 +283,38 @@ static void remap(selm_sim *sim, int branch) {
   sim->removed_energy_sum += removed;
 }
 
-/* A fixed step at T = 0 with a remap strictly inside it, in two parts: to the remap
- * time, where the lattice remaps at s = +-1/2 exactly, as adaptive runs do, then to
- * the step's end. Remapping at the end of the step that crossed would integrate up to
- * a step on the old branch, whose discrete operators differ from the new branch's by
- * their truncation error: first order in h (ARK436 read order 1.00 through a remap,
- * test_order's remap case). At T > 0 the noise layer's increments are those of whole
- * steps, so there the remap waits for the step's end. */
-static int split_step(selm_sim *sim, double t_remap, int next_branch,
-                      const step_start *s0) {
+/* A fixed step. At T = 0 it is taken in parts that end at the remaps strictly inside
+ * it, where the lattice remaps at s = +-1/2 exactly, as adaptive runs do: remapping at
+ * the end of the step that crossed would integrate up to a step on the old branch,
+ * whose discrete operators differ from the new branch's by their truncation error,
+ * first order in h (ARK436 read order 1.00 through a remap; test_order's remap case).
+ * At T > 0 the noise layer's increments are those of whole steps, so the step is
+ * whole and the remap waits for its end (selm_sim_step). t_tol: a remap this close
+ * to the step's ends is taken at the end. */
+static int fixed_step(selm_sim *sim, double tstop, double t_tol, const step_start *s0) {
+  const selm_shear *sh = &sim->scene->shear;
   const double h = sim->scene->integrator.step, t_end = (s0->step + 1) * h;
-  int rc = selm_stepper_set_fixed_step(sim->stepper, t_remap - sim->t);
-  if (!rc) rc = attempt(sim, INFINITY, t_remap, s0);
-  if (rc) return rc;
-  remap(sim, next_branch);
-  rc = selm_sim_reset(sim);
-  if (!rc) rc = selm_stepper_set_fixed_step(sim->stepper, t_end - t_remap);
-  if (!rc)
-    rc = attempt(sim, INFINITY, t_end, s0);
-  else
-    rc = restore(sim, s0, rc);
-  const int rc_h = selm_stepper_set_fixed_step(sim->stepper, h);
+  int rc = SELM_OK, next;
+  bool split = false;
+  double tr;
+  while (!rc && !sim->have_noise &&
+         (tr = selm_shear_next_remap(sh, sim->t, sim->fluid.branch, &next)) >
+             sim->t + t_tol &&
+         tr < t_end - t_tol) {
+    split = true;
+    if ((rc = selm_stepper_set_fixed_step(sim->stepper, tr - sim->t))) break;
+    if ((rc = attempt(sim, INFINITY, tr, s0))) break; /* attempt restores on failure */
+    remap(sim, next);
+    rc = selm_sim_reset(sim);
+  }
+  if (!rc && split) rc = selm_stepper_set_fixed_step(sim->stepper, t_end - sim->t);
+  if (!rc) {
+    rc = attempt(sim, tstop, t_end, s0);
+  } else if (sim->step != s0->step) {
+    restore(sim, s0, rc); /* a remap was taken, then a set-up call failed */
+  }
+  /* the next step is whole again (also after a failure, for whoever goes on) */
+  const int rc_h = split ? selm_stepper_set_fixed_step(sim->stepper, h) : SELM_OK;
   return rc ? rc : rc_h;
 }
 
@@ -319,21 +333,15 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   N_VScale(1.0, sim->y, sim->good);
   const step_start s0 = start_of_step(sim);
   /* Adaptive runs stop at the remap, so they remap exactly at s = +-1/2; fixed steps
-   * at T = 0 split the step that contains one (split_step), and at T > 0 remap at the
-   * end of the step that crossed. A remap within roundoff of the step's end (or the
-   * caller's stop) is taken there, not a step later. */
+   * at T = 0 are split at the remaps inside them (fixed_step). */
   const bool fixed = sc->integrator.step > 0;
-  const double h = sc->integrator.step, t_tol = fixed ? 1e-9 * h : 0.0;
-  int next_branch;
-  const double t_remap =
-      selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
-  int rc;
-  if (fixed && !sim->have_noise && t_remap > sim->t + t_tol &&
-      t_remap < (sim->step + 1) * h - t_tol) {
-    rc = split_step(sim, t_remap, next_branch, &s0);
-  } else if (fixed) {
-    rc = attempt(sim, tstop, (sim->step + 1) * h, &s0);
+  const double t_tol = fixed ? 1e-9 * sc->integrator.step : 0.0;
+  int next_branch, rc;
+  double t_remap = INFINITY;
+  if (fixed) {
+    rc = fixed_step(sim, tstop, t_tol, &s0);
   } else {
+    t_remap = selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
     if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
     rc = attempt(sim, tstop, NAN, &s0);
     /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
@@ -350,9 +358,14 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   }
   if (rc) return rc;
   bool reset = take_breaks(sim) > 0; /* the forces changed discontinuously */
+  /* The remap at the end of the step: the one the adaptive step stopped at, one within
+   * t_tol of a fixed step's end (either side), else the nearest branch once
+   * |S - n| > 1/2 (a T > 0 step that crossed, perhaps more than once). */
+  if (fixed)
+    t_remap = selm_shear_next_remap(&sc->shear, sim->t - 2 * t_tol, sim->fluid.branch,
+                                    &next_branch);
   const int branch =
-      sim->fluid.branch != s0.branch ? sim->fluid.branch /* split_step remapped */
-      : sim->t >= t_remap - t_tol
+      sim->t >= t_remap - t_tol
           ? next_branch
           : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
   if (branch != sim->fluid.branch) {

@@ -19,6 +19,7 @@ add_test(NAME test_rng_portable COMMAND test_rng)
 set_tests_properties(test_rng_portable PROPERTIES LABELS noise ENVIRONMENT SELM_RNG_AVX512=0)
 
 selm_test(test_remap foundation)
+selm_test(test_shear_remaps foundation)
 selm_test(test_order foundation)
 selm_test(test_couette foundation)
 selm_test(test_methods foundation)

@@ -44,3 +44,10 @@ add_test(NAME sweep_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:selm>
                  ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scene.yaml)
 set_tests_properties(sweep_resume PROPERTIES LABELS "rheology;trust" ENVIRONMENT OMP_NUM_THREADS=1)
+# Every shipped scene (the sweep aside) runs to completion as shipped and, with
+# structures under shear, gives a fit.
+add_test(NAME shipped_scenes_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_scenes.sh $<TARGET_FILE:selm>
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(shipped_scenes_run PROPERTIES LABELS trust TIMEOUT 900
+                     ENVIRONMENT OMP_NUM_THREADS=1)
