@@ -55,3 +55,21 @@ add_test(NAME notebook_sweep_equilibrium
                  --force -q -o ${_nb_dir}/rheology_equilibrium.h5)
 set_tests_properties(notebook_sweep_equilibrium PROPERTIES
   LABELS notebooks FIXTURES_SETUP notebook_sweep TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+# A small steady-shear rate sweep (steady_sweep.yaml, a few seconds) and
+# steady_shear.ipynb executed headless on it (its cells check eta_p, Psi_1 > 0 and
+# the Hookean identity eta_p = n K M_xz / rate).
+add_test(NAME notebook_steady_output
+         COMMAND $<TARGET_FILE:selm> sweep ${CMAKE_CURRENT_SOURCE_DIR}/steady_sweep.yaml
+                 --force -q -o ${_nb_dir}/steady_sweep)
+set_tests_properties(notebook_steady_output PROPERTIES
+  LABELS notebooks FIXTURES_SETUP notebook_steady TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME notebook_steady_shear
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh ${SELM_NOTEBOOK_PYTHON}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/steady_shear.ipynb ${_nb_dir}
+                 ${_nb_dir}/steady_sweep)
+set_tests_properties(notebook_steady_shear PROPERTIES
+  LABELS notebooks FIXTURES_REQUIRED notebook_steady TIMEOUT 900
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+if(NOT _selm_nb_python_rc EQUAL 0)
+  set_tests_properties(notebook_steady_shear PROPERTIES DISABLED TRUE)
+endif()
