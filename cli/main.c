@@ -242,6 +242,9 @@ static int check_scene(selm_scene *sc, const char *path) {
            sc->units.time);
   printf("%s: ok (%s, %d x %d x %d, duration %.6g %s)\n", path, selm_sim_method(&sim),
          sc->n[0], sc->n[1], sc->n[2], sc->duration, unit);
+  char stiff[512];
+  if (selm_sim_stiffness_warning(&sim, stiff, sizeof stiff))
+    fprintf(stderr, "selm: warning: %s\n", stiff);
   selm_sim_free(&sim);
   if (sc->sweep.parameter)
     printf("%s: its %d sweep points (%s) are ok too\n", path, sc->sweep.nvalues,

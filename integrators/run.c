@@ -126,6 +126,9 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
     selm_sim_free(&sim);
     return rc;
   }
+  char stiff[512]; /* shown also with -q, as the bond warning */
+  if (selm_sim_stiffness_warning(&sim, stiff, sizeof stiff))
+    fprintf(stderr, "selm: warning: %s\n", stiff);
   char ckpt[4096];
   snprintf(ckpt, sizeof ckpt, "%s", sc->checkpoint.file ? sc->checkpoint.file : "");
   if (!ckpt[0]) snprintf(ckpt, sizeof ckpt, "%s.ckpt", path);

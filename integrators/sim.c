@@ -374,3 +374,27 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   }
   return reset ? selm_sim_reset(sim) : SELM_OK;
 }
+
+bool selm_sim_stiffness_warning(selm_sim *sim, char *buf, size_t size) {
+  const selm_scene *sc = sim->scene;
+  const double h = sc->integrator.step;
+  double lambda = 0;
+  if (size) buf[0] = 0;
+  if (!(h > 0) || !sim->have_structures ||
+      selm_structures_stiffness(&sim->structures, &sim->fluid.lat,
+                                selm_fluid_strain(&sim->fluid, sim->t),
+                                selm_sim_positions(sim), &lambda) ||
+      !(lambda > 0))
+    return false;
+  const double a = 1.2522 * sc->dx * sc->kernel_width,
+               M = 1 / (6 * M_PI * sc->viscosity * a);
+  if (h * lambda * M <= 2) return false;
+  snprintf(buf, size,
+           "the structures' stiffest mode relaxes in 1/(lambda M) = %.3g, under half the "
+           "step %g (h lambda M = %.3g, from the energy's Hessian at the start and the "
+           "self-mobility M = 1/(6 pi mu a)): the explicit forces may go unstable, or be "
+           "wrong without blowing up; check against a halved step or adaptive steps "
+           "(docs/structures.md)",
+           1 / (lambda * M), h, h * lambda * M);
+  return true;
+}

@@ -82,6 +82,45 @@ double selm_structures_bond_reach(const selm_structures *s, const selm_lattice *
   return reach;
 }
 
+int selm_structures_stiffness(const selm_structures *s, const selm_lattice *lat,
+                              double strain, const double *X, double *lambda) {
+  *lambda = 0;
+  const size_t m = 3 * s->np;
+  if (m == 0 || selm_structures_interactions(s) == 0) return SELM_OK;
+  double *v = malloc(sizeof *v * m), *Hv = malloc(sizeof *Hv * m);
+  double *Xe = malloc(sizeof *Xe * m), *Fp = malloc(sizeof *Fp * m);
+  double *Fm = malloc(sizeof *Fm * m);
+  int rc = v && Hv && Xe && Fp && Fm ? SELM_OK : selm_fail(SELM_ENOMEM, "out of memory");
+  for (size_t i = 0; i < m && !rc; i++)
+    v[i] = sin(1.0 + 0.7548 * (double)i); /* generic */
+  /* a displacement far below the bonds' scales, far above rounding of |X| */
+  const double eps = 1e-6 * lat->dx;
+  double E[SELM_IX_KINDS], W[9], est = 0;
+  selm_ix_violation viol = {0};
+  for (int it = 0; it < 60 && !rc; it++) {
+    double norm = 0;
+    for (size_t i = 0; i < m; i++) norm += v[i] * v[i];
+    norm = sqrt(norm);
+    if (!(norm > 0)) break;
+    for (size_t i = 0; i < m; i++) v[i] /= norm;
+    for (int sgn = -1; sgn <= 1 && !rc; sgn += 2) {
+      for (size_t i = 0; i < m; i++) Xe[i] = X[i] + sgn * eps * v[i];
+      rc = selm_structures_forces(s, lat, strain, Xe, sgn > 0 ? Fp : Fm, E, W, &viol);
+    }
+    if (rc) break;
+    double rayleigh = 0; /* v . H v, H v = -(F(X + eps v) - F(X - eps v)) / (2 eps) */
+    for (size_t i = 0; i < m; i++) {
+      Hv[i] = -(Fp[i] - Fm[i]) / (2 * eps);
+      rayleigh += v[i] * Hv[i];
+    }
+    est = fabs(rayleigh);
+    memcpy(v, Hv, sizeof *v * m);
+  }
+  *lambda = est;
+  free(v), free(Hv), free(Xe), free(Fp), free(Fm);
+  return rc;
+}
+
 int selm_structures_check(const selm_structures *s, const selm_lattice *lat,
                           double strain, const double *X, selm_ix_violation *viol) {
   const selm_ix_list *l = &s->ix[SELM_IX_FENE];

@@ -40,6 +40,14 @@ int selm_structures_forces(const selm_structures *s, const selm_lattice *lat,
                            double energy[SELM_IX_KINDS], double W[9],
                            selm_ix_violation *viol);
 
+/* The largest |eigenvalue| of the interactions' energy Hessian at X (a stiffness,
+ * M T^-2), by power iteration on central differences of the forces: 2K for a harmonic
+ * bond, K (1 + x^2)/(1 - x^2)^2 times 2 for a FENE bond at x = r/r0. With the
+ * self-mobility M, 1/(lambda M) is the fastest relaxation an explicit step must
+ * resolve. 0 without interactions. */
+int selm_structures_stiffness(const selm_structures *s, const selm_lattice *lat,
+                              double strain, const double *X, double *lambda);
+
 /* Check the FENE bonds at X: SELM_ENUMERIC with viol filled if one has r >= r0. */
 int selm_structures_check(const selm_structures *s, const selm_lattice *lat,
                           double strain, const double *X, selm_ix_violation *viol);

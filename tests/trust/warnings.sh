@@ -4,7 +4,8 @@
 # viscous penetration depth sqrt(2 mu / (rho omega)) below the box height (the fitted
 # moduli are then the response to the imposed strain, not material moduli); selm
 # run's, when bonds come within 10% of half the box (one longer is taken by its other
-# image).
+# image); selm check's and run's, when a fixed step is too long for the structures'
+# stiffest mode.
 #   warnings.sh SELM
 set -euo pipefail
 selm=$1
@@ -92,3 +93,31 @@ ok = "came within 10% of half the box" in rows[0]["note"] and "warning" not in r
 sys.exit(0 if ok else 1)
 EOT
 echo "selm rheology and selm sweep (stderr and summary note) warn too"
+
+# selm check and selm run warn when a fixed step is too long for the structures'
+# stiffest mode (h lambda M > 2; here 2K M h = 8 for one harmonic dimer), and not for
+# a tenth of that stiffness
+stiff_scene() {
+  cat <<EOT
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 0
+integrator: {method: imex, step: 1}
+run: {steps: 2}
+structures: [{type: dimers, count: 1, length: 1, bond: {type: harmonic, K: $1, rest: 0}}]
+fft: {planner: estimate}
+EOT
+}
+K=$(awk 'BEGIN { printf "%.10g", 4 * 6 * atan2(0, -1) * 1.2522 }') # 2K M h = 8
+stiff_scene "$K" > stiffbond.yaml
+stiff_scene "$(awk -v k="$K" 'BEGIN { printf "%.10g", k / 10 }')" > softbond.yaml
+"$selm" check stiffbond.yaml > /dev/null 2> check.txt
+grep -q "warning: the structures' stiffest mode .* (h lambda M = 8," check.txt ||
+  fail "selm check did not warn of the stiff bond: $(cat check.txt)"
+"$selm" run stiffbond.yaml -o stiffbond.h5 -q 2> run.txt || true
+grep -q "warning: the structures' stiffest mode" run.txt ||
+  fail "selm run did not warn of the stiff bond: $(cat run.txt)"
+"$selm" check softbond.yaml > /dev/null 2> check_soft.txt
+! grep -q "warning" check_soft.txt || fail "a step 5 times the limit's fifth warned: $(cat check_soft.txt)"
+echo "warned for a step too long for the bonds' stiffness, not for a tenth of it"

@@ -150,6 +150,37 @@ static int check_gel(int points) {
   return 0;
 }
 
+/* selm_structures_stiffness against the Hessians of one dimer of length 20: 2K for a
+ * harmonic bond of rest 0 (isotropic), 2K(1 + x^2)/(1 - x^2)^2 along a FENE bond at
+ * x = r/r0 (its largest eigenvalue; across the bond it is 2K/(1 - x^2)). */
+static int check_stiffness(void) {
+  static const char *const bonds[2] = {"{type: harmonic, K: 3.0e4, rest: 0}",
+                                       "{type: fene, K: 3.0e4, r0: 25}"};
+  const double K = 3.0e4, x = 20.0 / 25.0;
+  const double exact[2] = {2 * K, 2 * K * (1 + x * x) / ((1 - x * x) * (1 - x * x))};
+  for (int k = 0; k < 2; k++) {
+    selm_scene sc;
+    char text[256];
+    snprintf(text, sizeof text, "  - {type: dimers, count: 1, length: 20, bond: %s}\n",
+             bonds[k]);
+    REQUIRE_OK(parse(&sc, text));
+    selm_lattice lat;
+    selm_structures s;
+    REQUIRE_OK(selm_lattice_init(&lat, sc.n, sc.dx));
+    selm_structures_init(&s);
+    REQUIRE_OK(selm_build_structures(&sc, &lat, 0.0, &s));
+    double lambda;
+    REQUIRE_OK(selm_structures_stiffness(&s, &lat, 0.0, s.x0, &lambda));
+    printf("stiffness of a %s dimer: %.8g, exact %.8g\n", k ? "FENE" : "harmonic", lambda,
+           exact[k]);
+    CHECK(fabs(lambda / exact[k] - 1) < 1e-6, "stiffness %.8g, exact %.8g", lambda,
+          exact[k]);
+    selm_structures_free(&s);
+    selm_scene_free(&sc);
+  }
+  return 0;
+}
+
 static int check_dimers_and_file(void) {
   selm_scene sc;
   REQUIRE_OK(parse(
@@ -185,7 +216,8 @@ static int check_dimers_and_file(void) {
 
 int main(void) {
   check_icosphere();
-  if (check_vesicle() || check_gel(5) || check_gel(4) || check_dimers_and_file())
+  if (check_vesicle() || check_gel(5) || check_gel(4) || check_dimers_and_file() ||
+      check_stiffness())
     return 1;
   TEST_END();
 }
