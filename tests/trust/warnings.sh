@@ -119,5 +119,5 @@ grep -q "warning: the structures' stiffest mode .* (h lambda M = 8," check.txt |
 grep -q "warning: the structures' stiffest mode" run.txt ||
   fail "selm run did not warn of the stiff bond: $(cat run.txt)"
 "$selm" check softbond.yaml > /dev/null 2> check_soft.txt
-! grep -q "warning" check_soft.txt || fail "a step 5 times the limit's fifth warned: $(cat check_soft.txt)"
+! grep -q "warning" check_soft.txt || fail "a tenth of the stiffness warned: $(cat check_soft.txt)"
 echo "warned for a step too long for the bonds' stiffness, not for a tenth of it"
