@@ -121,8 +121,11 @@ class Refusal(Exception):
 TOP_KEY = re.compile(r"^([A-Za-z_][A-Za-z0-9_-]*)[ \t]*:(?=[ \t]|$)")
 
 
-def comment_start(line, start=0):
-    """Index of a comment's '#' in line (outside quotes), or len(line)."""
+def unquoted(line, start=0):
+    """(index, char) of the characters of line from start that lie outside YAML
+    quotes ('' inside single quotes, backslash escapes inside double quotes); a
+    quote opens a scalar only at the start of the line or after a blank, {, [, ,
+    or :."""
     quote = None
     i = start
     while i < len(line):
@@ -140,9 +143,16 @@ def comment_start(line, start=0):
                 quote = None
         elif c in "'\"" and (i == 0 or line[i - 1] in " \t{[,:"):
             quote = c
-        elif c == "#" and (i == 0 or line[i - 1] in " \t"):
-            return i
+        else:
+            yield i, c
         i += 1
+
+
+def comment_start(line, start=0):
+    """Index of a comment's '#' in line (outside quotes), or len(line)."""
+    for i, c in unquoted(line, start):
+        if c == "#" and (i == 0 or line[i - 1] in " \t"):
+            return i
     return len(line)
 
 
@@ -175,34 +185,15 @@ def top_level_keys(lines):
 def flow_end(lines, i, col):
     """(line, column) just past the flow collection opened at lines[i][col]."""
     depth = 0
-    quote = None
     while i < len(lines):
-        line = lines[i]
-        j = col
-        while j < len(line):
-            c = line[j]
-            if quote == "'":
-                if c == "'":
-                    if j + 1 < len(line) and line[j + 1] == "'":
-                        j += 1
-                    else:
-                        quote = None
-            elif quote == '"':
-                if c == "\\":
-                    j += 1
-                elif c == '"':
-                    quote = None
-            elif c in "'\"":
-                quote = c
-            elif c == "#" and (j == 0 or line[j - 1] in " \t"):
-                break
-            elif c in "{[":
+        line = lines[i][:comment_start(lines[i], col)]
+        for j, c in unquoted(line, col):
+            if c in "{[":
                 depth += 1
             elif c in "}]":
                 depth -= 1
                 if depth == 0:
                     return i, j + 1
-            j += 1
         i += 1
         col = 0
     return None

@@ -386,7 +386,7 @@ bool selm_sim_stiffness_warning(selm_sim *sim, char *buf, size_t size) {
                                 selm_sim_positions(sim), &lambda) ||
       !(lambda > 0))
     return false;
-  const double a = 1.2522 * sc->dx * sc->kernel_width,
+  const double a = SELM_KERNEL_RADIUS * sc->dx * sc->kernel_width,
                M = 1 / (6 * M_PI * sc->viscosity * a);
   if (h * lambda * M <= 2) return false;
   snprintf(buf, size,

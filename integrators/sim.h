@@ -85,8 +85,8 @@ const char *selm_sim_method(const selm_sim *sim);
 /* The warning for a fixed step too long for the structures' stiffest mode into buf,
  * or "" and false: h lambda M > 2, lambda the largest eigenvalue of the energy
  * Hessian at the current positions (selm_structures_stiffness) and M = 1/(6 pi mu a)
- * the self-mobility (a = 1.2522 dx kernel_width), the limit of explicit Euler on
- * the overdamped relaxation. The explicit forces may then go unstable, or be wrong
+ * the self-mobility (a = SELM_KERNEL_RADIUS dx kernel_width), the limit of explicit Euler
+ * on the overdamped relaxation. The explicit forces may then go unstable, or be wrong
  * without blowing up; nothing else checks them. */
 bool selm_sim_stiffness_warning(selm_sim *sim, char *buf, size_t size);
 

@@ -15,6 +15,11 @@
 
 enum { SELM_KERNEL_MAX_SUPPORT = 4 * 4 }; /* nodes per direction for width <= 4 dx */
 
+/* The kernel's effective hydrodynamic radius in units of dx at kernel_width 1: the
+ * Stokes drag 6 pi mu a of a particle (test_mobility measures it to 0.01% over
+ * N = 16..48 and checks this value; docs/structures.md). */
+#define SELM_KERNEL_RADIUS 1.2522
+
 typedef struct {
   int width;   /* a = width dx, width >= 1 */
   int support; /* nodes per direction: 4 width */

@@ -527,6 +527,17 @@ def relaxation_moduli(lag, G, omega):
 
 
 
+def relaxation_cut(gk):
+    """A ``relaxation_modulus`` result cut at the first lag where G falls below its
+    own standard error (past it G is noise, and integrating it only adds noise; a
+    fixed cut before G has decayed truncates eta_0 and the low-frequency moduli).
+    Returns (the cut result, decayed): decayed is False when G never falls that far,
+    and the result is then the whole one (the run is too short for the integrals)."""
+    below = np.flatnonzero(gk["G"] < gk["G_se"])
+    cut = below[0] + 1 if below.size else len(gk["lag"])
+    return {k: v[..., :cut] for k, v in gk.items()}, bool(below.size)
+
+
 def relaxation_estimates(gk, omega):
     """eta_0, G'(omega), G''(omega) with standard errors from a ``relaxation_modulus``
     result: each from the whole run's G, its error from the spread of the blocks'

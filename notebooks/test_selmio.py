@@ -293,6 +293,18 @@ def main_green_kubo():
         within(f"G''(w tau = {wt[i]:g})", G2[i], se2[i], G0 * wt[i] / d)
     check(np.allclose(selmio.relaxation_moduli(lag, G, w[1]), (G1[1], G2[1])),
           "a scalar omega gives the same moduli")
+    # the cut where G falls below its SE: past a few tau here, and the cut eta_0 still
+    # within 4 SE of the exact integral to the cut
+    rc, decayed = selmio.relaxation_cut(r)
+    k = len(rc["lag"]) - 1
+    check(decayed and 2 * tau < rc["lag"][-1] < 10 * tau
+          and rc["G"][k] < rc["G_se"][k] and np.all(rc["G"][:k] >= rc["G_se"][:k]),
+          f"relaxation_cut at t = {rc['lag'][-1]:g} (tau = {tau:g})")
+    ec = selmio.relaxation_estimates(rc, w)
+    within("eta_0 (cut)", ec["eta0"], ec["eta0_se"],
+           G0 * tau * (1 - np.exp(-rc["lag"][-1] / tau)))
+    short = {key: v[..., :int(tau / dt)] for key, v in r.items()}
+    check(not selmio.relaxation_cut(short)[1], "a G cut short of its decay says so")
     try:
         selmio.relaxation_modulus(t[:1000], stress, V, kT, max_lag=10 * tau,
                                   blocks=blocks)

@@ -86,6 +86,10 @@ int main(void) {
          100 * spread);
   CHECK(spread < 5e-3, "no single radius fits the finite-size law (spread %.3f%%)",
         100 * spread);
-  CHECK(amin > 1.1 && amax < 1.4, "effective radius %.3f dx outside 1.1..1.4", amin);
+  const double a_mean = 0.5 * (amax + amin);
+  CHECK(fabs(a_mean / SELM_KERNEL_RADIUS - 1) < 2e-4,
+        "effective radius %.5f dx, but SELM_KERNEL_RADIUS (used by the stiffness "
+        "warning and the docs) is %.4f",
+        a_mean, SELM_KERNEL_RADIUS);
   TEST_END();
 }

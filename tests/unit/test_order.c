@@ -111,6 +111,24 @@ static double run_error(const problem *p, const char *table, int steps,
   return err;
 }
 
+/* Errors of `table` at the step counts steps[0..n) of problem p (against ref, or NULL:
+ * the semi-discrete exact solution), printed on one line after `label`; returns the
+ * observed order of the last pair, and err[] the errors. */
+static double order_of(const problem *p, const char *table, const char *label,
+                       const int *steps, int n, const double complex *ref, double *err) {
+  double amax_h;
+  printf("%s (%s):", table, label);
+  for (int i = 0; i < n; i++) {
+    err[i] = run_error(p, table, steps[i], ref, &amax_h);
+    printf("  h=T/%d: %.3e", steps[i], err[i]);
+  }
+  const double order = log2(err[n - 2] / err[n - 1]);
+  printf("\n    observed order (last pair) %.3f; pairs:", order);
+  for (int i = 0; i + 1 < n; i++) printf(" %.3f", log2(err[i] / err[i + 1]));
+  printf("\n");
+  return order;
+}
+
 /* Fixed steps through a Lees-Edwards remap keep the table's order: a step that
  * contains the remap is split there (sim.c), so the lattice remaps at s = 1/2 exactly.
  * Remapping at the end of the crossing step instead integrates part of a step with the
@@ -135,14 +153,8 @@ static int check_remap_order(void) {
   const char *tables[2] = {"ARK324L2SA", "ARK436L2SA"};
   const int expected[2] = {3, 4}, steps[3] = {8, 16, 32};
   for (int k = 0; k < 2; k++) {
-    double err[3], amax_h;
-    printf("%s (through a remap):", tables[k]);
-    for (int i = 0; i < 3; i++) {
-      err[i] = run_error(&p, tables[k], steps[i], ref, &amax_h);
-      printf("  h=T/%d: %.3e", steps[i], err[i]);
-    }
-    const double order = log2(err[1] / err[2]);
-    printf("\n    observed order (last pair) %.3f, expected %d\n", order, expected[k]);
+    double err[3];
+    const double order = order_of(&p, tables[k], "through a remap", steps, 3, ref, err);
     CHECK(err[2] > 1e-11, "%s: error %.3e too close to the reference's to measure",
           tables[k], err[2]);
     CHECK(fabs(order - expected[k]) <= 0.3, "%s through a remap: observed order %.3f",
@@ -158,17 +170,8 @@ int main(void) {
   /* Step counts chosen so the errors of all three tables stay well above roundoff. */
   const int steps[4] = {4, 8, 16, 32};
   for (int k = 0; k < 3; k++) {
-    double err[4], amax_h;
-    printf("%s (non-stiff):", tables[k]);
-    for (int i = 0; i < 4; i++) {
-      err[i] = run_error(&nonstiff, tables[k], steps[i], NULL, &amax_h);
-      printf("  h=T/%d: %.3e", steps[i], err[i]);
-    }
-    const double order = log2(err[2] / err[3]);
-    printf("\n    observed order (last pair) %.3f, expected %d; pairs:", order,
-           expected[k]);
-    for (int i = 0; i < 3; i++) printf(" %.3f", log2(err[i] / err[i + 1]));
-    printf("\n");
+    double err[4];
+    const double order = order_of(&nonstiff, tables[k], "non-stiff", steps, 4, NULL, err);
     CHECK(err[3] > 1e-13, "%s: error %.3e too close to roundoff to measure an order",
           tables[k], err[3]);
     CHECK(fabs(order - expected[k]) <= 0.2, "%s: observed order %.3f, expected %d",
