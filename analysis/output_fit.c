@@ -171,7 +171,7 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
     const selm_rheo_steady *s = &r->steady;
     fprintf(to,
             "  steady shear, rate %g%s%s; averaged from t = %g%s%s (%s), %zu rows, %d "
-            "blocks\n",
+            "independent\n",
             r->shear.rate, *rate ? " " : "", rate, s->t_transient, *time ? " " : "", time,
             s->detected ? "detected" : "given", s->samples, s->blocks);
     line(to, u, "eta_p", s->eta_p, 1, -1, -1);

@@ -10,7 +10,9 @@
 #include "error.h"
 #include "stats.h"
 
-enum { MIN_BLOCKS = 5, MAX_BLOCKS = 50, MSER_BATCH = 5 };
+/* MIN_INDEPENDENT: the steady fit needs 25 independent samples (50 autocorrelation
+ * times) after the transient; STEADY_BINS: see selm_rheo_steady_fit */
+enum { MSER_BATCH = 5, MIN_INDEPENDENT = 25, STEADY_BINS = 512, MAX_BLOCKS = 50 };
 
 size_t selm_rheo_mser5(const double *x, size_t n) {
   const size_t nb = n / MSER_BATCH;
@@ -49,17 +51,11 @@ static selm_estimate block_estimate(const double *x, size_t len, int blocks) {
                          gsl_stats_sd_m(means, 1, (size_t)blocks, mean) / sqrt(blocks)};
 }
 
-/* Block layout for a series with integrated autocorrelation time tau (samples):
- * blocks of at least 10 tau, at most MAX_BLOCKS of them. */
-static int block_layout(size_t n, double tau, size_t *len, int *blocks) {
-  size_t l = (size_t)ceil(10.0 * tau);
-  if (l < 1) l = 1;
-  size_t b = n / l;
-  if (b > MAX_BLOCKS) b = MAX_BLOCKS;
-  if (b < MIN_BLOCKS) return 0;
-  *len = n / b;
-  *blocks = (int)b;
-  return 1;
+static int steady_estimate(const double *x, size_t m, selm_estimate *e,
+                           selm_stats_summary *s) {
+  SELM_TRY(selm_stats_summarize_binned(x, m, STEADY_BINS, s));
+  *e = (selm_estimate){s->mean, s->se};
+  return SELM_OK;
 }
 
 static size_t first_at(const double *t, size_t n, double t0) {
@@ -88,31 +84,40 @@ int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const dou
                      "too few (at least 16; the run ends at t = %g): run longer",
                      n - i0, t[i0], t_transient < 0 ? "detected" : "given", t[n - 1]);
   }
-  out->t_transient = t[i0];
+  /* Each series' mean and SE from Geyer's sequence on at most STEADY_BINS bin means
+   * (stats.h: on the raw rows the fast solvent and bond noise hides the chains' slow
+   * relaxation, and the SE read 1.35x low for a slow part of 5% of the variance
+   * relaxing over 100 of 8000 rows; test_rheology_fit's "two-timescale" case). All
+   * series have the same rows, so the same bins. */
   const size_t m = n - i0;
-  selm_stats_summary s;
-  SELM_TRY(selm_stats_summarize(txz + i0, m, &s));
-  out->tau = s.tau;
-  size_t len;
-  if (!block_layout(m, s.tau, &len, &out->blocks))
-    return selm_fail(
-        SELM_EINVAL,
-        "steady-shear fit: %zu rows after t = %g are fewer than %d blocks of 10 "
-        "autocorrelation times (tau = %.3g rows: at least %.0f rows): run longer",
-        m, t[i0], MIN_BLOCKS, s.tau, MIN_BLOCKS * ceil(10 * s.tau));
-  out->samples = len * (size_t)out->blocks;
   double *n1 = malloc(sizeof *n1 * m);
   if (!n1) return selm_fail(SELM_ENOMEM, "out of memory");
   for (size_t i = 0; i < m; i++) n1[i] = txx[i0 + i] - tzz[i0 + i];
-  out->tau_xz = block_estimate(txz + i0, len, out->blocks);
-  out->n1 = block_estimate(n1, len, out->blocks);
+  selm_stats_summary sxz, sn1;
+  int rc = steady_estimate(txz + i0, m, &out->tau_xz, &sxz);
+  if (!rc) rc = steady_estimate(n1, m, &out->n1, &sn1);
   out->have_M = M != NULL;
-  if (M) {
-    for (int c = 0; c < 6; c++) out->M[c] = block_estimate(M[c] + i0, len, out->blocks);
+  if (M && !rc) {
+    selm_stats_summary sm;
+    for (int c = 0; c < 6 && !rc; c++)
+      rc = steady_estimate(M[c] + i0, m, &out->M[c], &sm);
     for (size_t i = 0; i < m; i++) n1[i] = M[0][i0 + i] + M[1][i0 + i] + M[2][i0 + i];
-    out->trM = block_estimate(n1, len, out->blocks);
+    if (!rc) rc = steady_estimate(n1, m, &out->trM, &sm);
   }
   free(n1);
+  if (rc) return rc;
+  out->t_transient = t[i0 + sxz.first];
+  out->samples = sxz.n;
+  out->tau = sxz.tau;
+  /* independent samples: the fewer of tau_xz's and N1's */
+  const double indep = fmin(sxz.n / (2 * sxz.tau), sn1.n / (2 * sn1.tau));
+  out->blocks = (int)floor(indep);
+  if (indep < MIN_INDEPENDENT)
+    return selm_fail(SELM_EINVAL,
+                     "steady-shear fit: %zu rows after t = %g hold %.3g independent "
+                     "samples of tau_xz and N_1 (autocorrelation times %.3g and %.3g "
+                     "rows), fewer than %d: run longer",
+                     m, t[i0], indep, sxz.tau, sn1.tau, MIN_INDEPENDENT);
   /* eta_p = tau_xz / rate, Psi_1 = N_1 / rate^2 (DESIGN §8); undefined at rate 0 */
   const double r = fabs(rate) > 0 ? rate : NAN;
   out->eta_p = (selm_estimate){out->tau_xz.value / r, out->tau_xz.se / fabs(r)};

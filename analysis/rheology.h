@@ -2,10 +2,11 @@
  *
  * Steady shear at rate g: eta_p = <tau_xz>/g and Psi_1 = <tau_xx - tau_zz>/g^2 (both
  * positive for dumbbells), and for dimers the orientation tensor M = <z z^T>, all
- * averaged after a transient and given with standard errors from block averaging:
- * blocks of at least 10 integrated autocorrelation times (Geyer) of tau_xz, at most
- * 50 and at least 5 blocks; SE = sd(block means)/sqrt(B), with B - 1 degrees of
- * freedom for Student-t intervals.
+ * averaged after a transient and given with standard errors: each series' SE from
+ * Geyer's initial positive sequence on its means in at most 512 bins (stats.h,
+ * selm_stats_summarize_binned), its own autocorrelation time (N1 and M relax more
+ * slowly than tau_xz); B = m / (2 tau) independent samples, the fewer of tau_xz's
+ * and N1's, at least 25, with B - 1 degrees of freedom for Student-t intervals.
  *
  * Oscillatory shear with strain g0 sin(w t): tau_xz(t) ~ g0 [G' sin(w t) + G'' cos(w t)]
  * + c by linear least squares (GSL) over each whole period after a transient; G', G''
@@ -33,7 +34,7 @@ typedef struct {
   double t_transient; /* averaging starts here */
   bool detected;      /* by MSER-5 (else given) */
   size_t samples;     /* rows averaged */
-  int blocks;         /* block averages (B - 1 degrees of freedom) */
+  int blocks;         /* independent samples B (B - 1 degrees of freedom) */
   double tau;         /* integrated autocorrelation time of tau_xz, rows */
   selm_estimate tau_xz, n1, eta_p, psi1;
   bool have_M;

@@ -15,7 +15,11 @@
  * exponential start-up transient. MSER-5 must leave two batches: a series of two batches
  * (10-14 values, e.g. the per-period fits of a 10-period run) is not cut (a lone batch
  * has statistic 0, so the rule without that bound always cut such a run at half), while
- * three batches with an outlying first one are. */
+ * three batches with an outlying first one are. Two-timescale steady: white noise
+ * with 5% of its variance in a slow AR(1) part of correlation time 100 rows, as a
+ * polymer stress (the solvent's fast noise over the chains' slow relaxation), 8000
+ * rows: the intervals of tau_xz and N1 must cover at the nominal rate (Geyer's
+ * sequence on the raw rows stopped short of the slow tail and covered 0.86). */
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -166,6 +170,51 @@ static int check_steady(gsl_rng *rng) {
   return 0;
 }
 
+/* Fast noise of variance (1 - a) sd^2 plus an AR(1) part of variance a sd^2 and
+ * correlation time lambda rows, around `mean`. */
+static void two_timescale(gsl_rng *rng, double a, double lambda, double sd, double mean,
+                          size_t n, double *x) {
+  ar1(rng, exp(-1 / lambda), sqrt(a) * sd, n, x);
+  for (size_t i = 0; i < n; i++) x[i] += mean + gsl_ran_gaussian(rng, sqrt(1 - a) * sd);
+}
+
+static int check_steady_two_timescale(gsl_rng *rng) {
+  const size_t n = 8000;
+  const double a = 0.05, lambda = 100, sd = 1.0, mean = 0.8, n1 = 0.4, rate = 0.5;
+  double *t = malloc(sizeof *t * n), *xz = malloc(sizeof *xz * n),
+         *xx = malloc(sizeof *xx * n), *zz = malloc(sizeof *zz * n);
+  int cover = 0, cover_n1 = 0;
+  double se_sum = 0, sum = 0, sq = 0;
+  for (int r = 0; r < R; r++) {
+    two_timescale(rng, a, lambda, sd, mean, n, xz);
+    two_timescale(rng, a, lambda, sd, n1, n, xx);
+    two_timescale(rng, a, lambda, sd, 0, n, zz);
+    for (size_t i = 0; i < n; i++) t[i] = i;
+    selm_rheo_steady f;
+    REQUIRE_OK(selm_rheo_steady_fit(t, n, xz, xx, zz, NULL, rate, 0, &f));
+    cover += covers(f.tau_xz, f.blocks, mean);
+    cover_n1 += covers(f.n1, f.blocks, n1);
+    se_sum += f.tau_xz.se;
+    sum += f.tau_xz.value;
+    sq += f.tau_xz.value * f.tau_xz.value;
+  }
+  const double lo = 0.95 - 4 * sqrt(0.95 * 0.05 / R),
+               hi = 0.95 + 4 * sqrt(0.95 * 0.05 / R);
+  const double m = sum / R, scatter = sqrt((sq / R - m * m) * R / (R - 1));
+  printf("two-timescale steady: coverage tau_xz %.3f, N1 %.3f (accept [%.3f, %.3f]); "
+         "scatter of tau_xz over the mean SE %.3f (exact SE %.4f)\n",
+         (double)cover / R, (double)cover_n1 / R, lo, hi, scatter / (se_sum / R),
+         sd * sqrt((1 - a + a * (1 + exp(-1 / lambda)) / (1 - exp(-1 / lambda))) / n));
+  CHECK(cover >= lo * R && cover <= hi * R, "two-timescale coverage %d / %d", cover, R);
+  CHECK(cover_n1 >= lo * R && cover_n1 <= hi * R, "two-timescale N1 coverage %d / %d",
+        cover_n1, R);
+  free(t);
+  free(xz);
+  free(xx);
+  free(zz);
+  return 0;
+}
+
 static void check_mser_short(gsl_rng *rng) {
   double x[15];
   int cut = 0;
@@ -221,6 +270,7 @@ int main(void) {
   co.periods = 200;
   if (check_oscillatory(rng, &co, 0, "correlated")) return 1;
   if (check_steady(rng)) return 1;
+  if (check_steady_two_timescale(rng)) return 1;
   check_mser_short(rng);
   if (check_too_short(rng, &ve)) return 1;
   gsl_rng_free(rng);
