@@ -24,6 +24,7 @@
 #include "sim.h"
 #include "selm_version.h"
 #include "sweep.h"
+#include "topology.h"
 
 enum { EXIT_RUNTIME = 1, EXIT_USAGE = 2, EXIT_NUMERIC = 3, EXIT_INTERRUPTED = 130 };
 
@@ -212,6 +213,22 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
   return exit_code(rc);
 }
 
+/* The bond graph of each gel and structure file (whether it can hold a shear). */
+static int print_networks(const selm_scene *sc, const selm_sim *sim) {
+  for (int i = 0; i < sc->nstructures; i++) {
+    const selm_struct_type type = sc->structures[i].type;
+    if (type != SELM_STRUCT_GEL && type != SELM_STRUCT_FILE) continue;
+    selm_topology t;
+    SELM_TRY(selm_topology_compute(&sim->structures, &sim->fluid.lat, i,
+                                   sim->structures.x0, &t));
+    char line[512];
+    selm_topology_describe(&t, line, sizeof line);
+    printf("  %s (%s): %s\n", sc->structures[i].key,
+           type == SELM_STRUCT_GEL ? "gel" : "file", line);
+  }
+  return SELM_OK;
+}
+
 /* Build everything the scene names, as a run would, without integrating: this also
  * catches what only a built model can check (tables, stability, snapshots). */
 static int check_scene(selm_scene *sc, const char *path) {
@@ -241,10 +258,15 @@ static int check_scene(selm_scene *sc, const char *path) {
            sc->units.time);
   printf("%s: ok (%s, %d x %d x %d, duration %.6g %s)\n", path, selm_sim_method(&sim),
          sc->n[0], sc->n[1], sc->n[2], sc->duration, unit);
+  rc = print_networks(sc, &sim);
   char stiff[512];
-  if (selm_sim_stiffness_warning(&sim, stiff, sizeof stiff))
+  if (!rc && selm_sim_stiffness_warning(&sim, stiff, sizeof stiff))
     fprintf(stderr, "selm: warning: %s\n", stiff);
   selm_sim_free(&sim);
+  if (rc) {
+    fprintf(stderr, "selm: %s\n", selm_last_error());
+    return exit_code(rc);
+  }
   if (sc->sweep.parameter)
     printf("%s: its %d sweep points (%s) are ok too\n", path, sc->sweep.nvalues,
            sc->sweep.parameter);

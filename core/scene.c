@@ -638,6 +638,20 @@ static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
   if (!(deg > 0 && deg < 180))
     return selm_yaml_error(&a, "theta0", "must lie in (0, 180) degrees (got %g)", deg);
   x->angle_theta0 = deg * M_PI / 180.0;
+  /* closure: links between free sites the tree left near each other (build_gel.c) */
+  static const char *const closure_keys[] = {"tolerance", NULL};
+  selm_ynode cl;
+  const int rc = section(st, "closure", closure_keys, &cl);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc) return rc;
+  x->closure = true;
+  x->closure_tolerance = 1.0;
+  SELM_YAML_TRY(selm_yaml_double(&cl, "tolerance", &x->closure_tolerance));
+  SELM_YAML_TRY(positive(&cl, "tolerance", x->closure_tolerance));
+  if (!(x->closure_tolerance < x->link_break))
+    return selm_yaml_error(
+        &cl, "tolerance", "must be below link.break = %g (a link past it breaks at once)",
+        x->link_break);
   return SELM_OK;
 }
 
@@ -648,8 +662,8 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
       {"type", "positions", "force", NULL},
       {"type", "count", "bond", "length", "seed", NULL},
       {"type", "diameter", "level", "K_stretch", "K_bend", "center", NULL},
-      {"type", "chains", "points", "links_per_site", "chain", "link", "angle", "center",
-       "seed", NULL},
+      {"type", "chains", "points", "links_per_site", "chain", "link", "angle", "closure",
+       "center", "seed", NULL},
       {"type", "path", NULL}};
   selm_ynode seq;
   int rc = selm_yaml_child(root, "structures", YAML_SEQUENCE_NODE, &seq);

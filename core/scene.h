@@ -75,6 +75,8 @@ typedef struct {
   int chains, points, links_per_site;
   double chain_K, chain_rest, chain_bend, link_K, link_rest, link_sigma, link_break,
       angle_K, angle_theta0; /* theta0 in radians */
+  bool closure;              /* link free sites near each other after the tree */
+  double closure_tolerance;  /* |r - link.rest| at most this many link.sigma */
   /* file */
   char *path;
 } selm_scene_structure;

@@ -14,8 +14,21 @@
  * random azimuth, with the rest length; the new chain's inward direction leaves its
  * own site at theta0 from the link, at a random azimuth, and the chain is straight.
  * So every bond is at its rest length, every chain straight and every angle at
- * theta0: the network is connected and its initial forces vanish. */
+ * theta0: the network is connected and its initial forces vanish.
+ *
+ * That network is a tree: it has no closed loop, so it cannot hold a shear at zero
+ * frequency (its G' falls to 0 as omega -> 0). With closure, the free binding sites
+ * the tree left near each other are then linked too: every pair of free sites on
+ * different chains, not yet linked, whose minimum-image distance r has
+ * |r - link.rest| <= tolerance link.sigma, taken in a random order from the seed, is
+ * linked while both sites have a free link. A closure link is a Gaussian well alone
+ * (an angle term would start far from theta0 and push hard); it starts off its rest
+ * length. Links between sites the tree placed in different images of the box wrap
+ * around it (selm_ix_mark_wrapping), and a network that loops through the box's faces
+ * is a periodic solid with a zero-frequency modulus (selm_structures_topology says
+ * whether it does). */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -102,15 +115,158 @@ static long add_chain(const selm_scene_structure *g, int owner, selm_structures 
   return first;
 }
 
+/* A candidate closure link: sites p < q, taken in the order of key. */
+typedef struct {
+  int p, q;
+  double key;
+} candidate;
+
+static int by_key(const void *a, const void *b) {
+  const candidate *x = a, *y = b;
+  if (x->key != y->key) return x->key < y->key ? -1 : 1;
+  return x->p != y->p ? x->p - y->p : x->q - y->q;
+}
+
+/* The distinct cells next to cell c of n along one axis (n < 3 has fewer). */
+static int neighbour_cells(int c, int n, int out[3]) {
+  if (n < 3) {
+    for (int k = 0; k < n; k++) out[k] = k;
+    return n;
+  }
+  for (int k = 0; k < 3; k++) out[k] = (c + k - 1 + n) % n;
+  return 3;
+}
+
+/* Sites with a free link, in cells of at least the capture radius over the periodic
+ * box (strain 0), and the pairs of them at |r - rest| <= tol sigma. */
+static int closure_candidates(const selm_scene_structure *g, const selm_lattice *lat,
+                              const selm_structures *s, const long *site_particle,
+                              const int *links, const int *partner, int nsites,
+                              uint64_t owner, candidate **out, size_t *count) {
+  const double rmax = g->link_rest + g->closure_tolerance * g->link_sigma;
+  int nc[3], *cell = malloc(sizeof *cell * (size_t)nsites);
+  for (int c = 0; c < 3; c++) {
+    nc[c] = (int)floor(lat->len[c] / rmax);
+    if (nc[c] < 1) nc[c] = 1;
+  }
+  const size_t ncell = (size_t)nc[0] * nc[1] * nc[2];
+  int *head = malloc(sizeof *head * ncell), *next = malloc(sizeof *next * (size_t)nsites);
+  candidate *cand = NULL;
+  size_t n = 0, cap = 0;
+  int rc = cell && head && next ? SELM_OK : selm_fail(SELM_ENOMEM, "out of memory");
+  for (size_t k = 0; !rc && k < ncell; k++) head[k] = -1;
+  for (int q = nsites - 1; !rc && q >= 0; q--) {
+    if (links[q] == g->links_per_site) continue;
+    int ci[3];
+    for (int c = 0; c < 3; c++) {
+      const double x = s->x0[3 * site_particle[q] + c], L = lat->len[c];
+      ci[c] = (int)floor((x - L * floor(x / L)) / L * nc[c]) % nc[c];
+    }
+    cell[q] = (ci[0] * nc[1] + ci[1]) * nc[2] + ci[2];
+    next[q] = head[cell[q]];
+    head[cell[q]] = q;
+  }
+  for (int p = 0; !rc && p < nsites; p++) {
+    if (links[p] == g->links_per_site) continue;
+    const int c2 = cell[p] % nc[2], c1 = cell[p] / nc[2] % nc[1],
+              c0 = cell[p] / nc[2] / nc[1];
+    int a[3], b[3], d[3];
+    const int na = neighbour_cells(c0, nc[0], a), nb = neighbour_cells(c1, nc[1], b),
+              nd = neighbour_cells(c2, nc[2], d);
+    for (int i = 0; i < na && !rc; i++)
+      for (int j = 0; j < nb && !rc; j++)
+        for (int k = 0; k < nd && !rc; k++)
+          for (int q = head[(a[i] * nc[1] + b[j]) * nc[2] + d[k]]; q >= 0 && !rc;
+               q = next[q]) {
+            if (q <= p || q / 2 == p / 2) continue; /* once per pair; other chains */
+            bool linked = false;
+            for (int e = 0; e < links[p]; e++)
+              linked |= partner[p * g->links_per_site + e] == q;
+            if (linked) continue;
+            double r[3];
+            for (int c = 0; c < 3; c++)
+              r[c] = s->x0[3 * site_particle[q] + c] - s->x0[3 * site_particle[p] + c];
+            selm_lattice_min_image(lat, 0.0, r);
+            const double len = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+            if (fabs(len - g->link_rest) > g->closure_tolerance * g->link_sigma) continue;
+            if (n == cap) {
+              cap = cap ? 2 * cap : 256;
+              candidate *grown = realloc(cand, sizeof *cand * cap);
+              if (!grown) {
+                rc = selm_fail(SELM_ENOMEM, "out of memory");
+                break;
+              }
+              cand = grown;
+            }
+            double u[2];
+            /* indices from chains on: the tree drew 1 .. chains - 1 */
+            selm_rng_uniforms(g->seed, SELM_STREAM_BUILD, owner, (uint64_t)g->chains + n,
+                              2, u);
+            cand[n++] = (candidate){p, q, u[0]};
+          }
+  }
+  free(cell);
+  free(head);
+  free(next);
+  if (rc) {
+    free(cand);
+    return rc;
+  }
+  qsort(cand, n, sizeof *cand, by_key);
+  *out = cand;
+  *count = n;
+  return SELM_OK;
+}
+
+/* Link the free sites near each other (the closure: see the top of the file). */
+static int close_network(const selm_scene *sc, const selm_scene_structure *g, int owner,
+                         const selm_lattice *lat, selm_structures *s,
+                         const long *site_particle, int *links, int *partner,
+                         int nsites) {
+  const double rmax = g->link_rest + g->closure_tolerance * g->link_sigma;
+  const double half = 0.5 * fmin(lat->len[0], fmin(lat->len[1], lat->len[2]));
+  if (!(rmax < half))
+    return selm_scene_error(sc, g->key,
+                            "closure: link.rest + tolerance link.sigma = %g is not below "
+                            "half the box (%g)",
+                            rmax, half);
+  candidate *cand;
+  size_t n;
+  SELM_TRY(closure_candidates(g, lat, s, site_particle, links, partner, nsites,
+                              (uint64_t)owner, &cand, &n));
+  selm_ix_list *well = &s->ix[SELM_IX_WELL];
+  const size_t from = well->n;
+  int rc = SELM_OK;
+  const double wpar[4] = {g->link_K, g->link_rest, g->link_sigma,
+                          g->link_break * g->link_sigma};
+  for (size_t k = 0; k < n && !rc; k++) {
+    const int p = cand[k].p, q = cand[k].q;
+    if (links[p] == g->links_per_site || links[q] == g->links_per_site) continue;
+    partner[p * g->links_per_site + links[p]++] = q;
+    partner[q * g->links_per_site + links[q]++] = p;
+    const int bond[2] = {(int)site_particle[p], (int)site_particle[q]};
+    if (selm_ix_list_add(well, bond, wpar)) rc = selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  free(cand);
+  /* a link to a site the tree put in another image of the box wraps around it */
+  if (!rc) selm_ix_mark_wrapping(well, lat, s->x0, from);
+  return rc;
+}
+
 int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owner,
                    const selm_lattice *lat, selm_structures *s) {
   const int P = g->points, sites[2] = {1, P - 2}, mid = (P - 1) / 2;
   long *chain0 = malloc(sizeof *chain0 * (size_t)g->chains);
-  int *links = calloc(2 * (size_t)g->chains, sizeof *links); /* per chain site */
-  free_sites fs = {calloc(2 * (size_t)g->chains + 1, sizeof *fs.t), 2 * g->chains};
-  if (!chain0 || !links || !fs.t) {
+  const int nsites = 2 * g->chains, L = g->links_per_site;
+  int *links = calloc((size_t)nsites, sizeof *links);          /* per chain site */
+  int *partner = malloc(sizeof *partner * (size_t)nsites * L); /* the sites linked */
+  long *site_particle = malloc(sizeof *site_particle * (size_t)nsites);
+  free_sites fs = {calloc((size_t)nsites + 1, sizeof *fs.t), nsites};
+  if (!chain0 || !links || !partner || !site_particle || !fs.t) {
     free(chain0);
     free(links);
+    free(partner);
+    free(site_particle);
     free(fs.t);
     return selm_fail(SELM_ENOMEM, "out of memory");
   }
@@ -161,8 +317,10 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
     const int used[2] = {q, 2 * k + nsite};
     sites_add(&fs, 2 * k, 1);
     sites_add(&fs, 2 * k + 1, 1);
-    for (int e = 0; e < 2; e++)
-      if (++links[used[e]] == g->links_per_site) sites_add(&fs, used[e], -1);
+    for (int e = 0; e < 2; e++) {
+      partner[used[e] * L + links[used[e]]] = used[1 - e];
+      if (++links[used[e]] == L) sites_add(&fs, used[e], -1);
+    }
     const int bond[2] = {(int)hi, (int)j};
     const double wpar[4] = {g->link_K, g->link_rest, g->link_sigma,
                             g->link_break * g->link_sigma};
@@ -173,8 +331,14 @@ int selm_build_gel(const selm_scene *sc, const selm_scene_structure *g, int owne
         selm_ix_list_add(&s->ix[SELM_IX_ANGLE], a2, apar))
       rc = selm_fail(SELM_ENOMEM, "out of memory");
   }
+  if (!rc && g->closure) {
+    for (int q = 0; q < nsites; q++) site_particle[q] = chain0[q / 2] + sites[q % 2];
+    rc = close_network(sc, g, owner, lat, s, site_particle, links, partner, nsites);
+  }
   free(chain0);
   free(links);
+  free(partner);
+  free(site_particle);
   free(fs.t);
   return rc;
 }

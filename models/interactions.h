@@ -44,8 +44,9 @@ typedef struct {
   double *par;
   unsigned char *alive;
   /* 1 where the members were not contiguous as built (a network bonded across the
-   * box's faces): such an interaction takes the sheared minimum images of its members.
-   * 0 (every builder's structures, and a file's that could be made contiguous): the
+   * box's faces: a structure file's, or a gel's closure links): such an interaction
+   * takes the sheared minimum images of its members. 0 (every other builder's
+   * interactions, and a file's that could be made contiguous): the
    * members' own (unwrapped, continuous) positions, so a bond stretched by the shear
    * past half the box is not taken by another image (selm_ix_mark_wrapping). */
   unsigned char *wraps;
