@@ -1,5 +1,6 @@
 # Every structure kind in the overdamped regime (trapezoidal), with shear, noise,
-# output and checkpoints: the valgrind memcheck of that regime (label trust).
+# output and checkpoints: the valgrind memcheck of that regime (label trust). The gel
+# is closed, with links that wrap around the box.
 units: paper
 regime: overdamped
 grid: {N: 12, dx: 11.25}
@@ -17,7 +18,9 @@ structures:
   - {type: dimers, count: 2, bond: {type: harmonic, K: 8.9796e3, rest: 10}}
   - {type: vesicle, diameter: 40, level: 1, K_stretch: 2.2449e5, K_bend: 8.9796e5}
   - type: gel
-    chains: 3
+    chains: 10
+    links_per_site: 2
+    closure: {tolerance: 1.5}
     chain: {K: 2.9932e3, rest: 30, bend: 2.9932e5}
     link: {K: 2.9932e3, rest: 30, sigma: 5}
     angle: {K: 2.9932e5, theta0: 70}
