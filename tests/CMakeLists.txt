@@ -1,6 +1,6 @@
 # Tests: ctest labels say what each establishes (foundation, noise, ...).
 # Long studies carry the label "long" and are excluded from the default run.
-add_library(selm_testref STATIC reference.c)
+add_library(selm_testref STATIC reference.c mobility_measure.c)
 target_include_directories(selm_testref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(selm_testref PUBLIC selm_analysis)
 

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "error.h"
+#include "mobility_measure.h"
 #include "sim.h"
 #include "testing.h"
 
@@ -23,29 +24,8 @@ static double hasimoto(double a, double L) {
 
 /* Velocity per unit force of a particle at offset (in dx) from a node, box N^3. */
 static double mobility(int n, const double off[3]) {
-  const double F = 1e-6, h = 2e4;
-  char text[1024];
-  snprintf(
-      text, sizeof text,
-      "units: reduced\ngrid: {N: %d, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
-      "integrator: {method: imex, table: ARK324L2SA, step: %g}\nrun: {steps: 12}\n"
-      "structures: [{type: particles, positions: [[%g, %g, %g]], force: [%g, 0, 0]}]\n"
-      "fft: {planner: estimate}\n",
-      n, h, n / 2 + off[0], n / 2 + off[1], n / 2 + off[2], F);
-  selm_scene sc;
-  selm_sim sim;
-  if (selm_scene_parse("mobility", text, strlen(text), &sc) ||
-      selm_sim_create(&sc, 0, &sim))
-    return NAN;
-  double x0 = 0;
-  for (int s = 0; s < 12; s++) {
-    if (selm_sim_step(&sim, INFINITY)) return NAN;
-    if (s == 5) x0 = selm_sim_positions(&sim)[0];
-  }
-  const double v = (selm_sim_positions(&sim)[0] - x0) / (6 * h);
-  selm_sim_free(&sim);
-  selm_scene_free(&sc);
-  return v / F;
+  const double X[3] = {n / 2 + off[0], n / 2 + off[1], n / 2 + off[2]};
+  return ref_fluctuating_mobility(n, X);
 }
 
 /* a such that hasimoto(a, L) = mu, by bisection on (0, L/4). */

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "error.h"
+#include "mobility_measure.h"
 #include "sim.h"
 #include "testing.h"
 
@@ -124,33 +125,6 @@ static int structure_of_H(selm_sim *sim, double s, const double *X0, double L) {
   return 0;
 }
 
-/* The fluctuating regime's constant-force mobility at X (as in test_mobility.c). */
-static double fluctuating_mobility(int n, const double X[3]) {
-  const double F = 1e-6, h = 2e4;
-  char text[1024];
-  snprintf(
-      text, sizeof text,
-      "units: reduced\ngrid: {N: %d, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
-      "integrator: {method: imex, table: ARK324L2SA, step: %g}\nrun: {steps: 12}\n"
-      "structures: [{type: particles, positions: [[%.17g, %.17g, %.17g]], "
-      "force: [%g, 0, 0]}]\nfft: {planner: estimate}\n",
-      n, h, X[0], X[1], X[2], F);
-  selm_scene sc;
-  selm_sim sim;
-  if (selm_scene_parse("mobility", text, strlen(text), &sc) ||
-      selm_sim_create(&sc, 0, &sim))
-    return NAN;
-  double x0 = 0;
-  for (int s = 0; s < 12; s++) {
-    if (selm_sim_step(&sim, INFINITY)) return NAN;
-    if (s == 5) x0 = selm_sim_positions(&sim)[0];
-  }
-  const double v = (selm_sim_positions(&sim)[0] - x0) / (6 * h);
-  selm_sim_free(&sim);
-  selm_scene_free(&sc);
-  return v / F;
-}
-
 static int self_mobility(void) {
   const double spots[2][3] = {{8.0, 8.0, 8.0}, {8.3, 7.55, 8.71}};
   for (int p = 0; p < 2; p++) {
@@ -159,7 +133,7 @@ static int self_mobility(void) {
     REQUIRE_OK(make(16, 1, spots[p], 1.0, &sc, &sim));
     double H[9];
     assemble(&sim, 0, spots[p], 3, H);
-    const double mf = fluctuating_mobility(16, spots[p]), rel = fabs(H[0] - mf) / mf;
+    const double mf = ref_fluctuating_mobility(16, spots[p]), rel = fabs(H[0] - mf) / mf;
     printf("self-mobility at (%.2f, %.2f, %.2f), N = 16: overdamped %.8e, fluctuating "
            "%.8e (relative difference %.1e)\n",
            spots[p][0], spots[p][1], spots[p][2], H[0], mf, rel);

@@ -1,0 +1,36 @@
+#include "mobility_measure.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sim.h"
+
+double ref_fluctuating_mobility(int n, const double X[3]) {
+  const double F = 1e-6, h = 2e4;
+  char text[1024];
+  snprintf(
+      text, sizeof text,
+      "units: reduced\ngrid: {N: %d, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
+      "integrator: {method: imex, table: ARK324L2SA, step: %g}\nrun: {steps: 12}\n"
+      "structures: [{type: particles, positions: [[%.17g, %.17g, %.17g]], "
+      "force: [%g, 0, 0]}]\nfft: {planner: estimate}\n",
+      n, h, X[0], X[1], X[2], F);
+  selm_scene sc;
+  selm_sim sim;
+  if (selm_scene_parse("mobility", text, strlen(text), &sc)) return NAN;
+  if (selm_sim_create(&sc, 0, &sim)) {
+    selm_scene_free(&sc);
+    return NAN;
+  }
+  double x0 = 0, v = NAN;
+  int s = 0;
+  for (; s < 12; s++) {
+    if (selm_sim_step(&sim, INFINITY)) break;
+    if (s == 5) x0 = selm_sim_positions(&sim)[0];
+  }
+  if (s == 12) v = (selm_sim_positions(&sim)[0] - x0) / (6 * h);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return v / F;
+}
