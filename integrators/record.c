@@ -10,6 +10,35 @@
 #include "error.h"
 #include "selm_version.h"
 #include "stress.h"
+#include "topology.h"
+
+/* The bond graph of each gel and structure file as built (models/topology.h), as
+ * attributes of /particles/networks/<k>, k the structure's index in the scene. */
+static int write_networks(selm_h5 *h, const selm_sim *sim) {
+  const selm_scene *sc = sim->scene;
+  bool any = false;
+  for (int k = 0; k < sc->nstructures; k++) {
+    const selm_struct_type type = sc->structures[k].type;
+    if (type != SELM_STRUCT_GEL && type != SELM_STRUCT_FILE) continue;
+    if (!any) SELM_TRY(selm_h5_group(h, "/particles/networks"));
+    any = true;
+    selm_topology t;
+    SELM_TRY(selm_topology_compute(&sim->structures, &sim->fluid.lat, k,
+                                   sim->structures.x0, &t));
+    char g[64], axes[4] = "";
+    snprintf(g, sizeof g, "/particles/networks/%d", k);
+    for (int c = 0, n = 0; c < 3; c++)
+      if (t.axes & 1 << c) axes[n++] = "xyz"[c];
+    SELM_TRY(selm_h5_group(h, g));
+    SELM_TRY(selm_h5_attr_long(h, g, "particles", t.particles));
+    SELM_TRY(selm_h5_attr_long(h, g, "bonds", t.bonds));
+    SELM_TRY(selm_h5_attr_long(h, g, "pieces", t.pieces));
+    SELM_TRY(selm_h5_attr_long(h, g, "loops", t.cycle_rank));
+    SELM_TRY(selm_h5_attr_long(h, g, "winding_rank", t.winding_rank));
+    SELM_TRY(selm_h5_attr_string(h, g, "winds_along", axes));
+  }
+  return SELM_OK;
+}
 
 static int write_metadata(selm_record *r, const selm_sim *sim) {
   const selm_scene *sc = sim->scene;
@@ -104,6 +133,7 @@ static int write_metadata(selm_record *r, const selm_sim *sim) {
       snprintf(name, sizeof name, "interactions_%s", selm_ix_name((selm_ix_kind)k));
       SELM_TRY(selm_h5_attr_long(h, "/particles", name, (long)st->ix[k].n));
     }
+    SELM_TRY(write_networks(h, sim));
   }
   return SELM_OK;
 }
