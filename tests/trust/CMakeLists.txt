@@ -27,6 +27,12 @@ add_test(NAME resume_mismatch
                  ${CMAKE_CURRENT_SOURCE_DIR}/breaks_scene.yaml)
 set_tests_properties(resume_mismatch PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The bond graphs selm check prints are the ones the output records.
+add_test(NAME networks_output
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/networks_output.sh $<TARGET_FILE:selm>
+                 ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(networks_output PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
+
 # valgrind memcheck of a short run with every structure kind (definite leaks and
 # memory errors fail; the OpenMP runtime's pool is left out with one thread).
 find_program(VALGRIND valgrind)

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The bond graphs `selm check` prints and the output's /particles/networks/<k> agree,
+# for all_structures.yaml's closed gel (loops winding along x) and its structure file
+# (a triangle: one loop inside the box); the other structures have no group.
+#
+#   networks_output.sh SELM_BINARY SCENE_DIR
+selm=$1
+scenes=$(cd "$2" && pwd)
+source "$(dirname "$0")/common.sh"
+
+"$selm" check "$scenes/all_structures.yaml" > check.txt || fail "selm check failed"
+"$selm" run "$scenes/all_structures.yaml" -o out.h5 -q || fail "selm run failed"
+/usr/bin/python3 - check.txt out.h5 <<'PY' || fail "the output's networks do not match selm check"
+import re, sys, h5py
+lines = [l for l in open(sys.argv[1]) if re.match(r"\s+structures\[\d+\] \(", l)]
+with h5py.File(sys.argv[2], "r") as f:
+    nets = f["particles/networks"]
+    ok = sorted(nets.keys(), key=int) == ["4", "5"] and len(lines) == 2
+    for line in lines:
+        k = re.search(r"structures\[(\d+)\]", line).group(1)
+        a = nets[k].attrs
+        m = re.search(r"(\d+) particles, (\d+) bonds in (\d+) pieces?; (\d+) independent "
+                      r"loops?(?:, winding along ([xyz, ]+))?;", line)
+        axes = (m.group(5) or "").replace(", ", "")
+        got = (a["particles"], a["bonds"], a["pieces"], a["loops"],
+               a["winds_along"].decode() if isinstance(a["winds_along"], bytes)
+               else a["winds_along"])
+        want = (int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4)), axes)
+        print(f"structures[{k}]: output {got}, selm check {want}")
+        ok &= tuple(got) == want
+    ok &= nets["4"].attrs["loops"] > 0 and nets["4"].attrs["winds_along"] not in ("", b"")
+sys.exit(0 if ok else 1)
+PY
+echo "networks_output: ok"
