@@ -84,11 +84,11 @@ int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const dou
                      "too few (at least 16; the run ends at t = %g): run longer",
                      n - i0, t[i0], t_transient < 0 ? "detected" : "given", t[n - 1]);
   }
-  /* Each series' mean and SE from Geyer's sequence on at most STEADY_BINS bin means
-   * (stats.h: on the raw rows the fast solvent and bond noise hides the chains' slow
-   * relaxation, and the SE read 1.35x low for a slow part of 5% of the variance
-   * relaxing over 100 of 8000 rows; test_rheology_fit's "two-timescale" case). All
-   * series have the same rows, so the same bins. */
+  /* Each series' mean and SE from Geyer's sequence on STEADY_BINS to 2 STEADY_BINS - 1
+   * bin means (stats.h: on the raw rows the fast solvent and bond noise hides the
+   * chains' slow relaxation, and the SE read 1.31x low for a slow part of 5% of the
+   * variance relaxing over 100 of 8000 rows; test_rheology_fit's "two-timescale" case).
+   * All series have the same rows, so the same bins. */
   const size_t m = n - i0;
   double *n1 = malloc(sizeof *n1 * m);
   if (!n1) return selm_fail(SELM_ENOMEM, "out of memory");
@@ -117,7 +117,7 @@ int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const dou
                      "steady-shear fit: %zu rows after t = %g hold %.3g independent "
                      "samples of tau_xz and N_1 (autocorrelation times %.3g and %.3g "
                      "rows), fewer than %d: run longer",
-                     m, t[i0], indep, sxz.tau, sn1.tau, MIN_INDEPENDENT);
+                     sxz.n, t[i0 + sxz.first], indep, sxz.tau, sn1.tau, MIN_INDEPENDENT);
   /* eta_p = tau_xz / rate, Psi_1 = N_1 / rate^2 (DESIGN §8); undefined at rate 0 */
   const double r = fabs(rate) > 0 ? rate : NAN;
   out->eta_p = (selm_estimate){out->tau_xz.value / r, out->tau_xz.se / fabs(r)};

@@ -3,7 +3,7 @@
  * Steady shear at rate g: eta_p = <tau_xz>/g and Psi_1 = <tau_xx - tau_zz>/g^2 (both
  * positive for dumbbells), and for dimers the orientation tensor M = <z z^T>, all
  * averaged after a transient and given with standard errors: each series' SE from
- * Geyer's initial positive sequence on its means in at most 512 bins (stats.h,
+ * Geyer's initial positive sequence on its means in 512 to 1023 bins (stats.h,
  * selm_stats_summarize_binned), its own autocorrelation time (N1 and M relax more
  * slowly than tau_xz); B = m / (2 tau) independent samples, the fewer of tau_xz's
  * and N1's, at least 25, with B - 1 degrees of freedom for Student-t intervals.

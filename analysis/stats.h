@@ -10,9 +10,11 @@
  * stress: the solvent's and the bonds' fast fluctuations over the slow relaxation
  * of the chains) hides the slow correlations in the noise of the raw
  * autocorrelation estimates: Geyer's sequence stops before their tail, and the SE
- * reads low (35% for a slow part of 5% of the variance relaxing over 100 samples
- * of 8000). The same sequence on the series averaged in bins (at most a few hundred
- * of them) sees the tail: selm_stats_summarize_binned. */
+ * reads low (1.31x for a slow part of 5% of the variance relaxing over 100 samples
+ * of 8000). The same sequence on the series averaged in bins (a few hundred of
+ * them) sees the tail: selm_stats_summarize_binned. Its cost: a lightly damped
+ * oscillation in the autocorrelation (period near the bin length) makes the binned
+ * SE too large, up to 2x in a review's AR(2) test. */
 #ifndef SELM_STATS_H
 #define SELM_STATS_H
 

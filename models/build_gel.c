@@ -18,15 +18,16 @@
  *
  * That network is a tree: it has no closed loop, so it cannot hold a shear at zero
  * frequency (its G' falls to 0 as omega -> 0). With closure, the free binding sites
- * the tree left near each other are then linked too: every pair of free sites on
- * different chains, not yet linked, whose minimum-image distance r has
- * |r - link.rest| <= tolerance link.sigma, taken in a random order from the seed, is
- * linked while both sites have a free link. A closure link is a Gaussian well alone
+ * the tree left near each other are then linked too: the sites with a free link are
+ * visited in a random order from the seed, and each links, while it has a free link,
+ * to one chosen uniformly among its partners: the sites with a free link on other
+ * chains, not linked to it yet, at a minimum-image distance r with
+ * |r - link.rest| <= tolerance link.sigma. A closure link is a Gaussian well alone
  * (an angle term would start far from theta0 and push hard); it starts off its rest
  * length. Links between sites the tree placed in different images of the box wrap
- * around it (selm_ix_mark_wrapping), and a network that loops through the box's faces
- * is a periodic solid with a zero-frequency modulus (selm_structures_topology says
- * whether it does). */
+ * around it (selm_ix_mark_wrapping). A network whose loops wind through the box's
+ * faces (selm_topology_compute says whether it does) is what a zero-frequency
+ * modulus needs; at T = 0 it is still floppy (docs/structures.md#gel). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -115,18 +116,6 @@ static long add_chain(const selm_scene_structure *g, int owner, selm_structures 
   return first;
 }
 
-/* A candidate closure link: sites p < q, taken in the order of key. */
-typedef struct {
-  int p, q;
-  double key;
-} candidate;
-
-static int by_key(const void *a, const void *b) {
-  const candidate *x = a, *y = b;
-  if (x->key != y->key) return x->key < y->key ? -1 : 1;
-  return x->p != y->p ? x->p - y->p : x->q - y->q;
-}
-
 /* The distinct cells next to cell c of n along one axis (n < 3 has fewer). */
 static int neighbour_cells(int c, int n, int out[3]) {
   if (n < 3) {
@@ -137,85 +126,121 @@ static int neighbour_cells(int c, int n, int out[3]) {
   return 3;
 }
 
-/* Sites with a free link, in cells of at least the capture radius over the periodic
- * box (strain 0), and the pairs of them at |r - rest| <= tol sigma. */
-static int closure_candidates(const selm_scene_structure *g, const selm_lattice *lat,
-                              const selm_structures *s, const long *site_particle,
-                              const int *links, const int *partner, int nsites,
-                              uint64_t owner, candidate **out, size_t *count) {
-  const double rmax = g->link_rest + g->closure_tolerance * g->link_sigma;
-  int nc[3], *cell = malloc(sizeof *cell * (size_t)nsites);
-  for (int c = 0; c < 3; c++) {
-    nc[c] = (int)floor(lat->len[c] / rmax);
-    if (nc[c] < 1) nc[c] = 1;
+/* The closure's sites with a free link after the tree, sorted into cells of at least
+ * the capture radius over the periodic box (strain 0), with their positions in cell
+ * order, so that a site's neighbourhood is a few contiguous runs. */
+typedef struct {
+  int nc[3];
+  int *start; /* cell c holds sorted sites start[c] .. start[c + 1] - 1 */
+  int *site;  /* sorted: the site index */
+  double *x;  /* sorted: 3 per site */
+} site_cells;
+
+static void site_cells_free(site_cells *c) {
+  free(c->start);
+  free(c->site);
+  free(c->x);
+}
+
+static int cell_of(const site_cells *c, const selm_lattice *lat, const double *x) {
+  int ci[3];
+  for (int k = 0; k < 3; k++) {
+    const double L = lat->len[k], u = (x[k] - L * floor(x[k] / L)) / L;
+    const int i = (int)(u * c->nc[k]); /* u may round to 1, or to -0 */
+    ci[k] = i < 0 ? 0 : i >= c->nc[k] ? c->nc[k] - 1 : i;
   }
-  const size_t ncell = (size_t)nc[0] * nc[1] * nc[2];
-  int *head = malloc(sizeof *head * ncell), *next = malloc(sizeof *next * (size_t)nsites);
-  candidate *cand = NULL;
-  size_t n = 0, cap = 0;
-  int rc = cell && head && next ? SELM_OK : selm_fail(SELM_ENOMEM, "out of memory");
-  for (size_t k = 0; !rc && k < ncell; k++) head[k] = -1;
-  for (int q = nsites - 1; !rc && q >= 0; q--) {
-    if (links[q] == g->links_per_site) continue;
-    int ci[3];
-    for (int c = 0; c < 3; c++) {
-      const double x = s->x0[3 * site_particle[q] + c], L = lat->len[c];
-      ci[c] = (int)floor((x - L * floor(x / L)) / L * nc[c]) % nc[c];
-    }
-    cell[q] = (ci[0] * nc[1] + ci[1]) * nc[2] + ci[2];
-    next[q] = head[cell[q]];
-    head[cell[q]] = q;
+  return (ci[0] * c->nc[1] + ci[1]) * c->nc[2] + ci[2];
+}
+
+static int site_cells_build(const selm_scene_structure *g, const selm_lattice *lat,
+                            const selm_structures *s, const long *site_particle,
+                            const int *links, int nsites, double rmax, site_cells *c) {
+  /* cells of at least rmax, at most 256 along an axis (larger cells are as right) */
+  for (int k = 0; k < 3; k++) {
+    const double n = floor(lat->len[k] / rmax);
+    c->nc[k] = n < 1 ? 1 : n > 256 ? 256 : (int)n;
   }
-  for (int p = 0; !rc && p < nsites; p++) {
-    if (links[p] == g->links_per_site) continue;
-    const int c2 = cell[p] % nc[2], c1 = cell[p] / nc[2] % nc[1],
-              c0 = cell[p] / nc[2] / nc[1];
-    int a[3], b[3], d[3];
-    const int na = neighbour_cells(c0, nc[0], a), nb = neighbour_cells(c1, nc[1], b),
-              nd = neighbour_cells(c2, nc[2], d);
-    for (int i = 0; i < na && !rc; i++)
-      for (int j = 0; j < nb && !rc; j++)
-        for (int k = 0; k < nd && !rc; k++)
-          for (int q = head[(a[i] * nc[1] + b[j]) * nc[2] + d[k]]; q >= 0 && !rc;
-               q = next[q]) {
-            if (q <= p || q / 2 == p / 2) continue; /* once per pair; other chains */
-            bool linked = false;
-            for (int e = 0; e < links[p]; e++)
-              linked |= partner[p * g->links_per_site + e] == q;
-            if (linked) continue;
-            double r[3];
-            for (int c = 0; c < 3; c++)
-              r[c] = s->x0[3 * site_particle[q] + c] - s->x0[3 * site_particle[p] + c];
-            selm_lattice_min_image(lat, 0.0, r);
-            const double len = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-            if (fabs(len - g->link_rest) > g->closure_tolerance * g->link_sigma) continue;
-            if (n == cap) {
-              cap = cap ? 2 * cap : 256;
-              candidate *grown = realloc(cand, sizeof *cand * cap);
-              if (!grown) {
-                rc = selm_fail(SELM_ENOMEM, "out of memory");
-                break;
-              }
-              cand = grown;
-            }
-            double u[2];
-            /* indices from chains on: the tree drew 1 .. chains - 1 */
-            selm_rng_uniforms(g->seed, SELM_STREAM_BUILD, owner, (uint64_t)g->chains + n,
-                              2, u);
-            cand[n++] = (candidate){p, q, u[0]};
-          }
+  const size_t ncell = (size_t)c->nc[0] * c->nc[1] * c->nc[2];
+  int *cell = malloc(sizeof *cell * (size_t)nsites);
+  c->start = calloc(ncell + 1, sizeof *c->start);
+  c->site = malloc(sizeof *c->site * (size_t)nsites);
+  c->x = malloc(sizeof *c->x * 3 * (size_t)nsites);
+  if (!cell || !c->start || !c->site || !c->x) {
+    free(cell);
+    site_cells_free(c);
+    return selm_fail(SELM_ENOMEM, "out of memory");
   }
+  for (int q = 0; q < nsites; q++) {
+    cell[q] =
+        links[q] < g->links_per_site ? cell_of(c, lat, s->x0 + 3 * site_particle[q]) : -1;
+    if (cell[q] >= 0) c->start[cell[q] + 1]++;
+  }
+  for (size_t k = 0; k < ncell; k++) c->start[k + 1] += c->start[k];
+  int *fill = malloc(sizeof *fill * ncell);
+  if (!fill) {
+    free(cell);
+    site_cells_free(c);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  memcpy(fill, c->start, sizeof *fill * ncell);
+  for (int q = 0; q < nsites; q++) {
+    if (cell[q] < 0) continue;
+    const int at = fill[cell[q]]++;
+    c->site[at] = q;
+    memcpy(c->x + 3 * at, s->x0 + 3 * site_particle[q], 3 * sizeof *c->x);
+  }
+  free(fill);
   free(cell);
-  free(head);
-  free(next);
-  if (rc) {
-    free(cand);
-    return rc;
-  }
-  qsort(cand, n, sizeof *cand, by_key);
-  *out = cand;
-  *count = n;
   return SELM_OK;
+}
+
+/* The sites p may link to now: with a free link, on another chain, not linked to p,
+ * at |r - rest| <= tol sigma in the minimum image. Counts them, and with pick >= 0
+ * returns the pick-th (in cell order) instead. */
+static int partners(const selm_scene_structure *g, const selm_lattice *lat,
+                    const site_cells *c, const int *links, const int *partner, int p,
+                    const double xp[3], long pick, long *count) {
+  int a[3][3], na[3], home[3];
+  int cp = cell_of(c, lat, xp);
+  for (int k = 2; k >= 0; k--) {
+    home[k] = cp % c->nc[k];
+    cp /= c->nc[k];
+  }
+  for (int k = 0; k < 3; k++) na[k] = neighbour_cells(home[k], c->nc[k], a[k]);
+  long n = 0;
+  const int L = g->links_per_site;
+  for (int i = 0; i < na[0]; i++)
+    for (int j = 0; j < na[1]; j++)
+      for (int k = 0; k < na[2]; k++) {
+        const int cell = (a[0][i] * c->nc[1] + a[1][j]) * c->nc[2] + a[2][k];
+        for (int at = c->start[cell]; at < c->start[cell + 1]; at++) {
+          const int q = c->site[at];
+          if (q / 2 == p / 2 || links[q] == L) continue;
+          bool linked = false;
+          for (int e = 0; e < links[p]; e++) linked |= partner[p * L + e] == q;
+          if (linked) continue;
+          double r[3];
+          for (int d = 0; d < 3; d++) r[d] = c->x[3 * at + d] - xp[d];
+          selm_lattice_min_image(lat, 0.0, r);
+          const double len = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+          if (fabs(len - g->link_rest) > g->closure_tolerance * g->link_sigma) continue;
+          if (n++ == pick) return q;
+        }
+      }
+  *count = n;
+  return -1;
+}
+
+/* Random keys, one per site, for the order the closure visits them in. */
+typedef struct {
+  double key;
+  int site;
+} visit;
+
+static int by_key(const void *a, const void *b) {
+  const visit *x = a, *y = b;
+  if (x->key != y->key) return x->key < y->key ? -1 : 1;
+  return x->site - y->site;
 }
 
 /* Link the free sites near each other (the closure: see the top of the file). */
@@ -223,31 +248,63 @@ static int close_network(const selm_scene *sc, const selm_scene_structure *g, in
                          const selm_lattice *lat, selm_structures *s,
                          const long *site_particle, int *links, int *partner,
                          int nsites) {
+  /* a wrapping link is taken by its minimum image until it breaks at rest + break
+   * sigma: past half the box another image would take it (and it would never break) */
   const double rmax = g->link_rest + g->closure_tolerance * g->link_sigma;
+  const double rbreak = g->link_rest + g->link_break * g->link_sigma;
   const double half = 0.5 * fmin(lat->len[0], fmin(lat->len[1], lat->len[2]));
-  if (!(rmax < half))
+  if (!(rbreak < half))
     return selm_scene_error(sc, g->key,
-                            "closure: link.rest + tolerance link.sigma = %g is not below "
-                            "half the box (%g)",
-                            rmax, half);
-  candidate *cand;
-  size_t n;
-  SELM_TRY(closure_candidates(g, lat, s, site_particle, links, partner, nsites,
-                              (uint64_t)owner, &cand, &n));
+                            "closure: a link's break length link.rest + link.break "
+                            "link.sigma = %g is not below half the box (%g): a link "
+                            "around the box would be taken by another image",
+                            rbreak, half);
+  site_cells cells;
+  SELM_TRY(site_cells_build(g, lat, s, site_particle, links, nsites, rmax, &cells));
+  visit *order = malloc(sizeof *order * (size_t)nsites);
+  if (!order) {
+    site_cells_free(&cells);
+    return selm_fail(SELM_ENOMEM, "out of memory");
+  }
+  /* counter indices from chains on: the tree drew 1 .. chains - 1 */
+  const uint64_t base = (uint64_t)g->chains, L = (uint64_t)g->links_per_site;
+  for (int q = 0; q < nsites; q++) {
+    double u[2];
+    selm_rng_uniforms(g->seed, SELM_STREAM_BUILD, (uint64_t)owner, base + (uint64_t)q, 2,
+                      u);
+    order[q] = (visit){u[0], q};
+  }
+  qsort(order, (size_t)nsites, sizeof *order, by_key);
   selm_ix_list *well = &s->ix[SELM_IX_WELL];
   const size_t from = well->n;
-  int rc = SELM_OK;
   const double wpar[4] = {g->link_K, g->link_rest, g->link_sigma,
                           g->link_break * g->link_sigma};
-  for (size_t k = 0; k < n && !rc; k++) {
-    const int p = cand[k].p, q = cand[k].q;
-    if (links[p] == g->links_per_site || links[q] == g->links_per_site) continue;
-    partner[p * g->links_per_site + links[p]++] = q;
-    partner[q * g->links_per_site + links[q]++] = p;
-    const int bond[2] = {(int)site_particle[p], (int)site_particle[q]};
-    if (selm_ix_list_add(well, bond, wpar)) rc = selm_fail(SELM_ENOMEM, "out of memory");
+  int rc = SELM_OK;
+  for (int v = 0; v < nsites && !rc; v++) {
+    const int p = order[v].site;
+    const double *xp = s->x0 + 3 * site_particle[p];
+    while (links[p] < g->links_per_site) {
+      long n = 0;
+      partners(g, lat, &cells, links, partner, p, xp, -1, &n);
+      if (n == 0) break;
+      double u[2];
+      selm_rng_uniforms(g->seed, SELM_STREAM_BUILD, (uint64_t)owner,
+                        base + (uint64_t)nsites + (uint64_t)p * L + (uint64_t)links[p], 2,
+                        u);
+      const long pick = (long)(u[0] * (double)n);
+      const int q =
+          partners(g, lat, &cells, links, partner, p, xp, pick < n ? pick : n - 1, &n);
+      partner[p * g->links_per_site + links[p]++] = q;
+      partner[q * g->links_per_site + links[q]++] = p;
+      const int bond[2] = {(int)site_particle[p], (int)site_particle[q]};
+      if (selm_ix_list_add(well, bond, wpar)) {
+        rc = selm_fail(SELM_ENOMEM, "out of memory");
+        break;
+      }
+    }
   }
-  free(cand);
+  free(order);
+  site_cells_free(&cells);
   /* a link to a site the tree put in another image of the box wraps around it */
   if (!rc) selm_ix_mark_wrapping(well, lat, s->x0, from);
   return rc;

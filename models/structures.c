@@ -147,15 +147,16 @@ typedef struct {
   void *ctx;
 } break_ctx;
 
-/* A broken bond takes its angle terms with it: those whose members include both. */
+/* A broken bond takes its angle terms with it: those it is an arm of, joining the
+ * vertex (the middle member) to an end. (Any two members was too wide: with 4-point
+ * chains a gel's closure link can join the two ends of a tree link's angle term.) */
 static void broke(int i, int j, double r, void *p) {
   break_ctx *b = p;
   selm_ix_list *a = &b->s->ix[SELM_IX_ANGLE];
   for (size_t n = 0; n < a->n; n++) {
     const int *m = a->idx + 3 * n;
-    int hits = 0;
-    for (int q = 0; q < 3; q++) hits += (m[q] == i) + (m[q] == j);
-    if (hits >= 2) a->alive[n] = 0;
+    const int other = m[1] == i ? j : m[1] == j ? i : -1;
+    if (other >= 0 && (m[0] == other || m[2] == other)) a->alive[n] = 0;
   }
   if (b->on_break) b->on_break(i, j, r, b->ctx);
 }

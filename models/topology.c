@@ -1,6 +1,7 @@
 #include "topology.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,16 +13,30 @@ typedef struct {
   double d[3]; /* the bond's displacement from i to j, as the forces take it */
 } edge;
 
-/* Add winding w to the orthonormal basis b[0..*rank) if it is independent of it. */
-static void add_winding(const double w[3], double b[3][3], int *rank) {
-  double v[3] = {w[0], w[1], w[2]};
-  for (int k = 0; k < *rank; k++) {
-    const double p = v[0] * b[k][0] + v[1] * b[k][1] + v[2] * b[k][2];
-    for (int c = 0; c < 3; c++) v[c] -= p * b[k][c];
+/* The rank of the integer vectors w[0..n) (3 each), exactly: 1 if one is nonzero, 2 if
+ * two have a nonzero cross product, 3 if three have a nonzero determinant. Windings
+ * are small integers, so these products are exact in double; a Gram-Schmidt remainder
+ * with a cutoff is not (windings (6, 1, 0) and (7, 1, 0) leave 1/sqrt(37)). The
+ * independent vectors found so far are kept in basis (at most 3). */
+static void add_winding(const double w[3], double basis[3][3], int *rank) {
+  if (w[0] == 0 && w[1] == 0 && w[2] == 0) return;
+  if (*rank == 3) return;
+  bool independent;
+  if (*rank == 0) {
+    independent = true;
+  } else {
+    const double *a = basis[0];
+    const double c[3] = {a[1] * w[2] - a[2] * w[1], a[2] * w[0] - a[0] * w[2],
+                         a[0] * w[1] - a[1] * w[0]};
+    if (*rank == 1) {
+      independent = c[0] != 0 || c[1] != 0 || c[2] != 0;
+    } else { /* rank 2: w off the plane of basis[0], basis[1] */
+      const double *b = basis[1];
+      independent = b[0] * c[0] + b[1] * c[1] + b[2] * c[2] != 0;
+    }
   }
-  const double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (n < 0.5 / 3) return; /* windings are integer vectors: a remainder is not tiny */
-  for (int c = 0; c < 3; c++) b[*rank][c] = v[c] / n;
+  if (!independent) return;
+  for (int k = 0; k < 3; k++) basis[*rank][k] = w[k];
   (*rank)++;
 }
 
