@@ -213,6 +213,11 @@ class SelmOutput:
         self.run_statistics = (
             _attrs(f["run_statistics"]) if "run_statistics" in f else {}
         )
+        #: Bond graph of each gel and structure file as built, by its index in the
+        #: scene's structures: particles, bonds, pieces, loops, winding_rank,
+        #: winds_along ("" or some of "xyz"). Empty without such structures.
+        nets = f["particles/networks"] if "particles/networks" in f else {}
+        self.networks = {int(k): _attrs(g) for k, g in nets.items()}
 
     # context manager
     def close(self):
@@ -283,6 +288,7 @@ class SelmOutput:
             "shear": dict(self.shear),
             "integrator": dict(self.integrator),
             "run_statistics": dict(self.run_statistics),
+            "networks": {k: dict(v) for k, v in self.networks.items()},
         }
 
     # --- time series ---

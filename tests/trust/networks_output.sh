@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The bond graphs `selm check` prints and the output's /particles/networks/<k> agree,
 # for all_structures.yaml's closed gel (loops winding along x) and its structure file
-# (a triangle: one loop inside the box); the other structures have no group.
+# (a triangle: one loop inside the box); the other structures have no group; and
+# selmio's SelmOutput.networks reads them.
 #
 #   networks_output.sh SELM_BINARY SCENE_DIR
 selm=$1
@@ -10,8 +11,10 @@ source "$(dirname "$0")/common.sh"
 
 "$selm" check "$scenes/all_structures.yaml" > check.txt || fail "selm check failed"
 "$selm" run "$scenes/all_structures.yaml" -o out.h5 -q || fail "selm run failed"
-/usr/bin/python3 - check.txt out.h5 <<'PY' || fail "the output's networks do not match selm check"
+/usr/bin/python3 - check.txt out.h5 "$(cd "$(dirname "$0")/../../notebooks" && pwd)" <<'PY' || fail "the output's networks do not match selm check"
 import re, sys, h5py
+sys.path.insert(0, sys.argv[3])
+import selmio
 lines = [l for l in open(sys.argv[1]) if re.match(r"\s+structures\[\d+\] \(", l)]
 with h5py.File(sys.argv[2], "r") as f:
     nets = f["particles/networks"]
@@ -29,6 +32,10 @@ with h5py.File(sys.argv[2], "r") as f:
         print(f"structures[{k}]: output {got}, selm check {want}")
         ok &= tuple(got) == want
     ok &= nets["4"].attrs["loops"] > 0 and nets["4"].attrs["winds_along"] not in ("", b"")
+with selmio.open(sys.argv[2]) as out:
+    print(f"selmio: {out.networks}")
+    ok &= sorted(out.networks) == [4, 5] and out.networks[4]["winds_along"] == "x" \
+        and out.networks[5]["loops"] == 1 and out.metadata()["networks"] == out.networks
 sys.exit(0 if ok else 1)
 PY
 echo "networks_output: ok"
