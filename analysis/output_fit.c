@@ -169,11 +169,13 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
   }
   if (r->shear.kind == SELM_SHEAR_STEADY) {
     const selm_rheo_steady *s = &r->steady;
+    char how[64] = "given";
+    if (s->detected) snprintf(how, sizeof how, "detected: %zu rows cut", s->cut);
     fprintf(to,
             "  steady shear, rate %g%s%s; averaged from t = %g%s%s (%s), %zu rows, %d "
             "independent\n",
             r->shear.rate, *rate ? " " : "", rate, s->t_transient, *time ? " " : "", time,
-            s->detected ? "detected" : "given", s->samples, s->blocks);
+            how, s->samples, s->blocks);
     line(to, u, "eta_p", s->eta_p, 1, -1, -1);
     line(to, u, "Psi_1", s->psi1, 1, -1, 0);
     line(to, u, "tau_xz", s->tau_xz, 1, -1, -2);
@@ -196,12 +198,15 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
             r->penetration, r->height);
   if (r->has_polymer) {
     const selm_rheo_oscillatory *p = &r->polymer;
+    char how[80] = "given";
+    if (p->too_short)
+      snprintf(how, sizeof how,
+               "too few periods to detect a transient; give --transient");
+    else if (p->detected)
+      snprintf(how, sizeof how, "detected: %d period%s cut", p->cut,
+               p->cut == 1 ? "" : "s");
     fprintf(to, "  polymer: from t = %g%s%s (%s), %d periods, %d independent\n",
-            p->t_transient, *time ? " " : "", time,
-            p->too_short  ? "too few periods to detect a transient; give --transient"
-            : p->detected ? "detected"
-                          : "given",
-            p->periods, p->blocks);
+            p->t_transient, *time ? " " : "", time, how, p->periods, p->blocks);
     line(to, u, "G'", p->G1, 1, -1, -2);
     line(to, u, "G''", p->G2, 1, -1, -2);
   }

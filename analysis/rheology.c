@@ -107,6 +107,7 @@ int selm_rheo_steady_fit(const double *t, size_t n, const double *txz, const dou
   free(n1);
   if (rc) return rc;
   out->t_transient = t[i0 + sxz.first];
+  out->cut = i0 + sxz.first;
   out->samples = sxz.n;
   out->tau = sxz.tau;
   /* independent samples: the fewer of tau_xz's and N1's */
@@ -203,6 +204,7 @@ int selm_rheo_oscillatory_fit(const double *t, size_t n, const double *txz, doub
   out->detected = t_transient < 0;
   out->too_short = out->detected && K < 3 * MSER_BATCH;
   out->t_transient = t0 + k0 * period;
+  out->cut = k0;
   const int P = K - k0;
   if (P < 2) {
     free(g);

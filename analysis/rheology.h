@@ -33,6 +33,7 @@ typedef struct {
 typedef struct {
   double t_transient; /* averaging starts here */
   bool detected;      /* by MSER-5 (else given) */
+  size_t cut;         /* rows before t_transient (detected: MSER-5's cut and bins') */
   size_t samples;     /* rows averaged */
   int blocks;         /* independent samples B (B - 1 degrees of freedom) */
   double tau;         /* integrated autocorrelation time of tau_xz, rows */
@@ -52,6 +53,7 @@ typedef struct {
   double t_transient;
   bool detected;  /* by MSER-5 (else given) */
   bool too_short; /* to detect: under 15 periods (three batches), nothing was cut */
+  int cut;        /* whole periods before t_transient (detected: MSER-5 cut them) */
   int periods;    /* whole periods fitted */
   int blocks;
   selm_estimate G1, G2; /* G' and G'' */

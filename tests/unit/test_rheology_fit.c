@@ -81,6 +81,9 @@ static int check_oscillatory(gsl_rng *rng, const signal *s, double t_transient,
     oscillatory_signal(rng, s, n, t, x);
     selm_rheo_oscillatory f;
     REQUIRE_OK(selm_rheo_oscillatory_fit(t, n, x, s->omega, s->gamma0, t_transient, &f));
+    CHECK(f.cut == lround(f.t_transient * s->omega / (2 * M_PI)),
+          "%s: %d periods cut, but the averaging starts at t = %g", what, f.cut,
+          f.t_transient);
     cover1 += covers(f.G1, f.blocks, s->G1);
     cover2 += covers(f.G2, f.blocks, s->G2);
     sum1 += f.G1.value;
@@ -133,6 +136,9 @@ static int check_steady(gsl_rng *rng) {
     }
     selm_rheo_steady f;
     REQUIRE_OK(selm_rheo_steady_fit(t, n, xz, xx, zz, NULL, rate, -1, &f));
+    CHECK(f.cut == (size_t)lround(f.t_transient / 0.1),
+          "steady: %zu rows cut, but the averaging starts at t = %g", f.cut,
+          f.t_transient);
     cover += covers(f.tau_xz, f.blocks, mean);
     cover_n1 += covers(f.n1, f.blocks, n1);
     tau_sum += f.tau;
