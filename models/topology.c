@@ -67,7 +67,7 @@ int selm_topology_compute(const selm_structures *s, const selm_lattice *lat, int
     const selm_ix_list *l = &s->ix[bonds[k]];
     for (size_t n = 0; n < l->n; n++) {
       const int a = l->idx[2 * n], b = l->idx[2 * n + 1];
-      if (!l->alive[n] || local[a] < 0 || local[b] < 0) continue;
+      if (local[a] < 0 || local[b] < 0) continue; /* broken or not: as built */
       double x[6];
       selm_ix_members(l, n, lat, 0.0, X, x);
       e[ne] = (edge){local[a], local[b], {x[3] - x[0], x[4] - x[1], x[5] - x[2]}};

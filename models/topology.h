@@ -1,21 +1,23 @@
 /* The bond graph of a structure: is it a tree, a network with loops, a periodic solid?
  *
- * Particles are the vertices and the intact bonds (harmonic, FENE and Gaussian-well:
- * the two-body interactions) the edges. A loop of bonds that closes through the
- * periodic box's faces winds around it: following its bonds (each the displacement the
- * forces take, the minimum image for a wrapping bond) from a particle back to the same
- * particle ends a whole box vector n away (n_c box lengths along c). Only a structure
- * with loops winding along z can hold a shear strain in x-z at zero frequency: a tree,
- * or a network whose loops close inside the box, relaxes any affine strain away. The
- * winding is necessary, not sufficient: a network too sparsely bonded to be rigid
- * (below Maxwell's count) is floppy at T = 0, and any modulus it has is entropic. */
+ * Particles are the vertices and the bonds as built (harmonic, FENE and Gaussian-well:
+ * the two-body interactions; a broken well still counts, so that a continuation
+ * from a checkpoint describes the same structure) the edges. A loop of bonds that closes
+ * through the periodic box's faces winds around it: following its bonds (each the
+ * displacement the forces take, the minimum image for a wrapping bond) from a particle
+ * back to the same particle ends a whole box vector n away (n_c box lengths along c).
+ * Only a structure with loops winding along z can hold a shear strain in x-z at zero
+ * frequency: a tree, or a network whose loops close inside the box, relaxes any affine
+ * strain away. The winding is necessary, not sufficient: a network too sparsely bonded to
+ * be rigid (below Maxwell's count) is floppy at T = 0, and any modulus it has is
+ * entropic. */
 #ifndef SELM_TOPOLOGY_H
 #define SELM_TOPOLOGY_H
 
 #include "structures.h"
 
 typedef struct {
-  long particles, bonds; /* of the structure; intact two-body bonds */
+  long particles, bonds; /* of the structure; two-body bonds, broken ones too */
   long pieces;           /* connected pieces (a lone particle is one) */
   long cycle_rank;       /* independent loops: bonds - particles + pieces */
   int winding_rank;      /* dimension of the span of the loops' windings n, 0..3 */

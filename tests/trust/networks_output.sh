@@ -2,7 +2,8 @@
 # The bond graphs `selm check` prints and the output's /particles/networks/<k> agree,
 # for all_structures.yaml's closed gel (loops winding along x) and its structure file
 # (a triangle: one loop inside the box); the other structures have no group; and
-# selmio's SelmOutput.networks reads them.
+# selmio's SelmOutput.networks reads them; a continuation to a new file records the
+# structure as built.
 #
 #   networks_output.sh SELM_BINARY SCENE_DIR
 selm=$1
@@ -37,5 +38,18 @@ with selmio.open(sys.argv[2]) as out:
     ok &= sorted(out.networks) == [4, 5] and out.networks[4]["winds_along"] == "x" \
         and out.networks[5]["loops"] == 1 and out.metadata()["networks"] == out.networks
 sys.exit(0 if ok else 1)
+PY
+# A continuation to a new file describes the structure as built, not what is left
+# of it: breaks_scene.yaml's 40 dimers of wells break (38 of them in the run), and
+# the output resumed from the final checkpoint records the same 40 bonds.
+sed "s#path: breaks.yaml#path: $scenes/breaks.yaml#" "$scenes/breaks_scene.yaml" > breaks.yaml
+"$selm" run breaks.yaml -o first.h5 -q || fail "breaks_scene.yaml failed"
+"$selm" run breaks.yaml --resume first.h5.ckpt -o again.h5 -q || fail "its continuation failed"
+/usr/bin/python3 - first.h5 again.h5 <<'PY' || fail "the continuation's network differs"
+import sys, h5py
+a, b = (dict(h5py.File(p, "r")["particles/networks/0"].attrs) for p in sys.argv[1:3])
+broke = h5py.File(sys.argv[1], "r")["run_statistics"].attrs["bond_breaks"]
+print(f"run: {a} ({broke} breaks); continuation: {b}")
+sys.exit(0 if a == b and a["bonds"] == 40 and broke > 0 else 1)
 PY
 echo "networks_output: ok"
