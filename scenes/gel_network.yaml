@@ -5,7 +5,7 @@
 # here, so the network has 168 loops and winds along x, y and z (`selm check` prints
 # this; the output records it in /particles/networks/0). Overdamped, at 300 K, under
 # a small oscillatory strain: 0.05 at omega = 4e-4 / ns, two periods of 15.7 us (the
-# stiffest mode relaxes in 27 ns, hence the step of 10 ns; about 20 s).
+# stiffest mode relaxes in 27 ns, hence the step of 10 ns; about 10 s).
 #
 # The wells are 3 kT deep, so links unbind thermally. With break: 11 (sigma) a link
 # is removed only where its well exerts no force at all, so an unbound link can bind
