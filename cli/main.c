@@ -217,7 +217,7 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
 static int print_networks(const selm_scene *sc, const selm_sim *sim) {
   for (int i = 0; i < sc->nstructures; i++) {
     const selm_struct_type type = sc->structures[i].type;
-    if (type != SELM_STRUCT_GEL && type != SELM_STRUCT_FILE) continue;
+    if (!selm_topology_describes(type)) continue;
     selm_topology t;
     SELM_TRY(selm_topology_compute(&sim->structures, &sim->fluid.lat, i,
                                    sim->structures.x0, &t));

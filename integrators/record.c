@@ -19,7 +19,7 @@ static int write_networks(selm_h5 *h, const selm_sim *sim) {
   bool any = false;
   for (int k = 0; k < sc->nstructures; k++) {
     const selm_struct_type type = sc->structures[k].type;
-    if (type != SELM_STRUCT_GEL && type != SELM_STRUCT_FILE) continue;
+    if (!selm_topology_describes(type)) continue;
     if (!any) SELM_TRY(selm_h5_group(h, "/particles/networks"));
     any = true;
     selm_topology t;

@@ -14,6 +14,9 @@
 #ifndef SELM_TOPOLOGY_H
 #define SELM_TOPOLOGY_H
 
+#include <stdbool.h>
+
+#include "scene.h"
 #include "structures.h"
 
 typedef struct {
@@ -28,6 +31,12 @@ typedef struct {
  * particle, unwrapped, strain 0). */
 int selm_topology_compute(const selm_structures *s, const selm_lattice *lat, int owner,
                           const double *X, selm_topology *t);
+
+/* Whether selm check and the outputs describe structures of this type: the networks,
+ * gels and structure files (dimers, vesicles and particles have a known graph). */
+static inline bool selm_topology_describes(selm_struct_type type) {
+  return type == SELM_STRUCT_GEL || type == SELM_STRUCT_FILE;
+}
 
 /* One line on t: its pieces, loops and windings, and what they mean for a modulus. */
 void selm_topology_describe(const selm_topology *t, char *buf, size_t size);

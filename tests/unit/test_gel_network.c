@@ -56,13 +56,19 @@ static void print_topology(const char *what, const selm_topology *t) {
   printf("%s: %s\n", what, line);
 }
 
+/* A 12^3 box of dx = 1 and no structures yet, for the structures built by hand. */
+static int hand_built(selm_lattice *lat, selm_structures *s) {
+  const int n[3] = {12, 12, 12};
+  REQUIRE_OK(selm_lattice_init(lat, n, 1.0));
+  selm_structures_init(s);
+  return 0;
+}
+
 /* A ring of 6 inside the box and the simple-cubic network, built by hand. */
 static int check_known_graphs(void) {
   selm_lattice lat;
-  const int n[3] = {12, 12, 12};
-  REQUIRE_OK(selm_lattice_init(&lat, n, 1.0));
   selm_structures s;
-  selm_structures_init(&s);
+  REQUIRE_OK(hand_built(&lat, &s));
   const double par[2] = {1.0, 1.0};
   for (int k = 0; k < 6; k++) {
     const double x[3] = {6 + 2 * cos(k * M_PI / 3), 6 + 2 * sin(k * M_PI / 3), 6};
@@ -108,10 +114,8 @@ static int check_known_graphs(void) {
  * half the box, and its last bond, back to the hub, wraps. */
 static int check_large_windings(void) {
   selm_lattice lat;
-  const int n[3] = {12, 12, 12};
-  REQUIRE_OK(selm_lattice_init(&lat, n, 1.0));
   selm_structures s;
-  selm_structures_init(&s);
+  REQUIRE_OK(hand_built(&lat, &s));
   const double par[2] = {1.0, 1.0}, hub[3] = {6, 6, 6};
   const int w[3][3] = {{6, 1, 0}, {7, 1, 0}, {0, 0, 1}};
   selm_structures_add(&s, hub, 0);
@@ -149,10 +153,8 @@ static void count_break(int i, int j, double r, void *ctx) {
 
 static int check_break_arms(void) {
   selm_lattice lat;
-  const int n[3] = {12, 12, 12};
-  REQUIRE_OK(selm_lattice_init(&lat, n, 1.0));
   selm_structures s;
-  selm_structures_init(&s);
+  REQUIRE_OK(hand_built(&lat, &s));
   const double x[3][3] = {{4, 6, 6}, {5, 6, 6}, {5, 7, 6}}; /* a, i, j */
   for (int k = 0; k < 3; k++) selm_structures_add(&s, x[k], 0);
   const double well[4] = {1.0, 1.0, 0.1, 0.3}, angle[2] = {1.0, M_PI / 2};
