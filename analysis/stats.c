@@ -51,7 +51,6 @@ int selm_stats_summarize(const double *x, size_t n, selm_stats_summary *s) {
   s->tau = geyer_tau(x, n, s->mean);
   s->se = s->sd * sqrt(2.0 * s->tau / (double)n);
   s->first = 0;
-  s->bins = n;
   return SELM_OK;
 }
 
@@ -70,7 +69,6 @@ int selm_stats_summarize_binned(const double *x, size_t n, size_t bins,
   if (rc) return rc;
   s->n = k * b;
   s->first = first;
-  s->bins = k;
   s->mean = bs.mean;
   s->sd = gsl_stats_sd(x + first, 1, k * b);
   s->se = bs.se;

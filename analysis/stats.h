@@ -27,7 +27,6 @@ typedef struct {
   double se;    /* standard error of the mean, sd sqrt(2 tau / n) */
   size_t n;     /* samples the mean is of */
   size_t first; /* of x: the samples used are x[first..first + n) */
-  size_t bins;  /* values Geyer's sequence ran on (n unbinned) */
 } selm_stats_summary;
 
 /* Summary of x[0..n). Returns 0, or SELM_EINVAL for n < 16. */
