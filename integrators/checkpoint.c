@@ -120,6 +120,14 @@ static int write_alive(selm_h5 *h, const selm_ix_list *l) {
   return rc;
 }
 
+/* The adaptive integrator's step-size controller goes on from where it was
+ * (stepper.h, exact_restart): /checkpoint/step_control holds selm_step_control's h,
+ * h_free and errors. */
+enum { STEP_CONTROL = 4 };
+static bool adaptive(const selm_sim *sim) {
+  return !sim->overdamped && sim->stepper->exact_restart;
+}
+
 static int write_all(const selm_sim *sim, selm_h5 *h) {
   const char *g = "/checkpoint";
   fp_entry fp[FP_ENTRIES];
@@ -155,6 +163,12 @@ static int write_all(const selm_sim *sim, selm_h5 *h) {
   if (!sim->overdamped)
     SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/state",
                                      (const double *)selm_state_fluid(sim->y), n));
+  if (adaptive(sim)) {
+    selm_step_control ctl;
+    SELM_TRY(selm_stepper_control(sim->stepper, &ctl));
+    const double v[STEP_CONTROL] = {ctl.h, ctl.h_free, ctl.errors[0], ctl.errors[1]};
+    SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/step_control", v, STEP_CONTROL));
+  }
   if (sim->have_noise && sim->noise.thermal)
     SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/thermal",
                                      (const double *)sim->noise.thermal, n));
@@ -278,12 +292,28 @@ int selm_checkpoint_import_plans(const char *path) {
   return rc ? selm_fail_context(SELM_EINVAL, "%s: ", path) : SELM_OK;
 }
 
+/* The controller's state, if the checkpoint has one (older ones have not: the
+ * integrator then restarts as after a remap). */
+static int read_control(hid_t f, selm_step_control *ctl, bool *have) {
+  double v[STEP_CONTROL];
+  *have = selm_h5_exists(f, "/checkpoint/step_control");
+  if (!*have) return SELM_OK;
+  SELM_TRY(selm_h5_read_doubles(f, "/checkpoint/step_control", v, STEP_CONTROL));
+  *ctl = (selm_step_control){v[0], v[1], {v[2], v[3]}};
+  return SELM_OK;
+}
+
 int selm_checkpoint_read(selm_sim *sim, const char *path) {
   hid_t f;
   SELM_TRY(selm_h5_open_read(path, &f));
+  selm_step_control ctl;
+  bool have_control = false;
   int rc = read_all(sim, f, path);
+  if (!rc && adaptive(sim)) rc = read_control(f, &ctl, &have_control);
   H5Fclose(f);
   if (rc == SELM_EIO) return selm_fail_context(SELM_EINVAL, "%s: ", path);
   if (rc) return rc;
-  return selm_sim_reset(sim);
+  return have_control
+             ? selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, &ctl)
+             : selm_sim_reset(sim);
 }

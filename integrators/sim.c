@@ -169,7 +169,13 @@ static int restore(selm_sim *sim, const step_start *s0, int code) {
 
 int selm_sim_reset(selm_sim *sim) {
   if (sim->overdamped) return SELM_OK;
-  return selm_stepper_reset(sim->stepper, sim->t_integrator, sim->y);
+  if (!sim->stepper->exact_restart)
+    return selm_stepper_reset(sim->stepper, sim->t_integrator, sim->y);
+  /* with the step-size controller's state, as a checkpoint's continuation restarts
+   * (controller.h) */
+  selm_step_control ctl;
+  SELM_TRY(selm_stepper_control(sim->stepper, &ctl));
+  return selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, &ctl);
 }
 
 static void record_break(int i, int j, double r, void *ctx) {
@@ -371,16 +377,19 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   } else {
     t_remap = selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
     if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
+    selm_step_control ctl;
+    SELM_TRY(selm_stepper_control(sim->stepper, &ctl));
     rc = attempt(sim, tstop, NAN, &s0);
     /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
      * with a smaller step (the integrator retries by itself when a stage does): a
-     * quarter of the last one each time (before any step, a thousandth of what is
+     * quarter of the planned one each time (before any step, a thousandth of what is
      * left), 40 times, 1e-24 of it, past which the bond breaks at any step. */
-    double hr = selm_stepper_last_step(sim->stepper);
+    double hr = fmin(ctl.h, tstop - sim->t);
     if (!(hr > 0)) hr = 1e-3 * fmax(tstop - sim->t, 1e-300);
     for (int retry = 0; rc == SELM_ENUMERIC && sim->fene_failed && retry < 40; retry++) {
       hr *= 0.25;
-      if (selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, hr)) break;
+      ctl.h = hr;
+      if (selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, &ctl)) break;
       sim->fene_retries++;
       rc = attempt(sim, tstop, NAN, &s0);
     }

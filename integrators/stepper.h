@@ -13,6 +13,7 @@
 #include <arkode/arkode_butcher.h>
 #include <sundials/sundials_nvector.h>
 
+#include "controller.h"
 #include "error.h"
 #include "scene.h"
 #include "system.h"
@@ -33,9 +34,14 @@ typedef struct {
   /* Restart from (t, y) after the state changed discontinuously (a remap). */
   int (*reset)(selm_stepper st, double t, N_Vector y);
   int (*stats)(selm_stepper st, selm_stepper_stats *out);
-  /* Re-initialize at (t, y) after a rejected step and try next the step size h
-   * (adaptive integrators; SUNDIALS' reset keeps its planned step size). */
-  int (*restart)(selm_stepper st, double t, N_Vector y, double h);
+  /* Re-initialize at (t, y) and go on from the controller state ctl: after a rejected
+   * step (with a smaller ctl->h), a discontinuity, or from a checkpoint (adaptive
+   * integrators). */
+  int (*restart)(selm_stepper st, double t, N_Vector y, const selm_step_control *ctl);
+  /* The controller state between two steps (adaptive integrators). ARKStep's and
+   * ERKStep's restart from it continues bit for bit as if there had been none
+   * (controller.h); CVODE's keeps only the step size: its BDF history restarts. */
+  int (*control)(selm_stepper st, selm_step_control *out);
   /* The size of the next fixed steps (fixed-step steppers; NULL for the others, for
    * which selm_stepper_set_fixed_step returns -1). */
   int (*set_fixed_step)(selm_stepper st, double h);
@@ -52,6 +58,12 @@ struct selm_stepper_s {
   ARKodeButcherTable table;
   /* Counters from before re-initializations (which zero SUNDIALS' own). */
   selm_stepper_stats before;
+  bool reinit_pending; /* re-initialized, no step since */
+  /* Its restart with its control continues bit for bit as if there had been none
+   * (ARKStep and ERKStep at adaptive steps, controller.h): a remap, a bond break and
+   * a checkpoint's continuation restart it so. The others (fixed steps: their reset;
+   * CVODE: its BDF history) continue from a checkpoint to the tolerances. */
+  bool exact_restart;
 };
 
 /* Build the stepper the scene asks for, at (t0, y0). Scene problems (unknown table,
@@ -61,13 +73,18 @@ int selm_stepper_create(const selm_scene *scene, selm_system *sys, SUNContext ct
 
 static inline int selm_stepper_step(selm_stepper st, double tstop, N_Vector y,
                                     double *t) {
+  st->reinit_pending = false;
   return st->ops->step(st, tstop, y, t);
 }
 static inline int selm_stepper_reset(selm_stepper st, double t, N_Vector y) {
   return st->ops->reset(st, t, y);
 }
-static inline int selm_stepper_restart(selm_stepper st, double t, N_Vector y, double h) {
-  return st->ops->restart(st, t, y, h);
+static inline int selm_stepper_restart(selm_stepper st, double t, N_Vector y,
+                                       const selm_step_control *ctl) {
+  return st->ops->restart(st, t, y, ctl);
+}
+static inline int selm_stepper_control(selm_stepper st, selm_step_control *out) {
+  return st->ops->control(st, out);
 }
 static inline int selm_stepper_set_fixed_step(selm_stepper st, double h) {
   return st->ops->set_fixed_step
@@ -82,7 +99,9 @@ static inline double selm_stepper_last_step(selm_stepper st) {
 /* The integrator's counters over the whole run. */
 int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out);
 
-/* Keep the counters before a re-initialization zeroes the integrator's own. */
+/* Keep the counters before a re-initialization zeroes the integrator's own. SUNDIALS
+ * zeroes some at once (the steps) and others at the next step (ARKStep's nonlinear
+ * iterations): until that step they are not counted twice. */
 int selm_stepper_bank_stats(selm_stepper st);
 static inline void selm_stepper_destroy(selm_stepper st) {
   if (st) st->ops->destroy(st);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "controller.h"
 #include "linsol_modal.h"
 #include "nls_linear.h"
 #include "stepper.h"
@@ -17,6 +18,7 @@ typedef struct {
   SUNNonlinearSolver nls; /* stage_solver: linear */
   SUNLinearSolver ls;     /* stage_solver: newton (ARKODE's own Newton solver) */
   bool fixed;
+  selm_pid pid; /* adaptive steps */
 } ark_content;
 
 #define ARK(call) SELM_SUN(call, ARKStepGetReturnFlagName)
@@ -42,11 +44,24 @@ static int unit_weights(N_Vector y, N_Vector ewt, void *sys) {
   return 0;
 }
 
+static int ark_restart(selm_stepper st, double t, N_Vector y,
+                       const selm_step_control *ctl);
+
+/* One step. An adaptive one is followed by a re-initialization where ARKODE would not
+ * go on as a re-initialized integrator does (selm_pid_after_step), so that a
+ * continuation from any step boundary is bit for bit the run that went on. */
 static int ark_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   ark_content *c = st->content;
-  if (!c->fixed) ARK(ARKStepSetStopTime(c->mem, tstop));
+  if (c->fixed) {
+    ARK(ARKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
+    return SELM_OK;
+  }
+  ARK(ARKStepSetStopTime(c->mem, tstop));
   ARK(ARKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-  return SELM_OK;
+  selm_step_control sync;
+  const int stopped = selm_pid_after_step(&c->pid, *t, tstop, false, &sync);
+  if (stopped < 0) return selm_fail(SELM_ESOLVER, "cannot query ARKStep's step sizes");
+  return stopped ? ark_restart(st, *t, y, &sync) : SELM_OK;
 }
 
 static int ark_reset(selm_stepper st, double t, N_Vector y) {
@@ -67,13 +82,25 @@ static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-static int ark_restart(selm_stepper st, double t, N_Vector y, double h) {
+/* A re-initialization with a planned step is no fresh start: its first step may grow
+ * by ARKODE's usual bound only (with none planned, it starts as a fresh run does). */
+static int ark_restart(selm_stepper st, double t, N_Vector y,
+                       const selm_step_control *ctl) {
   ark_content *c = st->content;
-  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+  SELM_TRY(selm_stepper_bank_stats(st));
   ARK(ARKStepReInit(c->mem, selm_system_rhs_explicit, selm_system_rhs_implicit, t, y));
   ARK(ARKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
-  ARK(ARKStepSetInitStep(c->mem, h));
+  ARK(ARKStepSetInitStep(c->mem, ctl->h));
+  ARK(ARKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? SELM_PID_GROWTH : 0.0));
+  selm_pid_restart(&c->pid, ctl);
   return SELM_OK;
+}
+
+static int ark_control(selm_stepper st, selm_step_control *out) {
+  ark_content *c = st->content;
+  return selm_pid_control(&c->pid, out)
+             ? selm_fail(SELM_ESOLVER, "cannot query ARKStep's step sizes")
+             : SELM_OK;
 }
 
 static int ark_set_fixed_step(selm_stepper st, double h) {
@@ -100,6 +127,7 @@ static const selm_stepper_ops ark_ops = {.name = "arkstep",
                                          .reset = ark_reset,
                                          .stats = ark_stats,
                                          .restart = ark_restart,
+                                         .control = ark_control,
                                          .set_fixed_step = ark_set_fixed_step,
                                          .destroy = ark_destroy};
 
@@ -129,6 +157,11 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
     ARK(ARKStepWFtolerances(mem, unit_weights));
   } else {
     ARK(ARKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
+    selm_pid_init(&c->pid, mem,
+                  (selm_pid_getters){ARKStepGetNumSteps, ARKStepGetLastStep,
+                                     ARKStepGetCurrentStep});
+    ARK(ARKStepSetAdaptivityFn(mem, selm_pid_adapt, &c->pid));
+    ARK(ARKStepSetMaxGrowth(mem, SELM_PID_GROWTH));
   }
   ARK(ARKStepSetMaxNumSteps(mem, -1));
   /* f_I is linear in y with a time-dependent Jacobian: one update with the exact
@@ -167,6 +200,7 @@ int selm_stepper_create_ark(const selm_scene *sc, selm_system *sys, SUNContext c
   st->ops = &ark_ops;
   st->content = c;
   c->fixed = sc->integrator.step > 0;
+  st->exact_restart = !c->fixed;
   c->mem = ARKStepCreate(selm_system_rhs_explicit, selm_system_rhs_implicit, t0, y0, ctx);
   int rc = c->mem ? configure(sc, sys, ctx, c, st)
                   : selm_fail(SELM_ESOLVER, "ARKStepCreate failed");

@@ -14,6 +14,7 @@ typedef struct {
   void *mem;
   SUNLinearSolver ls;
   selm_system *sys;
+  double h_start; /* the first step after the last re-initialization (0: estimated) */
 } cv_content;
 
 #define CV(call) SELM_SUN(call, CVodeGetReturnFlagName)
@@ -43,9 +44,10 @@ static int cv_step(selm_stepper st, double tstop, N_Vector y, double *t) {
 static int cv_reset(selm_stepper st, double t, N_Vector y) {
   cv_content *c = st->content;
   /* BDF history does not survive a discontinuity: restart at order 1 (CVodeReInit
-   * zeroes the counters, so keep them first). */
-  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+   * zeroes the counters, so keep them). */
+  SELM_TRY(selm_stepper_bank_stats(st));
   CV(CVodeReInit(c->mem, t, y));
+  c->h_start = 0.0;
   return SELM_OK;
 }
 
@@ -61,11 +63,23 @@ static int cv_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-static int cv_restart(selm_stepper st, double t, N_Vector y, double h) {
+static int cv_restart(selm_stepper st, double t, N_Vector y,
+                      const selm_step_control *ctl) {
   cv_content *c = st->content;
-  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+  SELM_TRY(selm_stepper_bank_stats(st));
   CV(CVodeReInit(c->mem, t, y));
-  CV(CVodeSetInitStep(c->mem, h));
+  CV(CVodeSetInitStep(c->mem, ctl->h));
+  c->h_start = ctl->h;
+  return SELM_OK;
+}
+
+/* The step size only: the BDF history (order, Nordsieck array) is not kept. */
+static int cv_control(selm_stepper st, selm_step_control *out) {
+  cv_content *c = st->content;
+  long n;
+  *out = (selm_step_control){c->h_start, 0.0, {1.0, 1.0}};
+  CV(CVodeGetNumSteps(c->mem, &n));
+  if (n > 0) CV(CVodeGetCurrentStep(c->mem, &out->h));
   return SELM_OK;
 }
 
@@ -84,6 +98,7 @@ static const selm_stepper_ops cv_ops = {.name = "cvode",
                                         .reset = cv_reset,
                                         .stats = cv_stats,
                                         .restart = cv_restart,
+                                        .control = cv_control,
                                         .destroy = cv_destroy};
 
 static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,

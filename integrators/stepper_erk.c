@@ -8,21 +8,37 @@
 #include <string.h>
 
 #include "butcher.h"
+#include "controller.h"
 #include "stepper.h"
 #include "suncheck.h"
 
 typedef struct {
   void *mem;
   bool fixed;
+  selm_pid pid; /* adaptive steps */
 } erk_content;
 
 #define ERK(call) SELM_SUN(call, ERKStepGetReturnFlagName)
 
+static int erk_restart(selm_stepper st, double t, N_Vector y,
+                       const selm_step_control *ctl);
+
+/* As ark_step (stepper_ark.c), but re-initialized after every adaptive step: ERKStep
+ * takes a step's first stage from the step before's last where the table is first
+ * same as last (Dormand-Prince, Bogacki-Shampine), which a continuation from the
+ * state would evaluate anew. That costs such a table one stage per step. */
 static int erk_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   erk_content *c = st->content;
-  if (!c->fixed) ERK(ERKStepSetStopTime(c->mem, tstop));
+  if (c->fixed) {
+    ERK(ERKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
+    return SELM_OK;
+  }
+  ERK(ERKStepSetStopTime(c->mem, tstop));
   ERK(ERKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-  return SELM_OK;
+  selm_step_control sync;
+  const int stopped = selm_pid_after_step(&c->pid, *t, tstop, true, &sync);
+  if (stopped < 0) return selm_fail(SELM_ESOLVER, "cannot query ERKStep's step sizes");
+  return stopped ? erk_restart(st, *t, y, &sync) : SELM_OK;
 }
 
 static int erk_reset(selm_stepper st, double t, N_Vector y) {
@@ -41,13 +57,24 @@ static int erk_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-static int erk_restart(selm_stepper st, double t, N_Vector y, double h) {
+/* As ark_restart (stepper_ark.c). */
+static int erk_restart(selm_stepper st, double t, N_Vector y,
+                       const selm_step_control *ctl) {
   erk_content *c = st->content;
-  if (selm_stepper_bank_stats(st)) return SELM_ESOLVER;
+  SELM_TRY(selm_stepper_bank_stats(st));
   ERK(ERKStepReInit(c->mem, selm_system_rhs_full, t, y));
   ERK(ERKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
-  ERK(ERKStepSetInitStep(c->mem, h));
+  ERK(ERKStepSetInitStep(c->mem, ctl->h));
+  ERK(ERKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? SELM_PID_GROWTH : 0.0));
+  selm_pid_restart(&c->pid, ctl);
   return SELM_OK;
+}
+
+static int erk_control(selm_stepper st, selm_step_control *out) {
+  erk_content *c = st->content;
+  return selm_pid_control(&c->pid, out)
+             ? selm_fail(SELM_ESOLVER, "cannot query ERKStep's step sizes")
+             : SELM_OK;
 }
 
 static int erk_set_fixed_step(selm_stepper st, double h) {
@@ -72,6 +99,7 @@ static const selm_stepper_ops erk_ops = {.name = "erkstep",
                                          .reset = erk_reset,
                                          .stats = erk_stats,
                                          .restart = erk_restart,
+                                         .control = erk_control,
                                          .set_fixed_step = erk_set_fixed_step,
                                          .destroy = erk_destroy};
 
@@ -136,6 +164,11 @@ static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
     ERK(ERKStepSetFixedStep(mem, sc->integrator.step));
   } else {
     ERK(ERKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
+    selm_pid_init(&c->pid, mem,
+                  (selm_pid_getters){ERKStepGetNumSteps, ERKStepGetLastStep,
+                                     ERKStepGetCurrentStep});
+    ERK(ERKStepSetAdaptivityFn(mem, selm_pid_adapt, &c->pid));
+    ERK(ERKStepSetMaxGrowth(mem, SELM_PID_GROWTH));
   }
   ERK(ERKStepSetMaxNumSteps(mem, -1));
   return SELM_OK;
@@ -153,6 +186,7 @@ int selm_stepper_create_erk(const selm_scene *sc, selm_system *sys, SUNContext c
   st->ops = &erk_ops;
   st->content = c;
   c->fixed = sc->integrator.step > 0;
+  st->exact_restart = !c->fixed;
   c->mem = ERKStepCreate(selm_system_rhs_full, t0, y0, ctx);
   int rc = c->mem ? configure(sc, sys, c, st)
                   : selm_fail(SELM_ESOLVER, "ERKStepCreate failed");

@@ -8,6 +8,11 @@ add_test(NAME kill_resume_breaks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
                  ${CMAKE_CURRENT_SOURCE_DIR}/breaks_scene.yaml)
 set_tests_properties(kill_resume_breaks PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
+# The same at adaptive steps: the continuation is the uninterrupted run bit for bit too.
+add_test(NAME kill_resume_adaptive
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/kill_adaptive.yaml)
+set_tests_properties(kill_resume_adaptive PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
 # No file is lost to a run's outputs: the scene, directories, special files, a killed
 # run's .part and an earlier checkpoint are refused before any work.
 add_test(NAME files_guard

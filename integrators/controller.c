@@ -1,0 +1,62 @@
+#include "controller.h"
+
+#include <float.h>
+#include <math.h>
+
+/* arkode_impl.h's defaults: the PID gains and the floor under the error estimates. */
+static const double K1 = 0.58, K2 = 0.21, K3 = 0.1, TINY = 1.0e-10;
+
+void selm_pid_init(selm_pid *pid, void *mem, selm_pid_getters get) {
+  *pid = (selm_pid){mem, get, {1.0, 1.0}, {1.0, 1.0}, 0.0, 0.0};
+}
+
+void selm_pid_restart(selm_pid *pid, const selm_step_control *ctl) {
+  pid->saved[0] = pid->last[0] = ctl->errors[0];
+  pid->saved[1] = pid->last[1] = ctl->errors[1];
+  pid->h_start = ctl->h;
+  pid->h_free = ctl->h_free;
+}
+
+int selm_pid_control(const selm_pid *pid, selm_step_control *out) {
+  long n;
+  double h = pid->h_start;
+  if (pid->get.steps(pid->mem, &n) || (n > 0 && pid->get.next_step(pid->mem, &h)))
+    return -1;
+  *out = (selm_step_control){h, pid->h_free, {pid->last[0], pid->last[1]}};
+  return 0;
+}
+
+int selm_pid_after_step(selm_pid *pid, double t, double tstop, bool always,
+                        selm_step_control *sync) {
+  double h;
+  if (pid->get.last_step(pid->mem, &h)) return -1;
+  if (t != tstop) pid->h_free = h;
+  if (selm_pid_control(pid, sync)) return -1;
+  if (t == tstop) {
+    if (sync->h_free > 0) sync->h = sync->h_free;
+    return 1;
+  }
+  /* ARKODE's shortening of the next step to end at tstop (arkEvolve: hprime =
+   * (tstop - tcur)(1 - 4 uround), eta = hprime / h, and the step then takes h eta) */
+  return always || sync->h == (tstop - t) * (1.0 - 4.0 * DBL_EPSILON);
+}
+
+int selm_pid_adapt(N_Vector y, double t, double h1, double h2, double h3, double e1,
+                   double e2, double e3, int q, int p, double *hnew, void *data) {
+  selm_pid *pid = data;
+  long n;
+  if (pid->get.steps(pid->mem, &n)) return -1;
+  /* ARKODE's history holds only the steps since its (re-)initialization */
+  if (n == 0) {
+    e2 = pid->saved[0];
+    e3 = pid->saved[1];
+  } else if (n == 1) {
+    e3 = pid->saved[0];
+  }
+  pid->last[0] = e1;
+  pid->last[1] = e2;
+  const double k = p; /* the embedding's order, as ARKODE's default (pq = 0) */
+  *hnew = h1 * pow(fmax(e1, TINY), -K1 / k) * pow(fmax(e2, TINY), K2 / k) *
+          pow(fmax(e3, TINY), -K3 / k);
+  return 0;
+}
