@@ -3,11 +3,11 @@
 #include <float.h>
 #include <math.h>
 
-/* arkode_impl.h's defaults: the PID gains and the floor under the error estimates. */
-static const double K1 = 0.58, K2 = 0.21, K3 = 0.1, TINY = 1.0e-10;
+/* arkode_impl.h: the floor under the error estimates */
+static const double TINY = 1.0e-10;
 
-void selm_pid_init(selm_pid *pid, void *mem, selm_pid_getters get) {
-  *pid = (selm_pid){mem, get, {1.0, 1.0}, {1.0, 1.0}, 0.0, 0.0};
+void selm_pid_init(selm_pid *pid, void *mem, selm_pid_getters get, selm_pid_gains gains) {
+  *pid = (selm_pid){mem, get, gains, {1.0, 1.0}, {1.0, 1.0}, 0.0, 0.0, 0.0};
 }
 
 void selm_pid_restart(selm_pid *pid, const selm_step_control *ctl) {
@@ -30,10 +30,13 @@ int selm_pid_after_step(selm_pid *pid, double t, double tstop, bool always,
                         selm_step_control *sync) {
   double h;
   if (pid->get.last_step(pid->mem, &h)) return -1;
-  if (t != tstop) pid->h_free = h;
+  /* the controller's next step, within ARKODE's safety factor and growth bound */
+  const double proposed =
+      fmin(pid->gains.safety * pid->h_proposed, pid->gains.growth * h);
+  if (t != tstop) pid->h_free = proposed;
   if (selm_pid_control(pid, sync)) return -1;
   if (t == tstop) {
-    if (sync->h_free > 0) sync->h = sync->h_free;
+    sync->h = pid->h_free > 0 ? pid->h_free : proposed;
     return 1;
   }
   /* ARKODE's shortening of the next step to end at tstop (arkEvolve: hprime =
@@ -56,7 +59,9 @@ int selm_pid_adapt(N_Vector y, double t, double h1, double h2, double h3, double
   pid->last[0] = e1;
   pid->last[1] = e2;
   const double k = p; /* the embedding's order, as ARKODE's default (pq = 0) */
-  *hnew = h1 * pow(fmax(e1, TINY), -K1 / k) * pow(fmax(e2, TINY), K2 / k) *
-          pow(fmax(e3, TINY), -K3 / k);
+  const selm_pid_gains *g = &pid->gains;
+  *hnew = h1 * pow(fmax(e1, TINY), -g->k1 / k) * pow(fmax(e2, TINY), g->k2 / k) *
+          pow(fmax(e3, TINY), -g->k3 / k);
+  pid->h_proposed = *hnew;
   return 0;
 }

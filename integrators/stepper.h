@@ -31,7 +31,9 @@ typedef struct {
   /* One step from the current time, never past tstop (used by adaptive steppers;
    * fixed-step steppers take exactly their step). y receives the new state. */
   int (*step)(selm_stepper st, double tstop, N_Vector y, double *t);
-  /* Restart from (t, y) after the state changed discontinuously (a remap). */
+  /* Restart from (t, y) after the state changed discontinuously (a remap, a bond
+   * break), at fixed steps and with CVODE; adaptive ARKStep and ERKStep restart with
+   * their control instead (exact_restart). */
   int (*reset)(selm_stepper st, double t, N_Vector y);
   int (*stats)(selm_stepper st, selm_stepper_stats *out);
   /* Re-initialize at (t, y) and go on from the controller state ctl: after a rejected
@@ -90,11 +92,6 @@ static inline int selm_stepper_set_fixed_step(selm_stepper st, double h) {
   return st->ops->set_fixed_step
              ? st->ops->set_fixed_step(st, h)
              : selm_fail(SELM_ESOLVER, "this integrator takes no fixed step to split");
-}
-/* The size of the last step taken. */
-static inline double selm_stepper_last_step(selm_stepper st) {
-  selm_stepper_stats s;
-  return st->ops->stats(st, &s) ? 0.0 : s.last_step;
 }
 /* The integrator's counters over the whole run. */
 int selm_stepper_stats_get(selm_stepper st, selm_stepper_stats *out);

@@ -91,7 +91,7 @@ static int ark_restart(selm_stepper st, double t, N_Vector y,
   ARK(ARKStepReInit(c->mem, selm_system_rhs_explicit, selm_system_rhs_implicit, t, y));
   ARK(ARKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
   ARK(ARKStepSetInitStep(c->mem, ctl->h));
-  ARK(ARKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? SELM_PID_GROWTH : 0.0));
+  ARK(ARKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? c->pid.gains.growth : 0.0));
   selm_pid_restart(&c->pid, ctl);
   return SELM_OK;
 }
@@ -157,11 +157,13 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
     ARK(ARKStepWFtolerances(mem, unit_weights));
   } else {
     ARK(ARKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
-    selm_pid_init(&c->pid, mem,
-                  (selm_pid_getters){ARKStepGetNumSteps, ARKStepGetLastStep,
-                                     ARKStepGetCurrentStep});
+    selm_pid_init(
+        &c->pid, mem,
+        (selm_pid_getters){ARKStepGetNumSteps, ARKStepGetLastStep, ARKStepGetCurrentStep},
+        SELM_PID_ARKSTEP);
     ARK(ARKStepSetAdaptivityFn(mem, selm_pid_adapt, &c->pid));
-    ARK(ARKStepSetMaxGrowth(mem, SELM_PID_GROWTH));
+    ARK(ARKStepSetSafetyFactor(mem, SELM_PID_ARKSTEP.safety));
+    ARK(ARKStepSetMaxGrowth(mem, SELM_PID_ARKSTEP.growth));
   }
   ARK(ARKStepSetMaxNumSteps(mem, -1));
   /* f_I is linear in y with a time-dependent Jacobian: one update with the exact

@@ -65,7 +65,7 @@ static int erk_restart(selm_stepper st, double t, N_Vector y,
   ERK(ERKStepReInit(c->mem, selm_system_rhs_full, t, y));
   ERK(ERKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
   ERK(ERKStepSetInitStep(c->mem, ctl->h));
-  ERK(ERKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? SELM_PID_GROWTH : 0.0));
+  ERK(ERKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? c->pid.gains.growth : 0.0));
   selm_pid_restart(&c->pid, ctl);
   return SELM_OK;
 }
@@ -164,11 +164,13 @@ static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
     ERK(ERKStepSetFixedStep(mem, sc->integrator.step));
   } else {
     ERK(ERKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
-    selm_pid_init(&c->pid, mem,
-                  (selm_pid_getters){ERKStepGetNumSteps, ERKStepGetLastStep,
-                                     ERKStepGetCurrentStep});
+    selm_pid_init(
+        &c->pid, mem,
+        (selm_pid_getters){ERKStepGetNumSteps, ERKStepGetLastStep, ERKStepGetCurrentStep},
+        SELM_PID_ERKSTEP);
     ERK(ERKStepSetAdaptivityFn(mem, selm_pid_adapt, &c->pid));
-    ERK(ERKStepSetMaxGrowth(mem, SELM_PID_GROWTH));
+    ERK(ERKStepSetSafetyFactor(mem, SELM_PID_ERKSTEP.safety));
+    ERK(ERKStepSetMaxGrowth(mem, SELM_PID_ERKSTEP.growth));
   }
   ERK(ERKStepSetMaxNumSteps(mem, -1));
   return SELM_OK;

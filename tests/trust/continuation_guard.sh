@@ -87,8 +87,11 @@ refused "fft.planner: is" run measure.yaml -o p.h5 -q --resume a.h5.ckpt
 sed 's/steps: 40/steps: 400000/' a.yaml > long.yaml
 "$selm" run long.yaml -o a.h5 -q --resume a.h5.ckpt &
 pid=$!
+# HDF5 locks a file being written: peek without the lock (docs/output-format.md,
+# "Status and file life cycle"); with it, only the moment before the writer opens
+# the file could be read, which a loaded machine missed for the whole run
 for _ in $(seq 300); do
-  [ -e a.h5.part ] && "$py" -c "import h5py,sys; sys.exit('resumed' not in h5py.File('a.h5.part','r').attrs['status'].decode())" 2> /dev/null && break
+  [ -e a.h5.part ] && HDF5_USE_FILE_LOCKING=FALSE "$py" -c "import h5py,sys; sys.exit('resumed' not in h5py.File('a.h5.part','r').attrs['status'].decode())" 2> /dev/null && break
   sleep 0.1
 done
 kill -KILL $pid; set +e; wait $pid; set -e

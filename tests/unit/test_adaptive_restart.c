@@ -1,20 +1,29 @@
 /* An adaptive ARKStep or ERKStep run re-initialized between any two steps goes on as
  * if it had not been (integrators/controller.h): the continuation of a checkpoint
  * taken there, at a signal or on the cadence, is the uninterrupted run bit for bit.
- * The scene is sheared from rest through remaps, with FENE dimers spread into the
- * fluid, and stops at requested times every 0.3 (as rows and checkpoints make it). The
- * same run is taken twice: straight, and restarted from its controller state after
- * every step (selm_sim_reset). The end states must be identical, and so must the
- * counted steps, attempts and nonlinear iterations (across re-initializations, which
- * zero SUNDIALS' counters at different moments). Before the controller kept the
- * error history and the step shortened to a requested time (controller.h), and
- * ERKStep restarted after every step, all but ARK324L2SA differed, by 2e-16 to 5e-14
- * at the end. */
+ * - The controller's formula is ARKODE's default for the stepper: on y' = Ay + f
+ *   without stops, the same steps and bits as ARKODE's own controller.
+ * - A scene sheared from rest through a remap, with FENE dimers spread into the
+ *   fluid, stopping every 0.3 (as rows and checkpoints make it), is run twice:
+ *   straight, and restarted from its controller state after every step
+ *   (selm_sim_reset). The end states must be identical, and so must the counted
+ *   steps, attempts and nonlinear iterations (across re-initializations, which zero
+ *   SUNDIALS' counters at different moments). Before the controller kept the error
+ *   history and the step shortened to a requested time, and ERKStep restarted after
+ *   every step, all but ARK324L2SA differed, by 2e-16 to 5e-14 at the end.
+ * - Stopping every 0.02, closer than the natural step, costs at most one step per
+ *   stop (restarting from the last step that did not stop, rather than from the
+ *   controller's proposal after it, took two per stop for ever: 284 for 200). */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
+
+#include "controller.h"
 #include "error.h"
 #include "sim.h"
 #include "testing.h"
@@ -26,7 +35,77 @@ typedef struct {
   selm_stepper_stats stats;
 } end_state;
 
-static int run(const char *integrator, bool restart_every_step, end_state *e) {
+/* y' = A y + f(t) on three components with rates 0.1 to 30: steps that vary. */
+static int decay_rhs(double t, N_Vector y, N_Vector ydot, void *data) {
+  const double *v = N_VGetArrayPointer(y);
+  double *d = N_VGetArrayPointer(ydot);
+  d[0] = -0.1 * v[0] + sin(t);
+  d[1] = -3.0 * v[1] + v[0] * v[2];
+  d[2] = -30.0 * (v[2] - cos(3 * t));
+  return 0;
+}
+
+/* The controller's formula is ARKODE's default one for the stepper: on a problem
+ * integrated without stops or restarts, the same steps and the same bits as
+ * ARKODE's own controller (ARKStep's PID; ERKStep's PI). */
+static void formula_check(bool erk) {
+  SUNContext ctx;
+  SUNContext_Create(NULL, &ctx);
+  double y_end[2][3];
+  long steps[2], fails[2];
+  for (int own = 0; own < 2; own++) {
+    N_Vector y = N_VNew_Serial(3, ctx);
+    double *v = N_VGetArrayPointer(y);
+    v[0] = 1, v[1] = 0.5, v[2] = -0.2;
+    void *mem = erk ? ERKStepCreate(decay_rhs, 0.0, y, ctx)
+                    : ARKStepCreate(decay_rhs, NULL, 0.0, y, ctx);
+    selm_pid pid;
+    if (erk) {
+      ERKStepSStolerances(mem, 1e-8, 1e-10);
+      ERKStepSetMaxNumSteps(mem, -1);
+      selm_pid_init(&pid, mem,
+                    (selm_pid_getters){ERKStepGetNumSteps, ERKStepGetLastStep,
+                                       ERKStepGetCurrentStep},
+                    SELM_PID_ERKSTEP);
+      if (own) ERKStepSetAdaptivityFn(mem, selm_pid_adapt, &pid);
+    } else {
+      ARKStepSStolerances(mem, 1e-8, 1e-10);
+      ARKStepSetMaxNumSteps(mem, -1);
+      selm_pid_init(&pid, mem,
+                    (selm_pid_getters){ARKStepGetNumSteps, ARKStepGetLastStep,
+                                       ARKStepGetCurrentStep},
+                    SELM_PID_ARKSTEP);
+      if (own) ARKStepSetAdaptivityFn(mem, selm_pid_adapt, &pid);
+    }
+    double t;
+    const int rc = erk ? ERKStepEvolve(mem, 20.0, y, &t, ARK_NORMAL)
+                       : ARKStepEvolve(mem, 20.0, y, &t, ARK_NORMAL);
+    CHECK(rc >= 0, "%s: the integration failed (%d)", erk ? "ERKStep" : "ARKStep", rc);
+    if (erk) {
+      ERKStepGetNumSteps(mem, &steps[own]);
+      ERKStepGetNumErrTestFails(mem, &fails[own]);
+      ERKStepFree(&mem);
+    } else {
+      ARKStepGetNumSteps(mem, &steps[own]);
+      ARKStepGetNumErrTestFails(mem, &fails[own]);
+      ARKStepFree(&mem);
+    }
+    memcpy(y_end[own], v, sizeof y_end[own]);
+    N_VDestroy(y);
+  }
+  printf("  %s on y' = Ay + f: ARKODE's controller %ld steps (%ld error test failures), "
+         "selm's %ld (%ld)\n",
+         erk ? "ERKStep" : "ARKStep", steps[0], fails[0], steps[1], fails[1]);
+  CHECK(steps[0] == steps[1] && fails[0] == fails[1] &&
+            !memcmp(y_end[0], y_end[1], sizeof y_end[0]),
+        "%s: selm's controller is not ARKODE's default one", erk ? "ERKStep" : "ARKStep");
+  SUNContext_Free(&ctx);
+}
+
+/* The scene with the integrator, stopping every `every` (as rows make it), restarted
+ * from its controller state after every step or not. */
+static int run(const char *integrator, double every, bool restart_every_step,
+               end_state *e) {
   char text[2048];
   snprintf(text, sizeof text,
            "grid: {N: 12, dx: 1.0}\n"
@@ -48,7 +127,7 @@ static int run(const char *integrator, bool restart_every_step, end_state *e) {
   int rc = 0;
   long remaps = 0;
   while (!rc && sim.t < sc.duration) {
-    const double tstop = fmin(sc.duration, 0.3 * (floor(sim.t / 0.3 + 1e-9) + 1));
+    const double tstop = fmin(sc.duration, every * (floor(sim.t / every + 1e-9) + 1));
     rc = selm_sim_step(&sim, tstop);
     if (!rc && restart_every_step) rc = selm_sim_reset(&sim);
   }
@@ -61,9 +140,9 @@ static int run(const char *integrator, bool restart_every_step, end_state *e) {
   memcpy(e->w, selm_sim_fluid_state(&sim), sizeof *e->w * e->nw);
   memcpy(e->X, selm_sim_positions(&sim), sizeof *e->X * e->nx);
   REQUIRE_OK(selm_stepper_stats_get(sim.stepper, &e->stats));
-  printf("  %-58s %-9s %4ld steps (%4ld attempts, %2ld error test failures), %5ld "
-         "nonlinear iterations, %ld remaps\n",
-         integrator, restart_every_step ? "restarts" : "straight", e->stats.steps,
+  printf("  %-58s every %-4g %-9s %4ld steps (%4ld attempts, %2ld error test failures), "
+         "%5ld nonlinear iterations, %ld remaps\n",
+         integrator, every, restart_every_step ? "restarts" : "straight", e->stats.steps,
          e->stats.attempts, e->stats.error_fails, e->stats.nonlin_iters, remaps);
   CHECK(remaps >= 1, "%s: no remap on the way", integrator);
   selm_sim_free(&sim);
@@ -72,6 +151,8 @@ static int run(const char *integrator, bool restart_every_step, end_state *e) {
 }
 
 int main(void) {
+  formula_check(false);
+  formula_check(true);
   const char *integrators[] = {
       "{method: imex, table: ARK324L2SA, rtol: 1e-6, atol: 1e-9}",
       "{method: imex, table: ARK436L2SA, rtol: 1e-8, atol: 1e-11, stage_solver: newton}",
@@ -79,8 +160,10 @@ int main(void) {
       "{method: erk, table: DORMAND_PRINCE_7_4_5, rtol: 1e-6, atol: 1e-9}",
       "{method: erk, table: ARK324L2SA_ERK_4_2_3, rtol: 1e-6, atol: 1e-9}"};
   for (size_t k = 0; k < sizeof integrators / sizeof integrators[0]; k++) {
-    end_state a, b;
-    if (run(integrators[k], false, &a) || run(integrators[k], true, &b)) return 1;
+    end_state a, b, c;
+    if (run(integrators[k], 0.3, false, &a) || run(integrators[k], 0.3, true, &b) ||
+        run(integrators[k], 0.02, false, &c))
+      return 1;
     double dw = 0, dx = 0;
     for (size_t i = 0; i < a.nw; i++) dw = fmax(dw, cabs(a.w[i] - b.w[i]));
     for (size_t i = 0; i < a.nx; i++) dx = fmax(dx, fabs(a.X[i] - b.X[i]));
@@ -91,7 +174,14 @@ int main(void) {
               a.stats.error_fails == b.stats.error_fails &&
               a.stats.nonlin_iters == b.stats.nonlin_iters,
           "%s: the counters differ with restarts", integrators[k]);
-    free(a.w), free(a.X), free(b.w), free(b.X);
+    /* stops closer than the natural step: one step to each at most, not two (a
+     * restart from the last step not shortened held it back: 2 steps per stop) */
+    const long stops = lround(4 / 0.02);
+    CHECK(c.stats.steps <= a.stats.steps + stops,
+          "%s: %ld steps with a stop every 0.02, against %ld with one every 0.3 and %ld "
+          "stops",
+          integrators[k], c.stats.steps, a.stats.steps, stops);
+    free(a.w), free(a.X), free(b.w), free(b.X), free(c.w), free(c.X);
   }
   TEST_END();
 }
