@@ -121,9 +121,9 @@ static int write_alive(selm_h5 *h, const selm_ix_list *l) {
 }
 
 /* The adaptive integrator's step-size controller goes on from where it was
- * (stepper.h, exact_restart): /checkpoint/step_control holds selm_step_control's h,
- * h_free and errors. */
-enum { STEP_CONTROL = 4 };
+ * (stepper.h, exact_restart): /checkpoint/step_control holds selm_step_control's h
+ * and errors. */
+enum { STEP_CONTROL = 3 };
 static bool adaptive(const selm_sim *sim) {
   return !sim->overdamped && sim->stepper->exact_restart;
 }
@@ -166,7 +166,7 @@ static int write_all(const selm_sim *sim, selm_h5 *h) {
   if (adaptive(sim)) {
     selm_step_control ctl;
     SELM_TRY(selm_stepper_control(sim->stepper, &ctl));
-    const double v[STEP_CONTROL] = {ctl.h, ctl.h_free, ctl.errors[0], ctl.errors[1]};
+    const double v[STEP_CONTROL] = {ctl.h, ctl.errors[0], ctl.errors[1]};
     SELM_TRY(selm_h5_dataset_doubles(h, "/checkpoint/step_control", v, STEP_CONTROL));
   }
   if (sim->have_noise && sim->noise.thermal)
@@ -299,7 +299,7 @@ static int read_control(hid_t f, selm_step_control *ctl, bool *have) {
   *have = selm_h5_exists(f, "/checkpoint/step_control");
   if (!*have) return SELM_OK;
   SELM_TRY(selm_h5_read_doubles(f, "/checkpoint/step_control", v, STEP_CONTROL));
-  *ctl = (selm_step_control){v[0], v[1], {v[2], v[3]}};
+  *ctl = (selm_step_control){v[0], {v[1], v[2]}};
   return SELM_OK;
 }
 

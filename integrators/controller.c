@@ -7,41 +7,38 @@
 static const double TINY = 1.0e-10;
 
 void selm_pid_init(selm_pid *pid, void *mem, selm_pid_getters get, selm_pid_gains gains) {
-  *pid = (selm_pid){mem, get, gains, {1.0, 1.0}, {1.0, 1.0}, 0.0, 0.0, 0.0};
+  *pid = (selm_pid){mem, get, gains, {1.0, 1.0}, {1.0, 1.0}, 0.0, 0.0, false};
 }
 
 void selm_pid_restart(selm_pid *pid, const selm_step_control *ctl) {
   pid->saved[0] = pid->last[0] = ctl->errors[0];
   pid->saved[1] = pid->last[1] = ctl->errors[1];
   pid->h_start = ctl->h;
-  pid->h_free = ctl->h_free;
+  pid->stopped = false;
 }
 
 int selm_pid_control(const selm_pid *pid, selm_step_control *out) {
   long n;
   double h = pid->h_start;
-  if (pid->get.steps(pid->mem, &n) || (n > 0 && pid->get.next_step(pid->mem, &h)))
+  if (pid->get.steps(pid->mem, &n)) return -1;
+  if (n > 0 && pid->stopped) {
+    if (pid->get.last_step(pid->mem, &h)) return -1;
+    h = fmin(pid->gains.safety * pid->h_proposed, pid->gains.growth * h);
+  } else if (n > 0 && pid->get.next_step(pid->mem, &h)) {
     return -1;
-  *out = (selm_step_control){h, pid->h_free, {pid->last[0], pid->last[1]}};
+  }
+  *out = (selm_step_control){h, {pid->last[0], pid->last[1]}};
   return 0;
 }
 
-int selm_pid_after_step(selm_pid *pid, double t, double tstop, bool always,
-                        selm_step_control *sync) {
-  double h;
-  if (pid->get.last_step(pid->mem, &h)) return -1;
-  /* the controller's next step, within ARKODE's safety factor and growth bound */
-  const double proposed =
-      fmin(pid->gains.safety * pid->h_proposed, pid->gains.growth * h);
-  if (t != tstop) pid->h_free = proposed;
-  if (selm_pid_control(pid, sync)) return -1;
-  if (t == tstop) {
-    sync->h = pid->h_free > 0 ? pid->h_free : proposed;
-    return 1;
-  }
+int selm_pid_after_step(selm_pid *pid, double t, double tstop, bool *settled) {
+  double next;
+  pid->stopped = t == tstop;
+  if (pid->get.next_step(pid->mem, &next)) return -1;
   /* ARKODE's shortening of the next step to end at tstop (arkEvolve: hprime =
    * (tstop - tcur)(1 - 4 uround), eta = hprime / h, and the step then takes h eta) */
-  return always || sync->h == (tstop - t) * (1.0 - 4.0 * DBL_EPSILON);
+  *settled = !pid->stopped && next != (tstop - t) * (1.0 - 4.0 * DBL_EPSILON);
+  return 0;
 }
 
 int selm_pid_adapt(N_Vector y, double t, double h1, double h2, double h3, double e1,

@@ -7,7 +7,12 @@
  * ERKStep's PI, with their default gains); ARKODE still applies its error bias,
  * safety factor and growth bounds around it. ARKODE keeps the error history too,
  * but a re-initialization resets it to 1: for the first two steps after one, the
- * history comes from here. */
+ * history comes from here.
+ *
+ * Where ARKODE's own continuation from a step boundary is not what a
+ * re-initialization there gives (selm_pid_after_step: "settled"), a checkpoint
+ * re-initializes the run first, and a signal lets it take the few steps to a settled
+ * boundary (integrators/run.c). */
 #ifndef SELM_CONTROLLER_H
 #define SELM_CONTROLLER_H
 
@@ -17,8 +22,6 @@
 /* The controller's state at a step boundary (what a checkpoint keeps). */
 typedef struct {
   double h;         /* the step the integrator tries next (0: let it estimate one) */
-  double h_free;    /* the controller's step after the last step that did not stop
-                       at a requested time (0: none yet) */
   double errors[2]; /* the biased error estimates of the last two accepted steps,
                        newest first; 1 before any (ARKODE's start) */
 } selm_step_control;
@@ -47,8 +50,8 @@ typedef struct {
   double saved[2];   /* the history at the last (re-)initialization */
   double last[2];    /* the history after the last attempt, were it accepted */
   double h_start;    /* the first step tried after it (0: estimated) */
-  double h_free;     /* as in selm_step_control */
   double h_proposed; /* the formula's step after the last attempt (before bounds) */
+  bool stopped;      /* the last step stopped at the time the caller asked for */
 } selm_pid;
 
 /* A fresh controller (history 1, 1; the first step estimated) for the integrator mem. */
@@ -57,26 +60,19 @@ void selm_pid_init(selm_pid *pid, void *mem, selm_pid_getters get, selm_pid_gain
 /* The integrator was just re-initialized to go on from ctl. */
 void selm_pid_restart(selm_pid *pid, const selm_step_control *ctl);
 
-/* The state at a step boundary. */
+/* The state at a step boundary: the step ARKODE plans next; after a stop at a
+ * requested time, where ARKODE's plan is internal, the formula's step after the
+ * shortened one within the safety factor and growth bound. */
 int selm_pid_control(const selm_pid *pid, selm_step_control *out);
 
-/* A step ended at t; the caller had asked it to stop at tstop. Returns 1, with *sync
- * the state to re-initialize the integrator from at (t, y), where ARKODE would not go
- * on as a re-initialized integrator does; 0 where it would (nothing to do); -1 if a
- * getter failed. Two cases need it, and a third may be asked for (always):
- * - it stopped at tstop: ARKODE returns its interpolant there, not the state it goes
- *   on from. The re-initialization goes on from what it returned, with the step the
- *   controller proposed after the last step that did not stop (h_free, within the
- *   safety factor and growth bound, as ARKODE's own), not after the one shortened to
- *   stop: a short remainder before a stop does not shrink the next step, and stops
- *   closer together than the natural step do not hold it back;
- * - its next step will be shortened to end at tstop: ARKODE takes it as h eta, with
- *   eta = (the shortened step) / h, which rounds otherwise than the shortened step a
- *   re-initialized integrator takes;
- * - always: ERKStep takes the first stage of a step from the last one of the step
- *   before (first same as last), not from the state, where the table allows. */
-int selm_pid_after_step(selm_pid *pid, double t, double tstop, bool always,
-                        selm_step_control *sync);
+/* A step ended at t; the caller had asked it to stop at tstop. *settled: whether
+ * ARKODE goes on from here as a re-initialization with selm_pid_control's state
+ * does. It does not after a stop at tstop (it returns its interpolant there, not the
+ * state it goes on from, and plans the next step from internal values), nor where
+ * its next step will be shortened to end at tstop (it takes that step as h eta,
+ * eta = (the shortened step) / h, which rounds otherwise than the shortened step a
+ * re-initialized integrator takes). Returns -1 if a getter failed. */
+int selm_pid_after_step(selm_pid *pid, double t, double tstop, bool *settled);
 
 /* An ARKAdaptFn; data is the selm_pid. */
 int selm_pid_adapt(N_Vector y, double t, double h1, double h2, double h3, double e1,

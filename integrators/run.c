@@ -84,6 +84,8 @@ static bool due(const selm_scene *sc, long n, double t, cadence *c) {
 /* A checkpoint, with the bond breaks so far written to the output first: a run
  * resumed from it keeps the output's events up to its step. */
 static int checkpoint(selm_record *rec, selm_sim *sim, const char *path, long *count) {
+  /* the run goes on from here as its continuation will (an adaptive one restarts) */
+  SELM_TRY(selm_sim_settle(sim));
   SELM_TRY(selm_record_events(rec, sim));
   /* the rows before this step: a run resumed here writes the row at this step again */
   sim->bond_tally = rec->last_row_step == sim->step ? rec->bonds_before : rec->bonds;
@@ -162,8 +164,16 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
     snap_step = sim.step;
   }
   bool interrupted = false;
+  /* A signal stops the run at the next settled step boundary (selm_sim_settled):
+   * an adaptive run takes a step or two past a requested time to reach one, so that
+   * the checkpoint's continuation is the run that would have gone on; after
+   * MAX_UNSETTLED steps it stops anyway (the continuation then agrees to the
+   * tolerances). */
+  enum { MAX_UNSETTLED = 8 };
+  int unsettled = 0;
   while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end)) {
-    if (opt->stop && *opt->stop) {
+    if (opt->stop && *opt->stop &&
+        (selm_sim_settled(&sim) || unsettled++ == MAX_UNSETTLED)) {
       interrupted = true;
       break;
     }

@@ -178,6 +178,14 @@ int selm_sim_reset(selm_sim *sim) {
   return selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, &ctl);
 }
 
+bool selm_sim_settled(const selm_sim *sim) {
+  return sim->overdamped || !sim->stepper->exact_restart || sim->stepper->settled;
+}
+
+int selm_sim_settle(selm_sim *sim) {
+  return selm_sim_settled(sim) ? SELM_OK : selm_sim_reset(sim);
+}
+
 static void record_break(int i, int j, double r, void *ctx) {
   selm_sim *sim = ctx;
   if (sim->nbreaks == sim->cap_breaks) {

@@ -115,6 +115,12 @@ double complex *selm_sim_fluid_field(selm_sim *sim);
 /* Restart the integrator from the current state (after the caller changed it). */
 int selm_sim_reset(selm_sim *sim);
 
+/* Whether a continuation from this step boundary (a checkpoint's) goes on as the run
+ * does, bit for bit (stepper.h, settled): always but at some boundaries of adaptive
+ * runs. selm_sim_settle restarts the integrator where it does not, so that it does. */
+bool selm_sim_settled(const selm_sim *sim);
+int selm_sim_settle(selm_sim *sim);
+
 /* One step, never past tstop for adaptive integrators. On failure (SELM_ENUMERIC
  * for a non-finite state, SELM_ESOLVER for an integrator failure) the message names
  * the step, the time and the quantity, and the simulation is back at the last good

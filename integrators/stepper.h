@@ -61,11 +61,14 @@ struct selm_stepper_s {
   /* Counters from before re-initializations (which zero SUNDIALS' own). */
   selm_stepper_stats before;
   bool reinit_pending; /* re-initialized, no step since */
-  /* Its restart with its control continues bit for bit as if there had been none
-   * (ARKStep and ERKStep at adaptive steps, controller.h): a remap, a bond break and
-   * a checkpoint's continuation restart it so. The others (fixed steps: their reset;
-   * CVODE: its BDF history) continue from a checkpoint to the tolerances. */
+  /* Its restart with its control, at a settled step boundary, continues bit for bit
+   * as if there had been none (ARKStep and ERKStep at adaptive steps, controller.h):
+   * a remap, a bond break and a checkpoint's continuation restart it so, and a
+   * checkpoint at a boundary that is not settled restarts the run itself first. The
+   * others (fixed steps: their reset, from every boundary; CVODE: its BDF history,
+   * to the tolerances) leave settled true. */
   bool exact_restart;
+  bool settled;
 };
 
 /* Build the stepper the scene asks for, at (t0, y0). Scene problems (unknown table,

@@ -44,12 +44,9 @@ static int unit_weights(N_Vector y, N_Vector ewt, void *sys) {
   return 0;
 }
 
-static int ark_restart(selm_stepper st, double t, N_Vector y,
-                       const selm_step_control *ctl);
-
-/* One step. An adaptive one is followed by a re-initialization where ARKODE would not
- * go on as a re-initialized integrator does (selm_pid_after_step), so that a
- * continuation from any step boundary is bit for bit the run that went on. */
+/* One step. After an adaptive one, st->settled says whether ARKODE goes on from here
+ * as a re-initialization with the controller's state does (selm_pid_after_step):
+ * only from such a boundary is a continuation the run that went on, bit for bit. */
 static int ark_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   ark_content *c = st->content;
   if (c->fixed) {
@@ -58,10 +55,9 @@ static int ark_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   }
   ARK(ARKStepSetStopTime(c->mem, tstop));
   ARK(ARKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-  selm_step_control sync;
-  const int stopped = selm_pid_after_step(&c->pid, *t, tstop, false, &sync);
-  if (stopped < 0) return selm_fail(SELM_ESOLVER, "cannot query ARKStep's step sizes");
-  return stopped ? ark_restart(st, *t, y, &sync) : SELM_OK;
+  if (selm_pid_after_step(&c->pid, *t, tstop, &st->settled))
+    return selm_fail(SELM_ESOLVER, "cannot query ARKStep's step sizes");
+  return SELM_OK;
 }
 
 static int ark_reset(selm_stepper st, double t, N_Vector y) {
@@ -93,6 +89,7 @@ static int ark_restart(selm_stepper st, double t, N_Vector y,
   ARK(ARKStepSetInitStep(c->mem, ctl->h));
   ARK(ARKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? c->pid.gains.growth : 0.0));
   selm_pid_restart(&c->pid, ctl);
+  st->settled = true;
   return SELM_OK;
 }
 
@@ -201,6 +198,7 @@ int selm_stepper_create_ark(const selm_scene *sc, selm_system *sys, SUNContext c
   }
   st->ops = &ark_ops;
   st->content = c;
+  st->settled = true;
   c->fixed = sc->integrator.step > 0;
   st->exact_restart = !c->fixed;
   c->mem = ARKStepCreate(selm_system_rhs_explicit, selm_system_rhs_implicit, t0, y0, ctx);

@@ -77,7 +77,7 @@ static int cv_restart(selm_stepper st, double t, N_Vector y,
 static int cv_control(selm_stepper st, selm_step_control *out) {
   cv_content *c = st->content;
   long n;
-  *out = (selm_step_control){c->h_start, 0.0, {1.0, 1.0}};
+  *out = (selm_step_control){c->h_start, {1.0, 1.0}};
   CV(CVodeGetNumSteps(c->mem, &n));
   if (n > 0) CV(CVodeGetCurrentStep(c->mem, &out->h));
   return SELM_OK;
@@ -129,6 +129,7 @@ int selm_stepper_create_cvode(const selm_scene *sc, selm_system *sys, SUNContext
   }
   st->ops = &cv_ops;
   st->content = c;
+  st->settled = true;
   c->sys = sys;
   snprintf(st->method, sizeof st->method, "CVODE BDF (max order %d)",
            sc->integrator.max_order);

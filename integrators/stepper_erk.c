@@ -20,13 +20,9 @@ typedef struct {
 
 #define ERK(call) SELM_SUN(call, ERKStepGetReturnFlagName)
 
-static int erk_restart(selm_stepper st, double t, N_Vector y,
-                       const selm_step_control *ctl);
-
-/* As ark_step (stepper_ark.c), but re-initialized after every adaptive step: ERKStep
- * takes a step's first stage from the step before's last where the table is first
- * same as last (Dormand-Prince, Bogacki-Shampine), which a continuation from the
- * state would evaluate anew. That costs such a table one stage per step. */
+/* One step. After an adaptive one, st->settled says whether ARKODE goes on from here
+ * as a re-initialization with the controller's state does (selm_pid_after_step):
+ * only from such a boundary is a continuation the run that went on, bit for bit. */
 static int erk_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   erk_content *c = st->content;
   if (c->fixed) {
@@ -35,10 +31,9 @@ static int erk_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   }
   ERK(ERKStepSetStopTime(c->mem, tstop));
   ERK(ERKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-  selm_step_control sync;
-  const int stopped = selm_pid_after_step(&c->pid, *t, tstop, true, &sync);
-  if (stopped < 0) return selm_fail(SELM_ESOLVER, "cannot query ERKStep's step sizes");
-  return stopped ? erk_restart(st, *t, y, &sync) : SELM_OK;
+  if (selm_pid_after_step(&c->pid, *t, tstop, &st->settled))
+    return selm_fail(SELM_ESOLVER, "cannot query ERKStep's step sizes");
+  return SELM_OK;
 }
 
 static int erk_reset(selm_stepper st, double t, N_Vector y) {
@@ -67,6 +62,7 @@ static int erk_restart(selm_stepper st, double t, N_Vector y,
   ERK(ERKStepSetInitStep(c->mem, ctl->h));
   ERK(ERKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? c->pid.gains.growth : 0.0));
   selm_pid_restart(&c->pid, ctl);
+  st->settled = true;
   return SELM_OK;
 }
 
@@ -187,6 +183,7 @@ int selm_stepper_create_erk(const selm_scene *sc, selm_system *sys, SUNContext c
   }
   st->ops = &erk_ops;
   st->content = c;
+  st->settled = true;
   c->fixed = sc->integrator.step > 0;
   st->exact_restart = !c->fixed;
   c->mem = ERKStepCreate(selm_system_rhs_full, t0, y0, ctx);

@@ -13,6 +13,11 @@ add_test(NAME kill_resume_adaptive
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
                  ${CMAKE_CURRENT_SOURCE_DIR}/kill_adaptive.yaml)
 set_tests_properties(kill_resume_adaptive PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME kill_resume_adaptive_erk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/kill_adaptive_erk.yaml)
+set_tests_properties(kill_resume_adaptive_erk PROPERTIES LABELS trust
+                     ENVIRONMENT OMP_NUM_THREADS=1)
 # No file is lost to a run's outputs: the scene, directories, special files, a killed
 # run's .part and an earlier checkpoint are refused before any work.
 add_test(NAME files_guard

@@ -1,19 +1,20 @@
-/* An adaptive ARKStep or ERKStep run re-initialized between any two steps goes on as
- * if it had not been (integrators/controller.h): the continuation of a checkpoint
- * taken there, at a signal or on the cadence, is the uninterrupted run bit for bit.
+/* An adaptive ARKStep or ERKStep run re-initialized at a settled step boundary
+ * (stepper.h; integrators/controller.h) goes on as if it had not been: the
+ * continuation of a checkpoint taken there (at a signal, which waits for one) is the
+ * uninterrupted run bit for bit.
  * - The controller's formula is ARKODE's default for the stepper: on y' = Ay + f
  *   without stops, the same steps and bits as ARKODE's own controller.
  * - A scene sheared from rest through a remap, with FENE dimers spread into the
- *   fluid, stopping every 0.3 (as rows and checkpoints make it), is run twice:
- *   straight, and restarted from its controller state after every step
- *   (selm_sim_reset). The end states must be identical, and so must the counted
- *   steps, attempts and nonlinear iterations (across re-initializations, which zero
- *   SUNDIALS' counters at different moments). Before the controller kept the error
- *   history and the step shortened to a requested time, and ERKStep restarted after
- *   every step, all but ARK324L2SA differed, by 2e-16 to 5e-14 at the end.
+ *   fluid, stopping every 1 (as rows and checkpoints make it), is run twice:
+ *   straight, and restarted from its controller state at every settled boundary
+ *   (selm_sim_reset; at least half the boundaries). The end states must be
+ *   identical, and so must the counted steps, attempts and nonlinear iterations
+ *   (across re-initializations, which zero SUNDIALS' counters at different moments).
+ *   Before the controller kept the error history, and with restarts also at the
+ *   boundaries now called unsettled, all but ARK324L2SA differed, by 2e-16 to 5e-14
+ *   at the end.
  * - Stopping every 0.02, closer than the natural step, costs at most one step per
- *   stop (restarting from the last step that did not stop, rather than from the
- *   controller's proposal after it, took two per stop for ever: 284 for 200). */
+ *   stop. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -125,11 +126,14 @@ static int run(const char *integrator, double every, bool restart_every_step,
   REQUIRE_OK(selm_scene_parse("adaptive_restart", text, strlen(text), &sc));
   REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
   int rc = 0;
-  long remaps = 0;
+  long remaps = 0, restarts = 0;
   while (!rc && sim.t < sc.duration) {
     const double tstop = fmin(sc.duration, every * (floor(sim.t / every + 1e-9) + 1));
     rc = selm_sim_step(&sim, tstop);
-    if (!rc && restart_every_step) rc = selm_sim_reset(&sim);
+    if (!rc && restart_every_step && selm_sim_settled(&sim)) {
+      rc = selm_sim_reset(&sim);
+      restarts++;
+    }
   }
   REQUIRE_OK(rc);
   remaps = sim.remaps;
@@ -140,10 +144,14 @@ static int run(const char *integrator, double every, bool restart_every_step,
   memcpy(e->w, selm_sim_fluid_state(&sim), sizeof *e->w * e->nw);
   memcpy(e->X, selm_sim_positions(&sim), sizeof *e->X * e->nx);
   REQUIRE_OK(selm_stepper_stats_get(sim.stepper, &e->stats));
-  printf("  %-58s every %-4g %-9s %4ld steps (%4ld attempts, %2ld error test failures), "
-         "%5ld nonlinear iterations, %ld remaps\n",
-         integrator, every, restart_every_step ? "restarts" : "straight", e->stats.steps,
-         e->stats.attempts, e->stats.error_fails, e->stats.nonlin_iters, remaps);
+  printf("  %-58s every %-4g %4ld steps (%4ld attempts, %2ld error test failures), "
+         "%5ld nonlinear iterations, %ld remaps, restarted at %ld settled boundaries\n",
+         integrator, every, e->stats.steps, e->stats.attempts, e->stats.error_fails,
+         e->stats.nonlin_iters, remaps, restarts);
+  /* most boundaries are settled: all but those at and just before a stop */
+  CHECK(!restart_every_step || restarts >= e->stats.steps / 2,
+        "%s: restarted at %ld of %ld step boundaries only", integrator, restarts,
+        e->stats.steps);
   CHECK(remaps >= 1, "%s: no remap on the way", integrator);
   selm_sim_free(&sim);
   selm_scene_free(&sc);
@@ -161,7 +169,7 @@ int main(void) {
       "{method: erk, table: ARK324L2SA_ERK_4_2_3, rtol: 1e-6, atol: 1e-9}"};
   for (size_t k = 0; k < sizeof integrators / sizeof integrators[0]; k++) {
     end_state a, b, c;
-    if (run(integrators[k], 0.3, false, &a) || run(integrators[k], 0.3, true, &b) ||
+    if (run(integrators[k], 1.0, false, &a) || run(integrators[k], 1.0, true, &b) ||
         run(integrators[k], 0.02, false, &c))
       return 1;
     double dw = 0, dx = 0;
@@ -178,7 +186,7 @@ int main(void) {
      * restart from the last step not shortened held it back: 2 steps per stop) */
     const long stops = lround(4 / 0.02);
     CHECK(c.stats.steps <= a.stats.steps + stops,
-          "%s: %ld steps with a stop every 0.02, against %ld with one every 0.3 and %ld "
+          "%s: %ld steps with a stop every 0.02, against %ld with one every 1 and %ld "
           "stops",
           integrators[k], c.stats.steps, a.stats.steps, stops);
     free(a.w), free(a.X), free(b.w), free(b.X), free(c.w), free(c.X);
