@@ -164,16 +164,12 @@ int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *
     snap_step = sim.step;
   }
   bool interrupted = false;
-  /* A signal stops the run at the next settled step boundary (selm_sim_settled):
-   * an adaptive run takes a step or two past a requested time to reach one, so that
-   * the checkpoint's continuation is the run that would have gone on; after
-   * MAX_UNSETTLED steps it stops anyway (the continuation then agrees to the
-   * tolerances). */
-  enum { MAX_UNSETTLED = 8 };
-  int unsettled = 0;
+  /* A signal stops the run at the next settled step boundary (selm_sim_settled), so
+   * that the checkpoint's continuation is the run that would have gone on: an
+   * adaptive run takes at most SELM_SETTLE_AFTER more steps to reach one (if it ends
+   * meanwhile, it completes). */
   while (!rc && (fixed ? sim.step < sc->steps : sim.t < t_end)) {
-    if (opt->stop && *opt->stop &&
-        (selm_sim_settled(&sim) || unsettled++ == MAX_UNSETTLED)) {
+    if (opt->stop && *opt->stop && selm_sim_settled(&sim)) {
       interrupted = true;
       break;
     }

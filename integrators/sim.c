@@ -175,6 +175,7 @@ int selm_sim_reset(selm_sim *sim) {
    * (controller.h) */
   selm_step_control ctl;
   SELM_TRY(selm_stepper_control(sim->stepper, &ctl));
+  sim->unsettled = 0;
   return selm_stepper_restart(sim->stepper, sim->t_integrator, sim->y, &ctl);
 }
 
@@ -420,7 +421,14 @@ int selm_sim_step(selm_sim *sim, double tstop) {
     remap(sim, branch);
     reset = true;
   }
-  return reset ? selm_sim_reset(sim) : SELM_OK;
+  if (reset) return selm_sim_reset(sim);
+  /* Rows as close as the steps leave no boundary settled: settle every
+   * SELM_SETTLE_AFTER steps (the same boundaries in a continuation, which starts
+   * settled, as the count does) */
+  if (!selm_sim_settled(sim) && ++sim->unsettled >= SELM_SETTLE_AFTER)
+    return selm_sim_reset(sim);
+  if (selm_sim_settled(sim)) sim->unsettled = 0;
+  return SELM_OK;
 }
 
 bool selm_sim_stiffness_warning(selm_sim *sim, char *buf, size_t size) {

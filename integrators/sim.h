@@ -61,6 +61,7 @@ typedef struct {
   long breaks_total;
   bool breaks_lost;  /* a break could not be listed (out of memory): the run fails */
   long fene_retries; /* adaptive steps retried for a FENE bond past r0 */
+  int unsettled;     /* step boundaries in a row that were not settled (selm_sim_step) */
   bool fene_failed;  /* the last failed attempt left a FENE bond past r0 (only such a
                         failure is retried: a NaN is not) */
   /* The output's bond reach (selm_record keeps it) over the rows before the step of
@@ -120,6 +121,10 @@ int selm_sim_reset(selm_sim *sim);
  * runs. selm_sim_settle restarts the integrator where it does not, so that it does. */
 bool selm_sim_settled(const selm_sim *sim);
 int selm_sim_settle(selm_sim *sim);
+
+/* An adaptive run settles by itself after this many unsettled boundaries in a row
+ * (rows as close as the steps), so a signal waits for at most as many steps. */
+enum { SELM_SETTLE_AFTER = 8 };
 
 /* One step, never past tstop for adaptive integrators. On failure (SELM_ENUMERIC
  * for a non-finite state, SELM_ESOLVER for an integrator failure) the message names

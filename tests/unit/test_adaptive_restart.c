@@ -14,7 +14,8 @@
  *   boundaries now called unsettled, all but ARK324L2SA differed, by 2e-16 to 5e-14
  *   at the end.
  * - Stopping every 0.02, closer than the natural step, costs at most one step per
- *   stop. */
+ *   stop, and leaves no boundary settled but those where the run settles by itself
+ *   (every SELM_SETTLE_AFTER steps): restarting at them changes nothing either. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -127,12 +128,18 @@ static int run(const char *integrator, double every, bool restart_every_step,
   REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
   int rc = 0;
   long remaps = 0, restarts = 0;
+  int in_a_row = 0, longest = 0; /* unsettled boundaries */
   while (!rc && sim.t < sc.duration) {
     const double tstop = fmin(sc.duration, every * (floor(sim.t / every + 1e-9) + 1));
     rc = selm_sim_step(&sim, tstop);
-    if (!rc && restart_every_step && selm_sim_settled(&sim)) {
-      rc = selm_sim_reset(&sim);
-      restarts++;
+    if (!rc && selm_sim_settled(&sim)) {
+      in_a_row = 0;
+      if (restart_every_step) {
+        rc = selm_sim_reset(&sim);
+        restarts++;
+      }
+    } else if (++in_a_row > longest) {
+      longest = in_a_row;
     }
   }
   REQUIRE_OK(rc);
@@ -145,13 +152,19 @@ static int run(const char *integrator, double every, bool restart_every_step,
   memcpy(e->X, selm_sim_positions(&sim), sizeof *e->X * e->nx);
   REQUIRE_OK(selm_stepper_stats_get(sim.stepper, &e->stats));
   printf("  %-58s every %-4g %4ld steps (%4ld attempts, %2ld error test failures), "
-         "%5ld nonlinear iterations, %ld remaps, restarted at %ld settled boundaries\n",
+         "%5ld nonlinear iterations, %ld remaps, restarted at %ld settled boundaries, "
+         "at most %d unsettled in a row\n",
          integrator, every, e->stats.steps, e->stats.attempts, e->stats.error_fails,
-         e->stats.nonlin_iters, remaps, restarts);
-  /* most boundaries are settled: all but those at and just before a stop */
-  CHECK(!restart_every_step || restarts >= e->stats.steps / 2,
+         e->stats.nonlin_iters, remaps, restarts, longest);
+  /* with stops far apart most boundaries are settled (all but those at and just
+   * before a stop); with stops as close as the steps the run settles by itself, so
+   * that a signal finds a settled boundary within SELM_SETTLE_AFTER steps */
+  CHECK(!restart_every_step || every < 0.5 || restarts >= e->stats.steps / 2,
         "%s: restarted at %ld of %ld step boundaries only", integrator, restarts,
         e->stats.steps);
+  CHECK(longest < SELM_SETTLE_AFTER,
+        "%s, stops every %g: %d unsettled boundaries in a row", integrator, every,
+        longest);
   CHECK(remaps >= 1, "%s: no remap on the way", integrator);
   selm_sim_free(&sim);
   selm_scene_free(&sc);
@@ -168,10 +181,14 @@ int main(void) {
       "{method: erk, table: DORMAND_PRINCE_7_4_5, rtol: 1e-6, atol: 1e-9}",
       "{method: erk, table: ARK324L2SA_ERK_4_2_3, rtol: 1e-6, atol: 1e-9}"};
   for (size_t k = 0; k < sizeof integrators / sizeof integrators[0]; k++) {
-    end_state a, b, c;
+    end_state a, b, c, d;
     if (run(integrators[k], 1.0, false, &a) || run(integrators[k], 1.0, true, &b) ||
-        run(integrators[k], 0.02, false, &c))
+        run(integrators[k], 0.02, false, &c) || run(integrators[k], 0.02, true, &d))
       return 1;
+    CHECK(!memcmp(c.w, d.w, sizeof *c.w * c.nw) && !memcmp(c.X, d.X, sizeof *c.X * c.nx),
+          "%s, stops every 0.02: restarting at the settled boundaries changed the end "
+          "state",
+          integrators[k]);
     double dw = 0, dx = 0;
     for (size_t i = 0; i < a.nw; i++) dw = fmax(dw, cabs(a.w[i] - b.w[i]));
     for (size_t i = 0; i < a.nx; i++) dx = fmax(dx, fabs(a.X[i] - b.X[i]));
@@ -189,7 +206,8 @@ int main(void) {
           "%s: %ld steps with a stop every 0.02, against %ld with one every 1 and %ld "
           "stops",
           integrators[k], c.stats.steps, a.stats.steps, stops);
-    free(a.w), free(a.X), free(b.w), free(b.X), free(c.w), free(c.X);
+    free(a.w), free(a.X), free(b.w), free(b.X), free(c.w), free(c.X), free(d.w),
+        free(d.X);
   }
   TEST_END();
 }
