@@ -10,9 +10,10 @@
  *   (selm_sim_reset; at least half the boundaries). The end states must be
  *   identical, and so must the counted steps, attempts and nonlinear iterations
  *   (across re-initializations, which zero SUNDIALS' counters at different moments).
- *   Before the controller kept the error history, and with restarts also at the
- *   boundaries now called unsettled, all but ARK324L2SA differed, by 2e-16 to 5e-14
- *   at the end.
+ *   Restarting also at the boundaries now called unsettled, ARK436L2SA, ERK
+ *   Dormand-Prince, ERK ARK324 and Bogacki-Shampine differed by 2e-16 to 5e-14 at
+ *   the end (ARK324L2SA did not); without the controller's error history, all
+ *   differed.
  * - Stopping every 0.02, closer than the natural step, costs at most one step per
  *   stop, and leaves no boundary settled but those where the run settles by itself
  *   (every SELM_SETTLE_AFTER steps): restarting at them changes nothing either. */
