@@ -17,6 +17,7 @@
 #define SELM_CONTROLLER_H
 
 #include <stdbool.h>
+#include <arkode/arkode.h>
 #include <sundials/sundials_nvector.h>
 
 /* The controller's state at a step boundary (what a checkpoint keeps). */
@@ -35,17 +36,22 @@ typedef struct {
 static const selm_pid_gains SELM_PID_ARKSTEP = {0.58, 0.21, 0.1, 0.96, 20.0};
 static const selm_pid_gains SELM_PID_ERKSTEP = {0.8, 0.31, 0.0, 0.99, 25.0};
 
-/* ARKStep's or ERKStep's getters (ARKStepGetNumSteps, ...GetLastStep,
- * ...GetCurrentStep); the steps are those since the (re-)initialization. */
+/* The ARKODE calls the controller needs, ARKStep's or ERKStep's (same signatures);
+ * the steps are those since the (re-)initialization. */
 typedef struct {
   int (*steps)(void *mem, long *n);
   int (*last_step)(void *mem, double *h);
   int (*next_step)(void *mem, double *h);
-} selm_pid_getters;
+  int (*set_adaptivity_fn)(void *mem, ARKAdaptFn fn, void *data);
+  int (*set_safety)(void *mem, double safety);
+  int (*set_max_growth)(void *mem, double growth);
+  int (*set_max_first_growth)(void *mem, double growth);
+} selm_pid_api;
+extern const selm_pid_api SELM_PID_ARKSTEP_API, SELM_PID_ERKSTEP_API;
 
 typedef struct {
   void *mem; /* the ARKODE memory */
-  selm_pid_getters get;
+  selm_pid_api api;
   selm_pid_gains gains;
   double saved[2];   /* the history at the last (re-)initialization */
   double last[2];    /* the history after the last attempt, were it accepted */
@@ -54,11 +60,14 @@ typedef struct {
   bool stopped;      /* the last step stopped at the time the caller asked for */
 } selm_pid;
 
-/* A fresh controller (history 1, 1; the first step estimated) for the integrator mem. */
-void selm_pid_init(selm_pid *pid, void *mem, selm_pid_getters get, selm_pid_gains gains);
+/* A fresh controller (history 1, 1; the first step estimated), set as the
+ * integrator mem's, with its safety factor and growth bound. Returns ARKODE's flag. */
+int selm_pid_attach(selm_pid *pid, void *mem, selm_pid_api api, selm_pid_gains gains);
 
-/* The integrator was just re-initialized to go on from ctl. */
-void selm_pid_restart(selm_pid *pid, const selm_step_control *ctl);
+/* The integrator was just re-initialized to go on from ctl: a planned step is no
+ * fresh start, so its first step may grow by the usual bound only (with none
+ * planned, it starts as a fresh run does). Returns ARKODE's flag. */
+int selm_pid_restart(selm_pid *pid, const selm_step_control *ctl);
 
 /* The state at a step boundary: the step ARKODE plans next; after a stop at a
  * requested time, where ARKODE's plan is internal, the formula's step after the

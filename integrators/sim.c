@@ -425,10 +425,11 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   /* Rows as close as the steps leave no boundary settled: settle every
    * SELM_SETTLE_AFTER steps (the same boundaries in a continuation, which starts
    * settled, as the count does) */
-  if (!selm_sim_settled(sim) && ++sim->unsettled >= SELM_SETTLE_AFTER)
-    return selm_sim_reset(sim);
-  if (selm_sim_settled(sim)) sim->unsettled = 0;
-  return SELM_OK;
+  if (selm_sim_settled(sim)) {
+    sim->unsettled = 0;
+    return SELM_OK;
+  }
+  return ++sim->unsettled >= SELM_SETTLE_AFTER ? selm_sim_reset(sim) : SELM_OK;
 }
 
 bool selm_sim_stiffness_warning(selm_sim *sim, char *buf, size_t size) {

@@ -49,13 +49,9 @@ static int unit_weights(N_Vector y, N_Vector ewt, void *sys) {
  * only from such a boundary is a continuation the run that went on, bit for bit. */
 static int ark_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   ark_content *c = st->content;
-  if (c->fixed) {
-    ARK(ARKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-    return SELM_OK;
-  }
-  ARK(ARKStepSetStopTime(c->mem, tstop));
+  if (!c->fixed) ARK(ARKStepSetStopTime(c->mem, tstop));
   ARK(ARKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-  if (selm_pid_after_step(&c->pid, *t, tstop, &st->settled))
+  if (!c->fixed && selm_pid_after_step(&c->pid, *t, tstop, &st->settled))
     return selm_fail(SELM_ESOLVER, "cannot query ARKStep's step sizes");
   return SELM_OK;
 }
@@ -78,8 +74,6 @@ static int ark_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-/* A re-initialization with a planned step is no fresh start: its first step may grow
- * by ARKODE's usual bound only (with none planned, it starts as a fresh run does). */
 static int ark_restart(selm_stepper st, double t, N_Vector y,
                        const selm_step_control *ctl) {
   ark_content *c = st->content;
@@ -87,8 +81,7 @@ static int ark_restart(selm_stepper st, double t, N_Vector y,
   ARK(ARKStepReInit(c->mem, selm_system_rhs_explicit, selm_system_rhs_implicit, t, y));
   ARK(ARKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
   ARK(ARKStepSetInitStep(c->mem, ctl->h));
-  ARK(ARKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? c->pid.gains.growth : 0.0));
-  selm_pid_restart(&c->pid, ctl);
+  ARK(selm_pid_restart(&c->pid, ctl));
   st->settled = true;
   return SELM_OK;
 }
@@ -154,13 +147,7 @@ static int configure(const selm_scene *sc, selm_system *sys, SUNContext ctx,
     ARK(ARKStepWFtolerances(mem, unit_weights));
   } else {
     ARK(ARKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
-    selm_pid_init(
-        &c->pid, mem,
-        (selm_pid_getters){ARKStepGetNumSteps, ARKStepGetLastStep, ARKStepGetCurrentStep},
-        SELM_PID_ARKSTEP);
-    ARK(ARKStepSetAdaptivityFn(mem, selm_pid_adapt, &c->pid));
-    ARK(ARKStepSetSafetyFactor(mem, SELM_PID_ARKSTEP.safety));
-    ARK(ARKStepSetMaxGrowth(mem, SELM_PID_ARKSTEP.growth));
+    ARK(selm_pid_attach(&c->pid, mem, SELM_PID_ARKSTEP_API, SELM_PID_ARKSTEP));
   }
   ARK(ARKStepSetMaxNumSteps(mem, -1));
   /* f_I is linear in y with a time-dependent Jacobian: one update with the exact

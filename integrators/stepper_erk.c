@@ -25,13 +25,9 @@ typedef struct {
  * only from such a boundary is a continuation the run that went on, bit for bit. */
 static int erk_step(selm_stepper st, double tstop, N_Vector y, double *t) {
   erk_content *c = st->content;
-  if (c->fixed) {
-    ERK(ERKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-    return SELM_OK;
-  }
-  ERK(ERKStepSetStopTime(c->mem, tstop));
+  if (!c->fixed) ERK(ERKStepSetStopTime(c->mem, tstop));
   ERK(ERKStepEvolve(c->mem, tstop, y, t, ARK_ONE_STEP));
-  if (selm_pid_after_step(&c->pid, *t, tstop, &st->settled))
+  if (!c->fixed && selm_pid_after_step(&c->pid, *t, tstop, &st->settled))
     return selm_fail(SELM_ESOLVER, "cannot query ERKStep's step sizes");
   return SELM_OK;
 }
@@ -52,7 +48,6 @@ static int erk_stats(selm_stepper st, selm_stepper_stats *s) {
   return SELM_OK;
 }
 
-/* As ark_restart (stepper_ark.c). */
 static int erk_restart(selm_stepper st, double t, N_Vector y,
                        const selm_step_control *ctl) {
   erk_content *c = st->content;
@@ -60,8 +55,7 @@ static int erk_restart(selm_stepper st, double t, N_Vector y,
   ERK(ERKStepReInit(c->mem, selm_system_rhs_full, t, y));
   ERK(ERKStepSetInterpolantType(c->mem, ARK_INTERP_LAGRANGE));
   ERK(ERKStepSetInitStep(c->mem, ctl->h));
-  ERK(ERKStepSetMaxFirstGrowth(c->mem, ctl->h > 0 ? c->pid.gains.growth : 0.0));
-  selm_pid_restart(&c->pid, ctl);
+  ERK(selm_pid_restart(&c->pid, ctl));
   st->settled = true;
   return SELM_OK;
 }
@@ -160,13 +154,7 @@ static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
     ERK(ERKStepSetFixedStep(mem, sc->integrator.step));
   } else {
     ERK(ERKStepSStolerances(mem, sc->integrator.rtol, sc->integrator.atol));
-    selm_pid_init(
-        &c->pid, mem,
-        (selm_pid_getters){ERKStepGetNumSteps, ERKStepGetLastStep, ERKStepGetCurrentStep},
-        SELM_PID_ERKSTEP);
-    ERK(ERKStepSetAdaptivityFn(mem, selm_pid_adapt, &c->pid));
-    ERK(ERKStepSetSafetyFactor(mem, SELM_PID_ERKSTEP.safety));
-    ERK(ERKStepSetMaxGrowth(mem, SELM_PID_ERKSTEP.growth));
+    ERK(selm_pid_attach(&c->pid, mem, SELM_PID_ERKSTEP_API, SELM_PID_ERKSTEP));
   }
   ERK(ERKStepSetMaxNumSteps(mem, -1));
   return SELM_OK;

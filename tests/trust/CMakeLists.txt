@@ -3,21 +3,19 @@ add_test(NAME kill_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
                  ${CMAKE_CURRENT_SOURCE_DIR}/kill_scene.yaml)
 set_tests_properties(kill_resume PROPERTIES LABELS trust)
-# The same with bonds breaking between rows and checkpoints: no event may be lost.
-add_test(NAME kill_resume_breaks
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/breaks_scene.yaml)
-set_tests_properties(kill_resume_breaks PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
-# The same at adaptive steps: the continuation is the uninterrupted run bit for bit too.
-add_test(NAME kill_resume_adaptive
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/kill_adaptive.yaml)
-set_tests_properties(kill_resume_adaptive PROPERTIES LABELS trust ENVIRONMENT OMP_NUM_THREADS=1)
-add_test(NAME kill_resume_adaptive_erk
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/kill_adaptive_erk.yaml)
-set_tests_properties(kill_resume_adaptive_erk PROPERTIES LABELS trust
-                     ENVIRONMENT OMP_NUM_THREADS=1)
+# The same, with one thread, for: bonds breaking between rows and checkpoints (no
+# event may be lost); adaptive steps (ARKStep; ERKStep with rows closer than its
+# steps), whose continuation is the uninterrupted run bit for bit too.
+foreach(case breaks:breaks_scene adaptive:kill_adaptive adaptive_erk:kill_adaptive_erk)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 name)
+  list(GET parts 1 scene)
+  add_test(NAME kill_resume_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:selm>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${scene}.yaml)
+  set_tests_properties(kill_resume_${name} PROPERTIES LABELS trust
+                       ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
 # No file is lost to a run's outputs: the scene, directories, special files, a killed
 # run's .part and an earlier checkpoint are refused before any work.
 add_test(NAME files_guard

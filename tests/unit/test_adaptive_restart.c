@@ -48,10 +48,38 @@ static int decay_rhs(double t, N_Vector y, N_Vector ydot, void *data) {
   return 0;
 }
 
+/* The ARKStep or ERKStep calls the formula check makes besides the controller's. */
+typedef struct {
+  const char *name;
+  int (*tolerances)(void *mem, double rtol, double atol);
+  int (*max_steps)(void *mem, long n);
+  int (*evolve)(void *mem, double tout, N_Vector y, double *t, int task);
+  int (*error_fails)(void *mem, long *n);
+  void (*free)(void **mem);
+  const selm_pid_api *api;
+  const selm_pid_gains *gains;
+} stepper_calls;
+
 /* The controller's formula is ARKODE's default one for the stepper: on a problem
  * integrated without stops or restarts, the same steps and the same bits as
  * ARKODE's own controller (ARKStep's PID; ERKStep's PI). */
 static void formula_check(bool erk) {
+  const stepper_calls k = erk ? (stepper_calls){"ERKStep",
+                                                ERKStepSStolerances,
+                                                ERKStepSetMaxNumSteps,
+                                                ERKStepEvolve,
+                                                ERKStepGetNumErrTestFails,
+                                                ERKStepFree,
+                                                &SELM_PID_ERKSTEP_API,
+                                                &SELM_PID_ERKSTEP}
+                              : (stepper_calls){"ARKStep",
+                                                ARKStepSStolerances,
+                                                ARKStepSetMaxNumSteps,
+                                                ARKStepEvolve,
+                                                ARKStepGetNumErrTestFails,
+                                                ARKStepFree,
+                                                &SELM_PID_ARKSTEP_API,
+                                                &SELM_PID_ARKSTEP};
   SUNContext ctx;
   SUNContext_Create(NULL, &ctx);
   double y_end[2][3];
@@ -62,53 +90,31 @@ static void formula_check(bool erk) {
     v[0] = 1, v[1] = 0.5, v[2] = -0.2;
     void *mem = erk ? ERKStepCreate(decay_rhs, 0.0, y, ctx)
                     : ARKStepCreate(decay_rhs, NULL, 0.0, y, ctx);
+    k.tolerances(mem, 1e-8, 1e-10);
+    k.max_steps(mem, -1);
     selm_pid pid;
-    if (erk) {
-      ERKStepSStolerances(mem, 1e-8, 1e-10);
-      ERKStepSetMaxNumSteps(mem, -1);
-      selm_pid_init(&pid, mem,
-                    (selm_pid_getters){ERKStepGetNumSteps, ERKStepGetLastStep,
-                                       ERKStepGetCurrentStep},
-                    SELM_PID_ERKSTEP);
-      if (own) ERKStepSetAdaptivityFn(mem, selm_pid_adapt, &pid);
-    } else {
-      ARKStepSStolerances(mem, 1e-8, 1e-10);
-      ARKStepSetMaxNumSteps(mem, -1);
-      selm_pid_init(&pid, mem,
-                    (selm_pid_getters){ARKStepGetNumSteps, ARKStepGetLastStep,
-                                       ARKStepGetCurrentStep},
-                    SELM_PID_ARKSTEP);
-      if (own) ARKStepSetAdaptivityFn(mem, selm_pid_adapt, &pid);
-    }
+    if (own) CHECK(!selm_pid_attach(&pid, mem, *k.api, *k.gains), "%s: attach", k.name);
     double t;
-    const int rc = erk ? ERKStepEvolve(mem, 20.0, y, &t, ARK_NORMAL)
-                       : ARKStepEvolve(mem, 20.0, y, &t, ARK_NORMAL);
-    CHECK(rc >= 0, "%s: the integration failed (%d)", erk ? "ERKStep" : "ARKStep", rc);
-    if (erk) {
-      ERKStepGetNumSteps(mem, &steps[own]);
-      ERKStepGetNumErrTestFails(mem, &fails[own]);
-      ERKStepFree(&mem);
-    } else {
-      ARKStepGetNumSteps(mem, &steps[own]);
-      ARKStepGetNumErrTestFails(mem, &fails[own]);
-      ARKStepFree(&mem);
-    }
+    const int rc = k.evolve(mem, 20.0, y, &t, ARK_NORMAL);
+    CHECK(rc >= 0, "%s: the integration failed (%d)", k.name, rc);
+    k.api->steps(mem, &steps[own]);
+    k.error_fails(mem, &fails[own]);
+    k.free(&mem);
     memcpy(y_end[own], v, sizeof y_end[own]);
     N_VDestroy(y);
   }
   printf("  %s on y' = Ay + f: ARKODE's controller %ld steps (%ld error test failures), "
          "selm's %ld (%ld)\n",
-         erk ? "ERKStep" : "ARKStep", steps[0], fails[0], steps[1], fails[1]);
+         k.name, steps[0], fails[0], steps[1], fails[1]);
   CHECK(steps[0] == steps[1] && fails[0] == fails[1] &&
             !memcmp(y_end[0], y_end[1], sizeof y_end[0]),
-        "%s: selm's controller is not ARKODE's default one", erk ? "ERKStep" : "ARKStep");
+        "%s: selm's controller is not ARKODE's default one", k.name);
   SUNContext_Free(&ctx);
 }
 
 /* The scene with the integrator, stopping every `every` (as rows make it), restarted
- * from its controller state after every step or not. */
-static int run(const char *integrator, double every, bool restart_every_step,
-               end_state *e) {
+ * from its controller state at every settled boundary or not. */
+static int run(const char *integrator, double every, bool restart_settled, end_state *e) {
   char text[2048];
   snprintf(text, sizeof text,
            "grid: {N: 12, dx: 1.0}\n"
@@ -135,7 +141,7 @@ static int run(const char *integrator, double every, bool restart_every_step,
     rc = selm_sim_step(&sim, tstop);
     if (!rc && selm_sim_settled(&sim)) {
       in_a_row = 0;
-      if (restart_every_step) {
+      if (restart_settled) {
         rc = selm_sim_reset(&sim);
         restarts++;
       }
@@ -160,7 +166,7 @@ static int run(const char *integrator, double every, bool restart_every_step,
   /* with stops far apart most boundaries are settled (all but those at and just
    * before a stop); with stops as close as the steps the run settles by itself, so
    * that a signal finds a settled boundary within SELM_SETTLE_AFTER steps */
-  CHECK(!restart_every_step || every < 0.5 || restarts >= e->stats.steps / 2,
+  CHECK(!restart_settled || every < 0.5 || restarts >= e->stats.steps / 2,
         "%s: restarted at %ld of %ld step boundaries only", integrator, restarts,
         e->stats.steps);
   CHECK(longest < SELM_SETTLE_AFTER,
@@ -195,7 +201,8 @@ int main(void) {
     for (size_t i = 0; i < a.nx; i++) dx = fmax(dx, fabs(a.X[i] - b.X[i]));
     printf("  differences: fluid %.3e, positions %.3e\n", dw, dx);
     CHECK(!memcmp(a.w, b.w, sizeof *a.w * a.nw) && !memcmp(a.X, b.X, sizeof *a.X * a.nx),
-          "%s: restarting after every step changed the end state", integrators[k]);
+          "%s: restarting at the settled boundaries changed the end state",
+          integrators[k]);
     CHECK(a.stats.steps == b.stats.steps && a.stats.attempts == b.stats.attempts &&
               a.stats.error_fails == b.stats.error_fails &&
               a.stats.nonlin_iters == b.stats.nonlin_iters,
