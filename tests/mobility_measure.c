@@ -6,16 +6,20 @@
 
 #include "sim.h"
 
-double ref_fluctuating_mobility(int n, const double X[3]) {
-  const double F = 1e-6, h = 2e4;
+double ref_fluctuating_mobility(ref_fluid p, int n, const double X[3]) {
+  /* h in the fluid's viscous time rho dx^2 / mu; F such that the particle moves the
+   * same distance in dx during the run (the mobility varies with the position in the
+   * cell, by 1.5%, so a run that moved it further would measure another mean) */
+  const double h = 2e4 * p.rho * p.dx * p.dx / p.mu, F = 1e-6 * p.mu * p.mu / p.rho;
   char text[1024];
-  snprintf(
-      text, sizeof text,
-      "units: reduced\ngrid: {N: %d, dx: 1.0}\nfluid: {viscosity: 1.0, density: 1.0}\n"
-      "integrator: {method: imex, table: ARK324L2SA, step: %g}\nrun: {steps: 12}\n"
-      "structures: [{type: particles, positions: [[%.17g, %.17g, %.17g]], "
-      "force: [%g, 0, 0]}]\nfft: {planner: estimate}\n",
-      n, h, X[0], X[1], X[2], F);
+  snprintf(text, sizeof text,
+           "units: reduced\ngrid: {N: %d, dx: %.17g}\n"
+           "fluid: {viscosity: %.17g, density: %.17g}\n"
+           "integrator: {method: imex, table: ARK324L2SA, step: %.17g}\n"
+           "run: {steps: 12}\n"
+           "structures: [{type: particles, positions: [[%.17g, %.17g, %.17g]], "
+           "force: [%.17g, 0, 0]}]\nfft: {planner: estimate}\n",
+           n, p.dx, p.mu, p.rho, h, X[0], X[1], X[2], F);
   selm_scene sc;
   selm_sim sim;
   if (selm_scene_parse("mobility", text, strlen(text), &sc)) return NAN;

@@ -4,10 +4,19 @@
 #ifndef SELM_TEST_MOBILITY_MEASURE_H
 #define SELM_TEST_MOBILITY_MEASURE_H
 
-/* Velocity per unit force of a lone particle at X pushed along x in an N^3 box
- * (reduced units, viscosity and density 1, dx = 1) at T = 0: 12 L-stable steps of
- * h = 2e4 take the fluid to its steady state, and the displacement over the last 6
- * gives the velocity. NAN if the scene cannot be built or stepped. */
-double ref_fluctuating_mobility(int n, const double X[3]);
+/* The fluid of a measurement (reduced units). */
+typedef struct {
+  double mu, rho, dx; /* viscosity, density, lattice spacing */
+} ref_fluid;
+
+/* The unit fluid: viscosity, density and dx 1. */
+#define REF_UNIT_FLUID ((ref_fluid){1.0, 1.0, 1.0})
+
+/* Velocity per unit force of a lone particle at X (lab units) pushed along x in an
+ * N^3 box of fluid p at T = 0: 12 L-stable steps of h = 2e4 rho dx^2 / mu take the
+ * fluid to its steady state, and the displacement over the last 6 gives the velocity
+ * (the same displacement in dx whatever the fluid: the problem scales exactly).
+ * NAN if the scene cannot be built or stepped. */
+double ref_fluctuating_mobility(ref_fluid p, int n, const double X[3]);
 
 #endif

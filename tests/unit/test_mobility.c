@@ -6,8 +6,20 @@
  * steady state with large L-stable steps (a_min h > 100). The test fits a at each L
  * and requires one radius to describe all L (spread below 0.5%), in the range the
  * 4-point kernel with second-order symbols is known for (DESIGN: about 1.25 dx);
- * the value is printed. The mobility is averaged over four positions relative to the
- * lattice (the kernel's variation with position is printed too). */
+ * the value is printed, and SELM_KERNEL_RADIUS (the stiffness warning's and the docs'
+ * figure) must be it. The mobility is averaged over four positions relative to the
+ * lattice (the kernel's variation with position is printed too).
+ *
+ * Units: the fit runs in the unit fluid (viscosity, density, dx 1), where a wrong power
+ * of the viscosity or of dx cannot show. So the mobility is measured again at
+ * viscosity 0.6, density 1.7, dx 0.7 (N = 32) and must be the law's in those units,
+ * (6 pi mu a dx)^-1 [...] with a/L the same: the discrete problem scales exactly (the
+ * steady Stokes velocity is F/(mu dx) times a function of the lattice positions), so
+ * it must equal the unit fluid's value over mu dx to 1e-9 (the steady state and the
+ * displacement's rounding are far below), and the law with a = SELM_KERNEL_RADIUS to
+ * 1e-3 (the unit fit's radius at N = 32 is within 2e-4 of the constant, and the
+ * mobility moves by about 1.2 times a relative change of a). The density must not
+ * change the steady mobility. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,15 +29,29 @@
 #include "sim.h"
 #include "testing.h"
 
+/* Hasimoto's law in the unit fluid (viscosity 1). */
 static double hasimoto(double a, double L) {
   const double x = a / L;
   return (1 - 2.837297 * x + 4 * M_PI / 3 * x * x * x) / (6 * M_PI * a);
 }
 
-/* Velocity per unit force of a particle at offset (in dx) from a node, box N^3. */
-static double mobility(int n, const double off[3]) {
-  const double X[3] = {n / 2 + off[0], n / 2 + off[1], n / 2 + off[2]};
-  return ref_fluctuating_mobility(n, X);
+static const double offsets[4][3] = {
+    {0, 0, 0}, {0.5, 0, 0}, {0.5, 0.5, 0.5}, {0.25, 0.3, 0.1}};
+
+/* Velocity per unit force of a particle in fluid p, box N^3, averaged over the four
+ * offsets (in dx) from a node; lo and hi (may be NULL) receive the extremes. */
+static double mobility(ref_fluid p, int n, double *lo, double *hi) {
+  double mu = 0;
+  for (int k = 0; k < 4; k++) {
+    const double X[3] = {p.dx * (n / 2 + offsets[k][0]), p.dx * (n / 2 + offsets[k][1]),
+                         p.dx * (n / 2 + offsets[k][2])};
+    const double m = ref_fluctuating_mobility(p, n, X);
+    if (!(isfinite(m) && m > 0)) return NAN;
+    mu += m / 4;
+    if (lo) *lo = k ? fmin(*lo, m) : m;
+    if (hi) *hi = k ? fmax(*hi, m) : m;
+  }
+  return mu;
 }
 
 /* a such that hasimoto(a, L) = mu, by bisection on (0, L/4). */
@@ -41,21 +67,33 @@ static double radius(double mu, double L) {
   return 0.5 * (lo + hi);
 }
 
+/* The mobility in physical units against the unit fluid's (mu1 at N = 32) and the law. */
+static int physical_units(double mu1) {
+  const ref_fluid p = {0.6, 1.7, 0.7};
+  const int n = 32;
+  const double mu = mobility(p, n, NULL, NULL);
+  CHECK(isfinite(mu), "mobility at viscosity %g, dx %g: %g", p.mu, p.dx, mu);
+  const double scaled = mu * p.mu * p.dx / mu1 - 1;
+  const double law = hasimoto(SELM_KERNEL_RADIUS * p.dx, n * p.dx) / p.mu;
+  printf("viscosity %g, density %g, dx %g, N = %d: mobility %.8e; times mu dx over the "
+         "unit fluid's: 1 %+.1e; over Hasimoto's with a = %.4f dx: %.6f\n",
+         p.mu, p.rho, p.dx, n, mu, scaled, SELM_KERNEL_RADIUS, mu / law);
+  CHECK(fabs(scaled) < 1e-9,
+        "the mobility does not scale as 1/(viscosity dx): off by %.3g", scaled);
+  CHECK(fabs(mu / law - 1) < 1e-3,
+        "the mobility is %.4f times Hasimoto's in physical units", mu / law);
+  return 0;
+}
+
 int main(void) {
   const int sizes[4] = {16, 24, 32, 48};
-  const double offsets[4][3] = {
-      {0, 0, 0}, {0.5, 0, 0}, {0.5, 0.5, 0.5}, {0.25, 0.3, 0.1}};
-  double a[4], amin = INFINITY, amax = 0;
+  double a[4], amin = INFINITY, amax = 0, mu32 = NAN;
   printf("%4s %12s %12s %10s\n", "N", "mu (mean)", "variation", "a / dx");
   for (int k = 0; k < 4; k++) {
-    double mu = 0, lo = INFINITY, hi = 0;
-    for (int p = 0; p < 4; p++) {
-      const double m = mobility(sizes[k], offsets[p]);
-      CHECK(isfinite(m) && m > 0, "mobility at N = %d: %g", sizes[k], m);
-      mu += m / 4;
-      lo = fmin(lo, m);
-      hi = fmax(hi, m);
-    }
+    double lo, hi;
+    const double mu = mobility(REF_UNIT_FLUID, sizes[k], &lo, &hi);
+    CHECK(isfinite(mu), "mobility at N = %d: %g", sizes[k], mu);
+    if (sizes[k] == 32) mu32 = mu;
     a[k] = radius(mu, sizes[k]);
     amin = fmin(amin, a[k]);
     amax = fmax(amax, a[k]);
@@ -71,5 +109,6 @@ int main(void) {
         "effective radius %.5f dx, but SELM_KERNEL_RADIUS (used by the stiffness "
         "warning and the docs) is %.4f",
         a_mean, SELM_KERNEL_RADIUS);
+  if (physical_units(mu32)) return 1;
   TEST_END();
 }

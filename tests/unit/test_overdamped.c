@@ -1,4 +1,5 @@
-/* The overdamped regime's operators (DESIGN.md §6):
+/* The overdamped regime's operators (DESIGN.md §6), at viscosity 0.6, dx 0.7 and
+ * kT 1.9 (reduced units), so that a wrong power of any of them cannot pass:
  *  - H = Gamma (-P L)^-1 Lambda, assembled column by column for four particles at
  *    several strains, is symmetric to roundoff and positive definite (its eigenvalue
  *    range is printed); it is exactly the same for any periodic or Lees-Edwards image
@@ -11,7 +12,11 @@
  *    covariance of 40000 draws within 4 standard errors, SE_ij^2 = (C_ii C_jj +
  *    C_ij^2)/M for Gaussian samples;
  *  - the random finite difference has mean h kT div H, div H from central differences
- *    of the assembled H: each component within 4 standard errors of the sample mean. */
+ *    of the assembled H: each component within 4 standard errors of the sample mean;
+ *  - so has each scheme's mean step from a point (no forces, no shear), within 4 SE,
+ *    with div H resolved (its largest component above 10 SE, else the check could not
+ *    see a missing or mis-weighted drift): the trapezoidal step's variance is about 5x
+ *    em's, so it takes 4.5x the samples. */
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_matrix.h>
 #include <math.h>
@@ -26,8 +31,15 @@
 enum { NP = 4, DIM = 3 * NP };
 static long SAMPLES = 40000; /* test_overdamped [SAMPLES [SEED]] for longer studies */
 static int SEED = 7;
+static const ref_fluid FLUID = {0.6, 1.7, 0.7}; /* the density: the fluctuating check's */
+static const double KT = 1.9;
 
-/* An overdamped simulation of free particles at X (reduced units, kT = 1). */
+/* Lab positions X = dx q of n coordinates q given in lattice units. */
+static void lab(const double *q, int n, double *X) {
+  for (int i = 0; i < n; i++) X[i] = FLUID.dx * q[i];
+}
+
+/* An overdamped simulation of free particles at X (lab units) in FLUID at KT. */
 static int make(int n, int np, const double *X, double h, selm_scene *sc, selm_sim *sim) {
   char text[2048], pos[1024] = "";
   for (int j = 0; j < np; j++) {
@@ -37,12 +49,12 @@ static int make(int n, int np, const double *X, double h, selm_scene *sc, selm_s
     strcat(pos, p);
   }
   snprintf(text, sizeof text,
-           "units: reduced\nregime: overdamped\ngrid: {N: %d, dx: 1.0}\n"
-           "fluid: {viscosity: 1.0}\ntemperature: 1.0\nnoise: {seed: %d}\n"
+           "units: reduced\nregime: overdamped\ngrid: {N: %d, dx: %.17g}\n"
+           "fluid: {viscosity: %.17g}\ntemperature: %.17g\nnoise: {seed: %d}\n"
            "integrator: {method: em, step: %g}\nrun: {steps: 1}\n"
            "structures: [{type: particles, positions: [%s]}]\n"
            "fft: {planner: estimate}\n",
-           n, SEED, h, pos);
+           n, FLUID.dx, FLUID.mu, KT, SEED, h, pos);
   if (selm_scene_parse("overdamped", text, strlen(text), sc)) return 1;
   return selm_sim_create(sc, 0, sim);
 }
@@ -96,14 +108,15 @@ static int structure_of_H(selm_sim *sim, double s, const double *X0, double L) {
   CHECK(lo > 0, "s = %g: H is not positive definite (smallest eigenvalue %g)", s, lo);
 
   /* images: one particle moved by a Lees-Edwards image (s L, 0, L), one by a periodic
-   * (0, L, 0), one by a lattice vector (1, 0, 0) (a node shift in sheared coordinates) */
+   * (0, L, 0), one by a lattice vector (dx, 0, 0) (a node shift in sheared
+   * coordinates) */
   memcpy(X, X0, sizeof X);
   X[0] += s * L;
   X[2] += L;
   X[4] += L;
   X[9] -= 2 * s * L;
   X[11] -= 2 * L;
-  for (int j = 0; j < NP; j++) X[3 * j] += 1.0;
+  for (int j = 0; j < NP; j++) X[3 * j] += FLUID.dx;
   assemble(sim, s, X, DIM, Hs);
   const double img = max_diff(H, Hs, DIM * DIM);
   CHECK(img <= 1e-12 * scale, "s = %g: H changes under images and lattice shifts (%.3g)",
@@ -111,7 +124,8 @@ static int structure_of_H(selm_sim *sim, double s, const double *X0, double L) {
   /* arbitrary translations of the whole configuration */
   double worst = 0;
   for (int r = 0; r < 12; r++) {
-    const double c[3] = {0.37 * r, 0.61 * r + 0.2, 0.173 * r};
+    const double c[3] = {0.37 * r * FLUID.dx, (0.61 * r + 0.2) * FLUID.dx,
+                         0.173 * r * FLUID.dx};
     for (int j = 0; j < NP; j++)
       for (int k = 0; k < 3; k++) X[3 * j + k] = X0[3 * j + k] + c[k];
     assemble(sim, s, X, DIM, Hs);
@@ -126,16 +140,18 @@ static int structure_of_H(selm_sim *sim, double s, const double *X0, double L) {
 }
 
 static int self_mobility(void) {
-  const double spots[2][3] = {{8.0, 8.0, 8.0}, {8.3, 7.55, 8.71}};
+  const double spots[2][3] = {{8.0, 8.0, 8.0}, {8.3, 7.55, 8.71}}; /* in dx */
   for (int p = 0; p < 2; p++) {
     selm_scene sc;
     selm_sim sim;
-    REQUIRE_OK(make(16, 1, spots[p], 1.0, &sc, &sim));
+    double X[3];
+    lab(spots[p], 3, X);
+    REQUIRE_OK(make(16, 1, X, 1.0, &sc, &sim));
     double H[9];
-    assemble(&sim, 0, spots[p], 3, H);
-    const double mf = ref_fluctuating_mobility(16, spots[p]), rel = fabs(H[0] - mf) / mf;
-    printf("self-mobility at (%.2f, %.2f, %.2f), N = 16: overdamped %.8e, fluctuating "
-           "%.8e (relative difference %.1e)\n",
+    assemble(&sim, 0, X, 3, H);
+    const double mf = ref_fluctuating_mobility(FLUID, 16, X), rel = fabs(H[0] - mf) / mf;
+    printf("self-mobility at (%.2f, %.2f, %.2f) dx, N = 16: overdamped %.8e, "
+           "fluctuating %.8e (relative difference %.1e)\n",
            spots[p][0], spots[p][1], spots[p][2], H[0], mf, rel);
     CHECK(rel < 0.01, "self-mobility differs from the fluctuating regime by %.3g%%",
           100 * rel);
@@ -149,7 +165,7 @@ static int self_mobility(void) {
  * below the statistical errors it is compared with). */
 static void divergence(selm_sim *sim, double s, const double *X0, double *div) {
   enum { D = 6 };
-  const double eps = 1e-4;
+  const double eps = 1e-4 * FLUID.dx;
   double Hp[D * D], Hm[D * D], X[D];
   for (int i = 0; i < D; i++) div[i] = 0;
   for (int k = 0; k < D; k++) {
@@ -166,7 +182,9 @@ static void divergence(selm_sim *sim, double s, const double *X0, double *div) {
  * for two particles 1.7 dx apart (their kernels overlap: H varies with X). */
 static int noise_statistics(void) {
   enum { D = 6 };
-  const double X0[D] = {5.1, 6.0, 6.2, 6.3, 6.4, 7.1}, h = 0.5, kT = 1.0, s = 0.23;
+  const double q0[D] = {5.1, 6.0, 6.2, 6.3, 6.4, 7.1}, h = 0.5, kT = KT, s = 0.23;
+  double X0[D];
+  lab(q0, D, X0);
   selm_scene sc;
   selm_sim sim;
   REQUIRE_OK(make(12, 2, X0, h, &sc, &sim));
@@ -219,30 +237,36 @@ static int noise_statistics(void) {
    * the step's Brownian displacement Gamma(X0) xi_n, of mean zero, is subtracted from
    * each step to reduce the variance */
   const selm_method schemes[2] = {SELM_METHOD_EM, SELM_METHOD_TRAPEZOIDAL};
+  const long draws[2] = {SAMPLES, SAMPLES * 9 / 2};
   for (int q = 0; q < 2; q++) {
     sim.od.scheme = schemes[q];
+    const long M = draws[q];
     double m1[D] = {0}, m2[D] = {0};
-    for (long n = 0; n < SAMPLES; n++) {
+    for (long n = 0; n < M; n++) {
       memcpy(sim.od.X, X0, sizeof X0);
       REQUIRE_OK(selm_overdamped_step(&sim.od, 0, (uint64_t)n));
       selm_overdamped_brownian(&sim.od, 0, (uint64_t)n, X0, dX);
       for (int i = 0; i < D; i++) {
         const double y = sim.od.X[i] - X0[i] - dX[i];
-        m1[i] += y / SAMPLES;
-        m2[i] += y * y / SAMPLES;
+        m1[i] += y / M;
+        m2[i] += y * y / M;
       }
     }
-    double dev = 0;
+    const char *name = q ? "trapezoidal" : "em";
+    double dev = 0, resolved = 0;
     for (int i = 0; i < D; i++) {
-      const double se = sqrt((m2[i] - m1[i] * m1[i]) / (SAMPLES - 1));
-      printf("    %s: component %d mean step %.6e (SE %.2e) against %.6e\n",
-             q ? "trapezoidal" : "em", i, m1[i], se, h * kT * div0[i]);
+      const double se = sqrt((m2[i] - m1[i] * m1[i]) / (M - 1));
+      printf("    %s: component %d mean step %.6e (SE %.2e) against %.6e\n", name, i,
+             m1[i], se, h * kT * div0[i]);
       dev = fmax(dev, fabs(m1[i] - h * kT * div0[i]) / se);
+      resolved = fmax(resolved, fabs(h * kT * div0[i]) / se);
     }
-    printf("%s: mean step against h kT div H: largest deviation %.2f SE\n",
-           q ? "trapezoidal" : "em", dev);
-    CHECK(dev < 4, "%s: the mean step misses h kT div H by %.2f SE",
-          q ? "trapezoidal" : "em", dev);
+    printf("%s (%ld steps): mean step against h kT div H: largest deviation %.2f SE; "
+           "largest |h kT div H| %.1f SE\n",
+           name, M, dev, resolved);
+    CHECK(dev < 4, "%s: the mean step misses h kT div H by %.2f SE", name, dev);
+    CHECK(resolved > 10, "%s: div H is not resolved (%.1f SE): the test cannot see it",
+          name, resolved);
   }
   selm_sim_free(&sim);
   selm_scene_free(&sc);
@@ -252,8 +276,10 @@ static int noise_statistics(void) {
 int main(int argc, char **argv) {
   if (argc > 1) SAMPLES = atol(argv[1]);
   if (argc > 2) SEED = atoi(argv[2]);
-  const double L = 12;
-  const double X0[DIM] = {0.3, 5.2, 11.8, 2.1, 2.0, 1.4, 6.7, 8.9, 5.5, 7.9, 9.6, 6.1};
+  const double L = 12 * FLUID.dx;
+  const double q0[DIM] = {0.3, 5.2, 11.8, 2.1, 2.0, 1.4, 6.7, 8.9, 5.5, 7.9, 9.6, 6.1};
+  double X0[DIM];
+  lab(q0, DIM, X0);
   selm_scene sc;
   selm_sim sim;
   REQUIRE_OK(make(12, NP, X0, 1.0, &sc, &sim));
