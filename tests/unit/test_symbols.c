@@ -1,6 +1,10 @@
 /* The Fourier symbols equal the real-space stencils (4.6)-(4.9) with DESIGN's sign
  * of the sheared z-derivative, for even and odd N and random strains; the projection
- * is idempotent and symmetric and its output divergence-free (DESIGN.md §3, §11). */
+ * is idempotent and symmetric and its output divergence-free (DESIGN.md §3, §11).
+ * The row form that the operators loop over (selm_mode_row: the implicit right-hand
+ * side, the solve, the Stokes division, the noise amplitudes) equals the per-mode
+ * symbols checked here at every mode, bit for bit (the same operations), and the Stokes
+ * division (its own vectorized kernel) is (-mu l)^-1 P mode by mode, to roundoff. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -57,6 +61,58 @@ static double inner(const selm_fluid *f, const double complex *a,
   return s;
 }
 
+/* The row form against the per-mode symbols at strain s, and the Stokes division of
+ * the field wh against (-mu l)^-1 P built from the per-mode symbols. */
+static int check_rows(selm_fluid *f, double s, const double complex *wh) {
+  const selm_symbols *sym = &f->sym;
+  const size_t ns = f->lat.nspec;
+  long differ = 0, modes = 0;
+  for (int m1 = 0; m1 < f->lat.n[0]; m1++)
+    for (int m3 = 0; m3 < f->lat.n[2]; m3++) {
+      selm_mode_row r;
+      selm_mode_row_at(sym, s, m1, m3, &r);
+      for (int m2 = 0; m2 < (int)f->lat.n2h; m2++, modes++) {
+        selm_mode md;
+        selm_mode_at(sym, s, m1, m2, m3, &md);
+        differ += r.row + (size_t)m2 != md.idx ||
+                  selm_mode_row_lap(&r, sym, m2) != md.lap || r.d0 != md.d[0] ||
+                  sym->s[1][m2] != md.d[1] || r.d2 != md.d[2] ||
+                  (r.zero && m2 == 0) != md.zero;
+      }
+    }
+  CHECK(differ == 0,
+        "s = %g: the row form differs from the per-mode symbols at %ld of %ld "
+        "modes",
+        s, differ, modes);
+
+  const double mu = 0.7, scale = 1.3;
+  f->mu = mu;
+  double complex *u = malloc(sizeof *u * 3 * ns);
+  selm_fluid_stokes(f, s, scale, wh, u);
+  double err = 0, big = 0;
+  selm_mode_iter it;
+  selm_mode md;
+  for (selm_mode_iter_init(&it, sym, s); selm_mode_iter_next(&it, &md);) {
+    const double complex *x = wh + md.idx;
+    const double complex p =
+        md.dd > 0 ? (md.d[0] * x[0] + md.d[1] * x[ns] + md.d[2] * x[2 * ns]) / md.dd : 0;
+    for (int c = 0; c < 3; c++) {
+      const double complex want =
+          md.zero ? 0 : scale * (x[c * ns] - p * md.d[c]) / (-mu * md.lap);
+      err = fmax(err, cabs(u[md.idx + c * ns] - want));
+      big = fmax(big, cabs(want));
+    }
+  }
+  free(u);
+  f->mu = 1.0;
+  printf("%*s rows: %ld modes as the per-mode symbols; Stokes division |u - (-mu l)^-1 P "
+         "x| / max = %.1e\n",
+         28, "", modes, err / big);
+  CHECK(err <= 1e-13 * big, "s = %g: the Stokes division is off (-mu l)^-1 P by %.3e", s,
+        err / big);
+  return 0;
+}
+
 static int check_lattice(const int n[3], double dx, unsigned seed) {
   srand(seed);
   const double s = 1.2 * ((double)rand() / RAND_MAX - 0.5);
@@ -106,6 +162,8 @@ static int check_lattice(const int n[3], double dx, unsigned seed) {
         err / scale);
   CHECK(lap_zero_off_origin == 0, "l >= 0 at %d modes with k != 0 (max %.3e)",
         lap_zero_off_origin, lap_max);
+
+  if (check_rows(&f, s, wh)) return 1;
 
   /* Divergence (4.6) with d/dx3 = d/dq3 - s d/dq1. */
   for (int i = 0; i < n[0]; i++)
