@@ -7,7 +7,10 @@
  * series
  *   u_x / V = (z'/L - 1/2) + sum_k exp(-nu (2 pi k / L)^2 t) sin(2 pi k z'/L) / (pi k)
  * to O(dx^2). On the lattice the Lees-Edwards plane lies halfway between the top and
- * bottom node planes, so the series is evaluated at z' = z + dx/2. */
+ * bottom node planes, so the series is evaluated at z' = z + dx/2. The O(dx^2) is
+ * checked twice: the ratio of successive errors is 4 (to 0.4), and the error itself is
+ * below (L/dx)^-2 (measured 0.84, 0.82, 0.82 times it at N = 16, 32, 64), so an error
+ * that converges at the right order to the wrong amplitude fails too. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,6 +89,8 @@ int main(void) {
           "N = %d: lattice solution deviates from the exact semi-discrete one by "
           "%.3e",
           n, semi);
+    CHECK(err * n * n < 1.0, "N = %d: |u - series|/V = %.3e, above (L/dx)^-2 = %.3e", n,
+          err, 1.0 / (n * n));
     if (n == 64)
       CHECK(fabs(prev / err - 4) < 0.4,
             "convergence to the series is not O(dx^2): ratio %.2f", prev / err);

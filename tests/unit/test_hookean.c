@@ -34,8 +34,12 @@
  * first two 1.7 and 1.3 SE below the long-run values), inside 25% + 3 SE. The fits
  * average from t = 500 (~8 lambda), as scenes/hookean_sweep.yaml's summary does: on
  * 10-42 periods MSER-5 is erratic (it kept 11 of 21 periods at w lambda ~ 1). The signs
- * (eta_p, Psi_1, G', G'' > 0, Psi_1 by more than 3 SE) and the solvent's G'' = mu w, G'_s
- * = 0 (exact, to 1e-9) are checked outright.
+ * (eta_p, Psi_1, G', G'' > 0, Psi_1 by more than 3 SE) are checked outright. So are the
+ * solvent's G'' = mu w and G'_s = 0 (to 1e-9), which check the fit's phase convention
+ * and the recorded rate, not a fluid stress: the overdamped regime has no fluid
+ * velocity, and its solvent column is mu times the imposed rate (docs/output-format.md).
+ * This test is the fast check of the model; the long study tests/studies/green_kubo.py
+ * holds the sheared runs to the Green-Kubo response within their standard errors.
  *
  * Steady shear runs at Weissenberg number lambda * rate ~ 0.2 (at higher Wi eta_p
  * thins, which the model does not describe and this does not check; a review read
