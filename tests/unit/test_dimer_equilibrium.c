@@ -14,7 +14,12 @@
  * `test_dimer_equilibrium overdamped` runs the same check in the overdamped regime
  * (DESIGN.md §6), with trapezoidal and em: there the relative mobility of the two beads
  * vanishes as they overlap (their kernels coincide), so the noise is multiplicative
- * and the distribution is right only with the kT div H drift. */
+ * and the distribution is right only with the kT div H drift. These samples do not
+ * resolve the drift, though: without the random finite difference the trapezoidal
+ * case read <r^2> K = 2.930 against 2.950 with it (3 exact; SE about 0.026) and passed;
+ * at K = 4 kT the same gap is 2.84-2.93 against 2.97, still within a few SE. The drift
+ * itself is checked in test_overdamped (each scheme's mean step against h kT div H,
+ * resolved to more than 10 SE). */
 #include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <stdlib.h>
