@@ -6,7 +6,11 @@
  * so it checks the balance of the mobility H, the Brownian noise 2 kT H and the
  * thermal drift kT div H on a many-body structure with hydrodynamic interactions (the
  * equipartition-consistent check of DESIGN §6 for a vesicle). div F is taken by
- * central differences of the forces (step 1e-4 dx, error O(1e-8)).
+ * central differences of the forces (step 1e-4 dx, error O(1e-8)). What it resolves:
+ * the noise against the mobility, not the drift (a review's em without kT div H read
+ * T_conf = 1.014, inside the tolerance: the drift is checked in test_overdamped), and
+ * at kT = 1 not the powers of kT (test_overdamped and test_dimer_equilibrium run at
+ * kT = 1.9).
  *
  * T_conf weighs the stiffest (stretching) modes most, where the schemes' weak error
  * is largest; at h = 0.01 it was measured below 1% (trapezoidal 1.007 +- 0.012 at
