@@ -17,14 +17,23 @@ int selm_file_read(const char *path, const char *what, char **text, size_t *len)
   if (!fp)
     return selm_fail(SELM_EINVAL, "%s: cannot open %s: %s", path, what, strerror(errno));
   struct stat st;
-  if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+  if (fstat(fileno(fp), &st) == 0 &&
+      (S_ISDIR(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))) {
     fclose(fp);
-    return selm_fail(SELM_EINVAL, "%s: cannot read %s: it is a directory", path, what);
+    return selm_fail(SELM_EINVAL, "%s: cannot read %s: it is a %s", path, what,
+                     S_ISDIR(st.st_mode) ? "directory" : "device");
   }
-  /* To the end, not to st_size: a pipe (selm check <(...), /dev/stdin) has none. */
+  /* To the end, not to st_size: a pipe (selm check <(...), /dev/stdin) has none. A
+   * pipe can also be endless, hence the cap. */
   char *buf = NULL;
   size_t n = 0, cap = 0;
   for (;;) {
+    if (n >= SELM_FILE_READ_MAX) {
+      free(buf);
+      fclose(fp);
+      return selm_fail(SELM_EINVAL, "%s: cannot read %s: it is longer than %d MiB", path,
+                       what, SELM_FILE_READ_MAX >> 20);
+    }
     if (n + 4096 > cap) {
       cap = cap ? 2 * cap : 8192;
       char *b = realloc(buf, cap + 1);
@@ -78,6 +87,16 @@ bool selm_file_same(const char *a, const char *b) {
 
 int selm_file_check_writable(const char *path, const char *what) {
   struct stat st;
+  /* a link would be replaced, not written through: FILE.part is renamed to FILE */
+  if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
+    char target[PATH_MAX];
+    return selm_fail(SELM_EINVAL,
+                     "%s: %s cannot be a symbolic link (the file is written to a "
+                     "temporary file and renamed to this name, which would replace the "
+                     "link); name its target%s%s",
+                     path, what, realpath(path, target) ? ", " : "",
+                     realpath(path, target) ? target : "");
+  }
   if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
     return selm_fail(SELM_EINVAL, "%s: %s cannot be %s; it must be a regular file", path,
                      what,

@@ -6,8 +6,13 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+/* The most a file (or pipe) read whole may hold: 256 MiB, far above any scene or
+ * structure file (a structure file of 10^6 particles is about 60 MB). */
+#define SELM_FILE_READ_MAX (256 << 20)
+
 /* Read the file (or pipe) at path to its end into a NUL-terminated *text of *len
- * bytes (free it). A path that cannot be opened, or that is a directory, is
+ * bytes (free it). A path that cannot be opened, that is a directory or a device
+ * (/dev/zero would never end), or that holds more than SELM_FILE_READ_MAX bytes, is
  * SELM_EINVAL with a message naming it and what (e.g. "the scene file"). */
 int selm_file_read(const char *path, const char *what, char **text, size_t *len);
 
@@ -16,7 +21,8 @@ int selm_file_read(const char *path, const char *what, char **text, size_t *len)
 bool selm_file_same(const char *a, const char *b);
 
 /* May path be written as an output? Not if it exists and is not a regular file
- * (a directory, a device: whatever the force), not if its directory is missing or
+ * (a directory, a device: whatever the force), not if it is a symbolic link (the
+ * rename of its .part would replace the link), not if its directory is missing or
  * not writable. On failure the message names path as what ("the output file") and
  * says why; the caller adds the scene's file, line and key where it has them. */
 int selm_file_check_writable(const char *path, const char *what);
