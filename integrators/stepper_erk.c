@@ -136,8 +136,17 @@ static int configure(const selm_scene *sc, selm_system *sys, erk_content *c,
         "\"%s\" is not an ARKODE ERK table (e.g. ARK324L2SA_ERK_4_2_3, "
         "DORMAND_PRINCE_7_4_5)",
         t);
-  int rc = c->fixed && sc->integrator.stability_check ? check_stability(sc, sys, B, name)
-                                                      : SELM_OK;
+  /* adaptive steps need the embedding's error estimate (ARKODE would refuse only at
+   * the first step, after the output was created) */
+  int rc = !c->fixed && !B->d
+               ? selm_scene_error(sc, "integrator.table",
+                                  "%s has no embedded method, so it cannot take adaptive "
+                                  "steps (rtol, atol): give integrator.step, or a table "
+                                  "with an embedding (e.g. DORMAND_PRINCE_7_4_5)",
+                                  t)
+           : c->fixed && sc->integrator.stability_check
+               ? check_stability(sc, sys, B, name)
+               : SELM_OK;
   if (rc) {
     ARKodeButcherTable_Free(B);
     return rc;
