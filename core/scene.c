@@ -29,6 +29,18 @@ static int positive(const selm_ynode *map, const char *key, double x) {
   return x > 0 ? SELM_OK : selm_yaml_error(map, key, "must be positive (got %g)", x);
 }
 
+/* A cadence (rows, snapshots, checkpoints) of at most 1e9 events over the run, as a
+ * run's fixed steps: an adaptive run stops at each, and one too close to the last
+ * cannot be told from it in floating point (every: 1e-300 failed at the first stop). */
+static int cadence_count(const selm_ynode *map, const char *key, double every,
+                         double duration) {
+  return duration / every <= 1e9
+             ? SELM_OK
+             : selm_yaml_error(map, key,
+                               "%g is %.3g times over the run (%g), more than 1e9", every,
+                               duration / every, duration);
+}
+
 static int parse_units(const selm_ynode *root, selm_scene *s) {
   char *name = NULL;
   int rc = selm_yaml_string(root, "units", &name);
@@ -178,6 +190,7 @@ static int parse_checkpoint(const selm_ynode *root, selm_scene *s) {
   if (rc) return rc;
   NEED(&ck, "every", selm_yaml_double(&ck, "every", &s->checkpoint.every));
   SELM_YAML_TRY(positive(&ck, "every", s->checkpoint.every));
+  SELM_YAML_TRY(cadence_count(&ck, "every", s->checkpoint.every, s->duration));
   if (s->integrator.step > 0 && !is_multiple(s->checkpoint.every, s->integrator.step))
     return selm_yaml_error(&ck, "every", "%g is not a whole number of fixed steps of %g",
                            s->checkpoint.every, s->integrator.step);
@@ -397,6 +410,7 @@ static int parse_output(const selm_ynode *root, selm_scene *s) {
     if (val[i] > s->duration * (1 + 1e-12))
       return selm_yaml_error(&o, which[i], "%g is longer than the run (%g)", val[i],
                              s->duration);
+    SELM_YAML_TRY(cadence_count(&o, which[i], val[i], s->duration));
     if (h > 0 && have && selm_yaml_has(&o, which[i]) && !is_multiple(val[i], h))
       return selm_yaml_error(&o, which[i],
                              "%g is not a whole number of fixed steps of %g", val[i], h);
