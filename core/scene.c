@@ -742,6 +742,15 @@ static int parse_coupling(const selm_ynode *root, selm_scene *s) {
   long w = 1;
   SELM_YAML_TRY(selm_yaml_long(&c, "kernel_width", 1, 4, &w));
   s->kernel_width = (int)w;
+  /* a support wider than the box wraps onto itself: the periodic sum of the kernel
+   * flattens towards a uniform force, which the held k = 0 mode cancels */
+  const int nmin = s->n[0] < s->n[1] ? (s->n[0] < s->n[2] ? s->n[0] : s->n[2])
+                                     : (s->n[1] < s->n[2] ? s->n[1] : s->n[2]);
+  if (4 * w > nmin)
+    return selm_yaml_error(&c, "kernel_width",
+                           "%ld spans %ld nodes, more than the grid's %d in its smallest "
+                           "direction",
+                           w, 4 * w, nmin);
   return SELM_OK;
 }
 
