@@ -19,9 +19,16 @@
 
 enum { PATH_CAP = 4096 };
 
-typedef enum { POINT_NEW, POINT_KEEP, POINT_RESUME, POINT_RESTART } point_action;
+typedef enum {
+  POINT_NEW,
+  POINT_KEEP,
+  POINT_KEEP_FAILED,
+  POINT_RESUME,
+  POINT_RESTART
+} point_action;
 
-static const char *action_name[] = {"run", "kept (done earlier)", "resumed", "restarted"};
+static const char *action_name[] = {"run", "kept (done earlier)", "kept (failed earlier)",
+                                    "resumed", "restarted"};
 
 /* <scene stem>_sweep in the current directory. */
 static void default_directory(const char *scene_path, char *dir, size_t cap) {
@@ -180,8 +187,10 @@ static int classify(const selm_scene *pt, const char *out, bool force,
   if (!rc) {
     /* done: completed, or a numerical failure, which would fail again ("error: ..."
      * points, an I/O failure say, are continued) */
-    if (have_out && (!strcmp(status, "completed") || !strncmp(status, "failed", 6)))
+    if (have_out && !strcmp(status, "completed"))
       *act = POINT_KEEP;
+    else if (have_out && !strncmp(status, "failed", 6))
+      *act = POINT_KEEP_FAILED;
     else
       *act = have_ckpt ? POINT_RESUME : POINT_RESTART;
   }
@@ -436,8 +445,9 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
     if (!opt->quiet)
       fprintf(stderr, "selm sweep: point %d/%d, %s = %s: %s\n", i + 1, n,
               base->sweep.parameter, value, action_name[acts[i]]);
-    if (acts[i] == POINT_KEEP) {
+    if (acts[i] == POINT_KEEP || acts[i] == POINT_KEEP_FAILED) {
       st.kept++;
+      st.failed += acts[i] == POINT_KEEP_FAILED;
       continue;
     }
     selm_run_stats run;
@@ -450,7 +460,7 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
       fprintf(stderr, "selm sweep: point %d/%d (%s): warning: %s\n", i + 1, n, outs[i],
               warning);
     if (rc == SELM_ENUMERIC) { /* the point's output says why; the sweep goes on */
-      if (!opt->quiet) fprintf(stderr, "selm sweep: %s\n", selm_last_error());
+      fprintf(stderr, "selm sweep: point %d/%d: %s\n", i + 1, n, selm_last_error());
       st.failed++;
       rc = SELM_OK;
     } else if (!rc) {
@@ -474,6 +484,12 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
             "summary in %s/summary.h5 and %s/summary.csv\n",
             n, st.kept, st.resumed, st.ran, st.failed, rc ? ", 1 interrupted" : "", dir,
             dir);
+  /* the sweep went on past its failed points, but did not succeed */
+  if (!rc && st.failed)
+    rc = selm_fail(SELM_ENUMERIC,
+                   "%d of %d sweep points failed (their outputs say why: /status); the "
+                   "summary has NaN for them",
+                   st.failed, n);
   for (int i = 0; i < n; i++) {
     if (pts) selm_scene_free(&pts[i]);
     if (outs) free(outs[i]);

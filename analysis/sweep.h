@@ -36,7 +36,8 @@ typedef struct {
   int kept;    /* done by an earlier run of the sweep */
   int resumed; /* continued from a checkpoint */
   int ran;     /* run from the start */
-  int failed;  /* numerical failures in this run (the sweep goes on) */
+  int failed;  /* points whose output is failed, in this run or kept (the sweep goes
+                * on past them, and then returns SELM_ENUMERIC) */
 } selm_sweep_stats;
 
 /* Parse and build every point as selm_sweep_run does first, run nothing (selm check
@@ -44,7 +45,8 @@ typedef struct {
 int selm_sweep_check(const selm_scene *base);
 
 /* Run the sweep; SELM_EINTR when stopped by a signal (the summary then lists what is
- * done), SELM_EINVAL for an invalid point. stats may be NULL. */
+ * done), SELM_EINVAL for an invalid point, SELM_ENUMERIC when every point was run or
+ * kept but some failed (the summary is written). stats may be NULL. */
 int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
                    selm_sweep_stats *stats);
 

@@ -131,3 +131,26 @@ set +e; "$selm" sweep "$scene" -o old -q 2> old.txt; code=$?; set -e
 [ $code -ne 0 ] && grep -q "old/point_000.h5 was written by an earlier selm" old.txt ||
   fail "an earlier version's point was kept (exit $code): $(cat old.txt)"
 echo "an earlier version's point is refused: $(cat old.txt)"
+
+# A point that fails numerically: the sweep goes on, says so even with -q, writes
+# the summary, and exits 3; a re-run keeps the failed point and exits 3 again.
+cat > fails.yaml <<EOS
+units: reduced
+grid: {N: 16, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 0
+integrator: {method: imex, step: 0.05}
+run: {duration: 1}
+structures: [{type: file, path: $here/../data/fene_pulled.yaml}]
+fft: {planner: estimate}
+sweep: {parameter: run.duration, values: [0.5, 1]}
+EOS
+for pass in 1 2; do
+  set +e; "$selm" sweep fails.yaml -o fails -q 2> fails.txt; code=$?; set -e
+  [ $code -eq 3 ] || fail "a sweep with a failed point exited $code (pass $pass): $(cat fails.txt)"
+  grep -q "1 of 2 sweep points failed" fails.txt ||
+    fail "the failed point is not reported with -q (pass $pass): $(cat fails.txt)"
+done
+grep -q '^0,0.5,1,"completed"' fails/summary.csv && grep -q '^1,1,0,"failed: FENE' fails/summary.csv ||
+  fail "the summary of a sweep with a failed point: $(cat fails/summary.csv)"
+echo "a failed point: exit 3, reported with -q, summary written: $(head -1 fails.txt)"
