@@ -328,6 +328,15 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   if (fixed) {
     SELM_YAML_TRY(selm_yaml_double(&in, "step", &s->integrator.step));
     SELM_YAML_TRY(positive(&in, "step", s->integrator.step));
+    /* a fixed step is split at every remap inside it (docs/output-format.md): a strain
+     * of 1e8 per step was 1e8 sub-steps in one step, which no signal could stop */
+    const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
+    if (ds > 1)
+      return selm_yaml_error(
+          &in, "step",
+          "the strain per step, max |rate| * step = %g, exceeds 1 (more "
+          "than one remap per step); use step <= %g",
+          ds, s->integrator.step / ds);
   } else {
     SELM_YAML_TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
     if (!(s->integrator.rtol > 0 && s->integrator.rtol < 1))
