@@ -911,9 +911,12 @@ int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene
   }
   memcpy(s->text, text, len);
   s->text[len] = '\0';
-  if (strlen(s->text) != len) {
+  const size_t nul = strlen(s->text);
+  if (nul != len) {
+    int line = 1;
+    for (size_t i = 0; i < nul; i++) line += s->text[i] == '\n';
     selm_scene_free(s);
-    return selm_fail(SELM_EINVAL, "%s:1: the scene contains a NUL byte", label);
+    return selm_fail(SELM_EINVAL, "%s:%d: the scene contains a NUL byte", label, line);
   }
   selm_yaml y;
   int rc = selm_yaml_open(&y, s->file, s->text, len);

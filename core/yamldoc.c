@@ -91,12 +91,21 @@ static int index_characters(selm_yaml *y) {
   return SELM_OK;
 }
 
-static int syntax_error(const char *label, const yaml_parser_t *parser,
+/* The line of a parser error: the reader's (invalid UTF-8, a control character)
+ * carry a byte offset, not a mark. */
+static int error_line(const selm_yaml *y, const yaml_parser_t *parser) {
+  if (parser->error != YAML_READER_ERROR) return (int)parser->problem_mark.line + 1;
+  int line = 1;
+  for (size_t i = 0; i < parser->problem_offset && i < y->len; i++)
+    line += y->text[i] == '\n';
+  return line;
+}
+
+static int syntax_error(const selm_yaml *y, const yaml_parser_t *parser,
                         const char *where) {
-  return selm_fail(SELM_EINVAL, "%s:%d: YAML syntax error%s: %s%s%s", label,
-                   (int)parser->problem_mark.line + 1, where,
-                   parser->problem ? parser->problem : "?", parser->context ? " " : "",
-                   parser->context ? parser->context : "");
+  return selm_fail(SELM_EINVAL, "%s:%d: YAML syntax error%s: %s%s%s", y->file,
+                   error_line(y, parser), where, parser->problem ? parser->problem : "?",
+                   parser->context ? " " : "", parser->context ? parser->context : "");
 }
 
 int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len) {
@@ -117,7 +126,7 @@ int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len
   yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
   int rc = SELM_OK;
   if (!yaml_parser_load(&parser, &y->doc)) {
-    rc = syntax_error(label, &parser, "");
+    rc = syntax_error(y, &parser, "");
   } else {
     y->loaded = true;
     yaml_document_t second;
@@ -126,7 +135,7 @@ int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len
     } else if (!yaml_parser_load(&parser, &second)) {
       /* what follows the first document must parse too (a broken second one is not
        * "no second document") */
-      rc = syntax_error(label, &parser, " after the scene's document");
+      rc = syntax_error(y, &parser, " after the scene's document");
     } else {
       const yaml_node_t *r2 = yaml_document_get_root_node(&second);
       if (r2)
