@@ -10,6 +10,7 @@
  * Exit codes: 0 success, 1 runtime error, 2 invalid scene or usage, 3 numerical
  * failure (the output then ends with the last good state), 130 interrupted by a
  * signal (the state went to a checkpoint). */
+#include <math.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -148,8 +149,9 @@ static int parse_args(int argc, char **argv, bool want_scene, const char *what,
     if (!strcmp(s, "--transient")) {
       char *end = NULL;
       if (++i < argc) a->transient = strtod(argv[i], &end);
-      if (i >= argc || end == argv[i] || *end || !(a->transient >= 0)) {
-        fprintf(stderr, "selm: --transient needs a time >= 0\n");
+      if (i >= argc || end == argv[i] || *end ||
+          !(a->transient >= 0 && isfinite(a->transient))) {
+        fprintf(stderr, "selm: --transient needs a finite time >= 0\n");
         return EXIT_USAGE;
       }
       continue;

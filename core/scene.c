@@ -74,15 +74,20 @@ static int parse_grid(const selm_ynode *root, selm_scene *s) {
     SELM_YAML_TRY(selm_yaml_item_long(&nn, 4, 4096, &v));
     s->n[0] = s->n[1] = s->n[2] = (int)v;
   }
-  /* The transforms' work arrays alone take 48 bytes a node (three real components
-   * and their half spectra): a grid that cannot fit is refused before any work. */
-  const double nodes = (double)s->n[0] * s->n[1] * s->n[2], need = 48.0 * nodes;
+  /* A grid that cannot fit is refused before any work (SUNDIALS 6.4 does not survive
+   * a failed allocation of its work vectors). The figures are lower bounds of the
+   * heap a simulation allocates, measured by bench_regimes (heap_B_per_pt): the
+   * overdamped regime's transforms, 48 bytes a node, and the fluctuating regime's
+   * state and integrator work vectors besides, 347 to 449 for ARKStep. */
+  const double per_node = s->overdamped ? 48.0 : 300.0;
+  const double nodes = (double)s->n[0] * s->n[1] * s->n[2], need = per_node * nodes;
   const double have = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGE_SIZE);
   if (have > 0 && need > have)
     return selm_yaml_error(&g, "N",
-                           "a %d x %d x %d grid needs more than %.3g GiB (48 bytes a "
-                           "node for its transforms alone); this machine has %.3g GiB",
-                           s->n[0], s->n[1], s->n[2], need / 0x1p30, have / 0x1p30);
+                           "a %d x %d x %d grid needs more than %.3g GiB (at least %.0f "
+                           "bytes a node in the %s regime); this machine has %.3g GiB",
+                           s->n[0], s->n[1], s->n[2], need / 0x1p30, per_node,
+                           s->overdamped ? "overdamped" : "fluctuating", have / 0x1p30);
   NEED(&g, "dx", selm_yaml_double(&g, "dx", &s->dx));
   return positive(&g, "dx", s->dx);
 }

@@ -413,8 +413,11 @@ int selm_yaml_item_long(const selm_ynode *v, long lo, long hi, long *out) {
   char *end;
   errno = 0;
   long x = strtol(s, &end, 10);
-  if (end == s || *end || errno == ERANGE)
+  if (end == s || *end)
     return fail_at(v->y, line_of(v->node), v->path, "\"%s\" is not an integer", s);
+  if (errno == ERANGE) /* an integer, but beyond a long */
+    return fail_at(v->y, line_of(v->node), v->path, "%s is out of range [%ld, %ld]", s,
+                   lo, hi);
   if (x < lo || x > hi)
     return fail_at(v->y, line_of(v->node), v->path, "%ld is out of range [%ld, %ld]", x,
                    lo, hi);

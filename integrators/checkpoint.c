@@ -17,7 +17,9 @@ typedef struct {
   double value;
 } fp_entry;
 
-enum { FP_ENTRIES = 26 };
+/* The last FP_LATER entries were added later: compared where present (older
+ * checkpoints lack them). */
+enum { FP_ENTRIES = 30, FP_LATER = 4 };
 
 /* FNV-1a over n bytes, continuing from h. */
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
@@ -77,6 +79,14 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
       /* the height where U vanishes (fluid.h): 0; mid-box in earlier versions, whose
        * checkpoints hold particles moved with another background */
       {"background.zero_height", 0.0},
+      /* the integrator's settings that change its steps: a continuation at other
+       * tolerances is another run (the output's /integrator would misreport it) */
+      {"integrator.rtol", sc->integrator.rtol},
+      {"integrator.atol", sc->integrator.atol},
+      {"integrator.max_order",
+       sc->integrator.method == SELM_METHOD_CVODE ? sc->integrator.max_order : 0},
+      {"integrator.stage_solver",
+       sc->integrator.method == SELM_METHOD_IMEX ? sc->integrator.stage_solver : 0},
   };
   memcpy(fp, v, sizeof v);
 }
@@ -206,8 +216,16 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
   const char *g = "/checkpoint";
   fp_entry fp[FP_ENTRIES];
   fingerprint(sim, fp);
+  if (!selm_h5_exists(f, "/checkpoint") && selm_h5_exists(f, "/timeseries"))
+    return selm_fail(SELM_EINVAL,
+                     "%s: is a run's output, not a checkpoint: resume from the run's "
+                     "checkpoint (%s.ckpt unless checkpoint.file named another)",
+                     path, path);
   for (int i = 0; i < FP_ENTRIES; i++) {
     double have;
+    if (i >= FP_ENTRIES - FP_LATER &&
+        !selm_h5_attr_exists(f, "/checkpoint/fingerprint", fp[i].key))
+      continue;
     if (selm_h5_read_attr_double(f, "/checkpoint/fingerprint", fp[i].key, &have))
       return selm_fail(
           SELM_EINVAL,

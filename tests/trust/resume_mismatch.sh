@@ -37,3 +37,36 @@ set +e; "$selm" run "$name" -o out.h5 -q --resume old.ckpt 2> err3.txt; code=$?;
 echo "refused: $(cat err1.txt)"
 echo "refused: $(cat err2.txt)"
 echo "refused: $(cat err3.txt)"
+
+# The integrator's settings: an adaptive run's checkpoint is not continued at other
+# tolerances (nor max_order, stage_solver: compared the same way); one written before
+# they were stored is continued.
+cat > tol.yaml <<'EOF2'
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 0
+shear: {protocol: steady, rate: 0.3}
+integrator: {method: imex, rtol: 1.0e-6, atol: 1.0e-9}
+initial: {type: modes, modes: [{m: [1, 0, 1], amplitude: [0.1, 0, -0.1]}]}
+run: {duration: 1}
+checkpoint: {every: 0.5}
+fft: {planner: estimate}
+EOF2
+"$selm" run tol.yaml -o tol.h5 -q
+sed 's/rtol: 1.0e-6/rtol: 1.0e-5/; s/duration: 1}/duration: 2}/' tol.yaml > tol2.yaml
+set +e; "$selm" run tol2.yaml -o tol.h5 -q --resume tol.h5.ckpt 2> err4.txt; code=$?; set -e
+[ $code -eq 2 ] && grep -q "integrator.rtol: is 1.0000000000000001e-05 here but 9.9999999999999995e-07" err4.txt ||
+  fail "other tolerances were accepted (exit $code): $(cat err4.txt)"
+echo "refused: $(cat err4.txt)"
+cp tol.h5.ckpt older.ckpt
+/usr/bin/python3 -c 'import h5py, sys
+with h5py.File(sys.argv[1], "r+") as f:
+    a = f["/checkpoint/fingerprint"].attrs
+    for k in ("integrator.rtol", "integrator.atol", "integrator.max_order",
+              "integrator.stage_solver"):
+        del a[k]' older.ckpt
+sed 's/duration: 1}/duration: 2}/' tol.yaml > tol3.yaml
+"$selm" run tol3.yaml -o older.h5 -q --resume older.ckpt ||
+  fail "a checkpoint without the integrator's settings was refused"
+echo "continued: a checkpoint without the integrator's settings"
