@@ -334,14 +334,15 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
     SELM_YAML_TRY(selm_yaml_double(&in, "step", &s->integrator.step));
     SELM_YAML_TRY(positive(&in, "step", s->integrator.step));
     /* a fixed step is split at every remap inside it (docs/output-format.md): a strain
-     * of 1e8 per step was 1e8 sub-steps in one step, which no signal could stop */
+     * of 1e8 per step was 1e8 sub-steps in one step, which no signal could stop; a few
+     * remaps a step are supported (test_shear_remaps takes 1.5) */
     const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
-    if (ds > 1)
+    if (ds > 4)
       return selm_yaml_error(
           &in, "step",
-          "the strain per step, max |rate| * step = %g, exceeds 1 (more "
-          "than one remap per step); use step <= %g",
-          ds, s->integrator.step / ds);
+          "the strain per step, max |rate| * step = %g, exceeds 4 (more "
+          "than four remaps in a step); use step <= %g",
+          ds, 4 * s->integrator.step / ds);
   } else {
     SELM_YAML_TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
     if (!(s->integrator.rtol > 0 && s->integrator.rtol < 1))

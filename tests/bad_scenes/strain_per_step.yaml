@@ -1,5 +1,5 @@
 # expect: 8 integrator.step
-# expect-text: the strain per step, max |rate| * step = 1e+08, exceeds 1
+# expect-text: the strain per step, max |rate| * step = 1e+08, exceeds 4
 units: reduced
 grid: {N: 8, dx: 1}
 fluid: {viscosity: 1, density: 1}
