@@ -264,6 +264,8 @@ static int check_scene(selm_scene *sc, const char *path) {
   char stiff[512];
   if (!rc && selm_sim_stiffness_warning(&sim, stiff, sizeof stiff))
     fprintf(stderr, "selm: warning: %s\n", stiff);
+  if (!rc && selm_run_bond_warning_now(&sim, stiff, sizeof stiff))
+    fprintf(stderr, "selm: warning: at the start, %s\n", stiff);
   selm_sim_free(&sim);
   if (rc) {
     fprintf(stderr, "selm: %s\n", selm_last_error());

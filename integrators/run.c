@@ -113,6 +113,17 @@ bool selm_run_bond_warning(double near_fraction, double reach, char *buf, size_t
   return true;
 }
 
+bool selm_run_bond_warning_now(selm_sim *sim, char *buf, size_t size) {
+  long near = 0, seen = 0;
+  const double reach =
+      sim->have_structures
+          ? selm_structures_bond_reach(
+                &sim->structures, &sim->fluid.lat, selm_fluid_strain(&sim->fluid, sim->t),
+                selm_sim_positions(sim), SELM_BOND_REACH_NEAR, &near, &seen)
+          : 0;
+  return selm_run_bond_warning(seen ? (double)near / (double)seen : 0, reach, buf, size);
+}
+
 int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *out) {
   const char *path = opt->output ? opt->output : sc->output.file;
   /* A resumed run continues the earlier output (PATH, or PATH.part after a kill)

@@ -13,6 +13,7 @@
 #include <stdbool.h>
 
 #include "scene.h"
+#include "sim.h"
 #include "stepper.h"
 
 typedef struct {
@@ -66,6 +67,10 @@ int selm_run_check_scene_files(const selm_scene *scene);
  * "" and false when there were none: such a bond may be taken by its other image, which
  * falsifies its force and the stress. One text for selm run, sweep and rheology. */
 bool selm_run_bond_warning(double near_fraction, double reach, char *buf, size_t size);
+
+/* The same warning for the bonds of sim's current state (selm check: a structure that
+ * does not fit the box is flagged before a run). */
+bool selm_run_bond_warning_now(selm_sim *sim, char *buf, size_t size);
 
 /* Run the scene. stats may be NULL. Returns SELM_OK, SELM_EINVAL for a scene that
  * cannot be built (nothing written), SELM_ENUMERIC for a numerical failure (output

@@ -51,7 +51,11 @@ void selm_splitting_free(selm_splitting *sp) {
 }
 
 /* fdt: sqrt(C0 (1 - R^2)), R the step's stability function with the mode's rate at
- * each stage time. */
+ * each stage time. A mode with |R| > 1 (an explicit table past its stability limit,
+ * run with stability_check: false) has no equilibrium; it gets sqrt(C0 (R^2 - 1)),
+ * so that it grows from the noise as the instability makes it (with no noise a mode
+ * that starts at 0 stayed there, and the run ended quietly with the wrong
+ * equilibrium). */
 static void fdt_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
   const selm_splitting *sp = ctx;
   const selm_fluid *f = sp->fluid;
@@ -62,7 +66,7 @@ static void fdt_amplitude(const selm_mode_row *r, int len, void *ctx, double *a)
     for (int i = 0; i < sp->table->stages; i++)
       z[i] = hnu * selm_symbol_laplacian(&f->sym, m, sp->stage_strain[i]);
     const double R = selm_butcher_stability(sp->table, z);
-    a[m2] = sqrt(sp->th.C0 * fmax(0.0, 1.0 - R * R));
+    a[m2] = sqrt(sp->th.C0 * fabs(1.0 - R * R));
   }
 }
 

@@ -5,7 +5,8 @@
 # moduli are then the response to the imposed strain, not material moduli); selm
 # run's, when bonds come within 10% of half the box (the structure meets its own
 # periodic images); selm check's and run's, when a fixed step is too long for the
-# structures' stiffest mode.
+# structures' stiffest mode; selm check's, when a structure does not fit the box at
+# the start. And an unstable fdt run (stability_check: false) shows its instability.
 #   warnings.sh SELM
 set -euo pipefail
 selm=$1
@@ -122,3 +123,42 @@ grep -q "warning: the structures' stiffest mode" run.txt ||
 "$selm" check softbond.yaml > /dev/null 2> check_soft.txt
 ! grep -q "warning" check_soft.txt || fail "a tenth of the stiffness warned: $(cat check_soft.txt)"
 echo "warned for a step too long for the bonds' stiffness, not for a tenth of it"
+
+# selm check warns of a structure that does not fit the box before any run (a vesicle
+# of diameter 100 in a box of 8), and not of one that does
+cat > bigves.yaml <<'EOT'
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 0
+integrator: {method: imex, step: 0.1}
+run: {duration: 1}
+structures: [{type: vesicle, diameter: 100, level: 1, K_stretch: 1, K_bend: 1}]
+fft: {planner: estimate}
+EOT
+sed 's/diameter: 100/diameter: 3/' bigves.yaml > smallves.yaml
+"$selm" check bigves.yaml > /dev/null 2> big.txt
+grep -q "warning: at the start, 100% of the bond samples .* came within 10% of half the box" big.txt ||
+  fail "selm check did not warn of a vesicle larger than the box: $(cat big.txt)"
+"$selm" check smallves.yaml > /dev/null 2> small.txt
+! grep -q "warning" small.txt || fail "selm check warned of a small vesicle: $(cat small.txt)"
+echo "selm check warned of a vesicle larger than the box, not of a small one"
+
+# fdt past an explicit table's stability limit (stability_check: false): the unstable
+# modes grow from the noise until the run stops at the overflow, with its diagnostic
+# (they were given no noise, and the run from rest completed quietly)
+cat > fdt_unstable.yaml <<'EOT'
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 1
+noise: {scheme: fdt, seed: 3}
+integrator: {method: erk, step: 1, stability_check: false}
+run: {duration: 400}
+output: {every: 20}
+fft: {planner: estimate}
+EOT
+set +e; "$selm" run fdt_unstable.yaml -o fdt_unstable.h5 -q 2> fdt.txt; code=$?; set -e
+[ $code -eq 3 ] && grep -q "is not finite" fdt.txt ||
+  fail "an unstable fdt run did not stop at the overflow (exit $code): $(cat fdt.txt)"
+echo "an unstable fdt run stopped: $(cat fdt.txt)"
