@@ -31,6 +31,36 @@ void selm_sim_free(selm_sim *o) {
   memset(o, 0, sizeof *o);
 }
 
+/* A FENE bond may reach r0, and a gaussian_well bond r0 + its break distance: past
+ * half the box a dumbbell meets its own images, and in a structure that wraps around
+ * the box (selm_ix_mark_wrapping) its minimum image would jump to the other side (a
+ * well would then never break), so those lengths must stay below half the shortest
+ * side (with |strain| <= 1/2 the shortest image vector is the shortest side). The gel
+ * builder checks its links the same way, with the gel's own keys. */
+static int check_bond_reach(const selm_scene *sc, const selm_structures *st,
+                            const selm_lattice *lat) {
+  const double *L = lat->len, half = 0.5 * fmin(L[0], fmin(L[1], L[2]));
+  const selm_ix_list *fene = &st->ix[SELM_IX_FENE], *well = &st->ix[SELM_IX_WELL];
+  const selm_ix_list *lists[2] = {fene, well};
+  for (int k = 0; k < 2; k++) {
+    const selm_ix_list *l = lists[k];
+    const int np = selm_ix_nparams(l->kind);
+    for (size_t n = 0; n < l->n; n++) {
+      const double *p = l->par + (size_t)np * n;
+      const double reach = l == fene ? p[1] : p[1] + p[3];
+      if (reach >= half)
+        return selm_scene_error(
+            sc, sc->structures[st->owner[l->idx[2 * n]]].key,
+            "%s %g is not below half the box (%g): a bond stretched past half the box "
+            "would meet its own periodic images, or in a structure bonded across the "
+            "box's faces be taken by another image (enlarge grid.N or grid.dx)",
+            l == fene ? "FENE r0 =" : "a gaussian_well's break length r0 + break sigma =",
+            reach, half);
+    }
+  }
+  return SELM_OK;
+}
+
 static int build(const selm_scene *sc, double t0, selm_sim *o) {
   int rc;
   if (SUNContext_Create(NULL, &o->ctx))
@@ -48,21 +78,7 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
     o->have_structures = true;
     const double kT = sc->units.kB * sc->temperature;
     if ((rc = selm_build_structures(sc, &o->fluid.lat, kT, &o->structures))) return rc;
-    /* A FENE bond may reach r0: past half the box a dumbbell meets its own images, and
-     * in a structure that wraps around the box (selm_ix_mark_wrapping) its minimum
-     * image would jump to the other side, so r0 must stay below half the shortest
-     * side (with |strain| <= 1/2 the shortest image vector is the shortest side). */
-    const double *L = o->fluid.lat.len, half = 0.5 * fmin(L[0], fmin(L[1], L[2]));
-    const selm_ix_list *fene = &o->structures.ix[SELM_IX_FENE];
-    for (size_t n = 0; n < fene->n; n++)
-      if (fene->par[2 * n + 1] >= half)
-        return selm_scene_error(
-            sc, sc->structures[o->structures.owner[fene->idx[2 * n]]].key,
-            "FENE r0 = %g is not below half the box (%g): a bond stretched past half "
-            "the box would meet its own periodic images, or in a structure bonded "
-            "across the box's faces be taken by another image (enlarge grid.N or "
-            "grid.dx)",
-            fene->par[2 * n + 1], half);
+    if ((rc = check_bond_reach(sc, &o->structures, &o->fluid.lat))) return rc;
     /* A FENE bond at r >= r0 has no force: such a start is the scene's error. */
     selm_ix_violation v = {0};
     if (selm_structures_check(&o->structures, &o->fluid.lat,
