@@ -189,6 +189,12 @@ static int file_interaction(const selm_ynode *it, long first, long np,
       selm_yaml_seq_item(&t, (size_t)k, &v);
       SELM_YAML_TRY(selm_yaml_item_long(&v, 0, np - 1, &idx));
       m[k] = (int)(first + idx);
+      for (int j = 0; j < k; j++) /* a bond of a particle to itself has no direction */
+        if (m[j] == m[k])
+          return selm_yaml_error(&t, NULL,
+                                 "a %s interaction joins distinct particles: %ld is "
+                                 "listed twice",
+                                 selm_ix_name(kind), idx);
     }
     if (selm_ix_list_add(&s->ix[kind], m, p))
       return selm_fail(SELM_ENOMEM, "out of memory");

@@ -9,6 +9,8 @@
 #   # expect: LINE KEY.PATH        (KEY.PATH "-" for messages about the whole file,
 #                                  which read "FILE:LINE: reason")
 #   # expect-text: SUBSTRING       (optional; must also appear on stderr)
+#   # expect-in: FILE              (optional; the error is in this structure file, as
+#                                  the scene names it, not in the scene)
 set -euo pipefail
 
 if [[ $# -ne 2 ]]; then
@@ -40,10 +42,12 @@ for scene in "${scenes[@]}"; do
   line=${BASH_REMATCH[1]}
   key=${BASH_REMATCH[2]}
   text=$(sed -n 's/^# expect-text: //p' "$scene" | head -n 1)
+  where=$(sed -n 's/^# expect-in: //p' "$scene" | head -n 1) # a structure file's error
+  where=${where:-$scene}
   if [[ "$key" == "-" ]]; then
-    want="$scene:$line: "
+    want="$where:$line: "
   else
-    want="$scene:$line: $key: "
+    want="$where:$line: $key: "
   fi
 
   work="$tmp/$name.d"
