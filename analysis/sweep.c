@@ -446,8 +446,8 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
       fprintf(stderr, "selm sweep: point %d/%d, %s = %s: %s\n", i + 1, n,
               base->sweep.parameter, value, action_name[acts[i]]);
     if (acts[i] == POINT_KEEP || acts[i] == POINT_KEEP_FAILED) {
-      st.kept++;
-      st.failed += acts[i] == POINT_KEEP_FAILED;
+      /* the closing line's counts add up to the points: a kept failed point is failed */
+      acts[i] == POINT_KEEP ? st.kept++ : st.failed++;
       continue;
     }
     selm_run_stats run;

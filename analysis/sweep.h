@@ -33,7 +33,7 @@ typedef struct {
 
 typedef struct {
   int points;
-  int kept;    /* done by an earlier run of the sweep */
+  int kept;    /* completed by an earlier run of the sweep */
   int resumed; /* continued from a checkpoint */
   int ran;     /* run from the start */
   int failed;  /* points whose output is failed, in this run or kept (the sweep goes

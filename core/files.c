@@ -17,8 +17,11 @@ int selm_file_read(const char *path, const char *what, char **text, size_t *len)
   if (!fp)
     return selm_fail(SELM_EINVAL, "%s: cannot open %s: %s", path, what, strerror(errno));
   struct stat st;
+  /* a terminal is read (a scene typed or pasted into selm check /dev/stdin, ended by
+   * ^D); other devices would not end (/dev/zero) */
   if (fstat(fileno(fp), &st) == 0 &&
-      (S_ISDIR(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))) {
+      (S_ISDIR(st.st_mode) || (S_ISCHR(st.st_mode) && !isatty(fileno(fp))) ||
+       S_ISBLK(st.st_mode))) {
     fclose(fp);
     return selm_fail(SELM_EINVAL, "%s: cannot read %s: it is a %s", path, what,
                      S_ISDIR(st.st_mode) ? "directory" : "device");
@@ -28,7 +31,7 @@ int selm_file_read(const char *path, const char *what, char **text, size_t *len)
   char *buf = NULL;
   size_t n = 0, cap = 0;
   for (;;) {
-    if (n >= SELM_FILE_READ_MAX) {
+    if (n > SELM_FILE_READ_MAX) {
       free(buf);
       fclose(fp);
       return selm_fail(SELM_EINVAL, "%s: cannot read %s: it is longer than %d MiB", path,
@@ -87,15 +90,18 @@ bool selm_file_same(const char *a, const char *b) {
 
 int selm_file_check_writable(const char *path, const char *what) {
   struct stat st;
-  /* a link would be replaced, not written through: FILE.part is renamed to FILE */
+  /* A link would be replaced (FILE.part is renamed to FILE), or written through (a
+   * link left at FILE.part), neither what its owner meant. */
   if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
     char target[PATH_MAX];
-    return selm_fail(SELM_EINVAL,
-                     "%s: %s cannot be a symbolic link (the file is written to a "
-                     "temporary file and renamed to this name, which would replace the "
-                     "link); name its target%s%s",
-                     path, what, realpath(path, target) ? ", " : "",
-                     realpath(path, target) ? target : "");
+    const ssize_t n = readlink(path, target, sizeof target - 1);
+    target[n > 0 ? n : 0] = '\0';
+    return selm_fail(
+        SELM_EINVAL,
+        "%s: %s cannot be a symbolic link (to %s): selm writes FILE.part and "
+        "renames it to FILE, which would write through or replace the link; "
+        "remove the link, or give the path of the file it names",
+        path, what, n > 0 ? target : "?");
   }
   if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
     return selm_fail(SELM_EINVAL, "%s: %s cannot be %s; it must be a regular file", path,

@@ -333,9 +333,10 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   if (fixed) {
     SELM_YAML_TRY(selm_yaml_double(&in, "step", &s->integrator.step));
     SELM_YAML_TRY(positive(&in, "step", s->integrator.step));
-    /* a fixed step is split at every remap inside it (docs/output-format.md): a strain
-     * of 1e8 per step was 1e8 sub-steps in one step, which no signal could stop; a few
-     * remaps a step are supported (test_shear_remaps takes 1.5) */
+    /* at T = 0 a fixed step is split at every remap inside it (docs/output-format.md;
+     * at T > 0 it remaps once at its end): a strain of 1e8 per step was 1e8 sub-steps
+     * in one step, which no signal could stop; a few remaps a step are supported
+     * (test_shear_remaps takes 1.5) */
     const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
     if (ds > 4)
       return selm_yaml_error(
@@ -919,8 +920,7 @@ int selm_scene_parse(const char *label, const char *text, size_t len, selm_scene
   s->text[len] = '\0';
   const size_t nul = strlen(s->text);
   if (nul != len) {
-    int line = 1;
-    for (size_t i = 0; i < nul; i++) line += s->text[i] == '\n';
+    const int line = selm_yaml_line_at(s->text, len, nul);
     selm_scene_free(s);
     return selm_fail(SELM_EINVAL, "%s:%d: the scene contains a NUL byte", label, line);
   }

@@ -93,12 +93,16 @@ static int index_characters(selm_yaml *y) {
 
 /* The line of a parser error: the reader's (invalid UTF-8, a control character)
  * carry a byte offset, not a mark. */
-static int error_line(const selm_yaml *y, const yaml_parser_t *parser) {
-  if (parser->error != YAML_READER_ERROR) return (int)parser->problem_mark.line + 1;
+int selm_yaml_line_at(const char *text, size_t len, size_t offset) {
   int line = 1;
-  for (size_t i = 0; i < parser->problem_offset && i < y->len; i++)
-    line += y->text[i] == '\n';
+  for (size_t i = 0; i < offset && i < len; i++) line += text[i] == '\n';
   return line;
+}
+
+static int error_line(const selm_yaml *y, const yaml_parser_t *parser) {
+  return parser->error == YAML_READER_ERROR
+             ? selm_yaml_line_at(y->text, y->len, parser->problem_offset)
+             : (int)parser->problem_mark.line + 1;
 }
 
 static int syntax_error(const selm_yaml *y, const yaml_parser_t *parser,

@@ -35,6 +35,9 @@ typedef struct {
 } selm_ynode;
 
 int selm_yaml_open(selm_yaml *y, const char *label, const char *text, size_t len);
+
+/* The line (from 1) of byte offset in text (of len bytes). */
+int selm_yaml_line_at(const char *text, size_t len, size_t offset);
 void selm_yaml_close(selm_yaml *y);
 
 /* The root, which must be a mapping. */

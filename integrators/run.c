@@ -98,19 +98,25 @@ static int checkpoint(selm_record *rec, selm_sim *sim, const char *path, long *c
   return SELM_OK;
 }
 
-bool selm_run_bond_warning(double near_fraction, double reach, char *buf, size_t size) {
+/* The bond warning; samples says what near_fraction is a fraction of. */
+static bool bond_warning(const char *samples, double near_fraction, double reach,
+                         char *buf, size_t size) {
   if (!(near_fraction > 0)) {
     if (size) buf[0] = 0;
     return false;
   }
   snprintf(buf, size,
-           "%.3g%% of the bond samples (bonds x rows) came within 10%% of half the box "
-           "or beyond (largest reach %.3g half boxes): such a structure meets its own "
-           "periodic images, a finite-size effect on its motion and stress, and one "
-           "bonded across the box's faces is taken by another image past half the box "
-           "(enlarge the box; docs/structures.md)",
-           100 * near_fraction, reach);
+           "%.3g%% of %s within 10%% of half the box or beyond (largest reach %.3g half "
+           "boxes): such a structure meets its own periodic images, a finite-size effect "
+           "on its motion and stress, and one bonded across the box's faces is taken by "
+           "another image past half the box (enlarge the box; docs/structures.md)",
+           100 * near_fraction, samples, reach);
   return true;
+}
+
+bool selm_run_bond_warning(double near_fraction, double reach, char *buf, size_t size) {
+  return bond_warning("the bond samples (bonds x rows) came", near_fraction, reach, buf,
+                      size);
 }
 
 bool selm_run_bond_warning_now(selm_sim *sim, char *buf, size_t size) {
@@ -121,7 +127,8 @@ bool selm_run_bond_warning_now(selm_sim *sim, char *buf, size_t size) {
                 &sim->structures, &sim->fluid.lat, selm_fluid_strain(&sim->fluid, sim->t),
                 selm_sim_positions(sim), SELM_BOND_REACH_NEAR, &near, &seen)
           : 0;
-  return selm_run_bond_warning(seen ? (double)near / (double)seen : 0, reach, buf, size);
+  return bond_warning("the bonds reach", seen ? (double)near / (double)seen : 0, reach,
+                      buf, size);
 }
 
 int selm_run(const selm_scene *sc, const selm_run_options *opt, selm_run_stats *out) {

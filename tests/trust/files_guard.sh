@@ -46,7 +46,7 @@ refused "cannot be a device or special file" run s.yaml -o pipe --force
 [ -p pipe ] || fail "the pipe was replaced"
 # a symbolic link would be replaced by the rename of its .part: refused, link kept
 ln -s target.h5 link.h5
-refused "cannot be a symbolic link" run s.yaml -o link.h5 --force
+refused "cannot be a symbolic link (to target.h5)" run s.yaml -o link.h5 --force
 [ -L link.h5 ] && [ ! -e target.h5 ] && [ ! -e link.h5.part ] || fail "the link was touched"
 # a device is never read to its end (/dev/zero would exhaust the memory)
 refused "cannot read the scene file: it is a device" check /dev/zero

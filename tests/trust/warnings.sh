@@ -138,7 +138,7 @@ fft: {planner: estimate}
 EOT
 sed 's/diameter: 100/diameter: 3/' bigves.yaml > smallves.yaml
 "$selm" check bigves.yaml > /dev/null 2> big.txt
-grep -q "warning: at the start, 100% of the bond samples .* came within 10% of half the box" big.txt ||
+grep -q "warning: at the start, 100% of the bonds reach within 10% of half the box" big.txt ||
   fail "selm check did not warn of a vesicle larger than the box: $(cat big.txt)"
 "$selm" check smallves.yaml > /dev/null 2> small.txt
 ! grep -q "warning" small.txt || fail "selm check warned of a small vesicle: $(cat small.txt)"

@@ -96,7 +96,8 @@ static int discrete_exponent(void) {
           integrand g = {&protocols[p], &f.sym, md.m, branches[b], 0, mu / rho};
           const double q = quad(&g, t0, t1);
           const double e = selm_fluid_decay_exponent(&f, md.m, t1 - t0, m1, m2);
-          worst = fmax(worst, fabs(e - q) / q);
+          const double d = fabs(e - q) / q;
+          if (!(d <= worst)) worst = d; /* a NaN too */
         }
       }
     selm_fluid_free(&f);

@@ -99,7 +99,8 @@ static int check_rows(selm_fluid *f, double s, const double complex *wh) {
     for (int c = 0; c < 3; c++) {
       const double complex want =
           md.zero ? 0 : scale * (x[c * ns] - p * md.d[c]) / (-mu * md.lap);
-      err = fmax(err, cabs(u[md.idx + c * ns] - want));
+      const double d = cabs(u[md.idx + c * ns] - want);
+      if (!(d <= err)) err = d; /* a NaN too */
       big = fmax(big, cabs(want));
     }
   }
