@@ -52,7 +52,10 @@ int selm_h5_create(selm_h5 *h, const char *path, bool force) {
       H5Fcreate(h->part, force ? H5F_ACC_TRUNC : H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
   if (h->file < 0) {
     free_names(h);
-    return selm_fail(SELM_EIO, "%s.part: cannot create the output file", path);
+    return selm_fail(
+        SELM_EIO,
+        "%s.part: cannot create the file (HDF5 could not: no space or no permission?)",
+        path);
   }
   return SELM_OK;
 }
