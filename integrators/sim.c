@@ -31,6 +31,22 @@ void selm_sim_free(selm_sim *o) {
   memset(o, 0, sizeof *o);
 }
 
+/* Positions within 1e6 box lengths of the box: beyond, the position in the box (the
+ * kernel's weights) keeps fewer than 10 of a double's digits, and at 1e300 none (the
+ * run failed later with "too much accuracy requested"). */
+static int check_positions(const selm_scene *sc, const selm_structures *st,
+                           const selm_lattice *lat) {
+  for (size_t j = 0; j < st->np; j++)
+    for (int c = 0; c < 3; c++)
+      if (!(fabs(st->x0[3 * j + c]) <= 1e6 * lat->len[c]))
+        return selm_scene_error(sc, sc->structures[st->owner[j]].key,
+                                "particle %zu starts at (%g, %g, %g), more than 1e6 box "
+                                "lengths from the box: "
+                                "its place in the box would be lost to rounding",
+                                j, st->x0[3 * j], st->x0[3 * j + 1], st->x0[3 * j + 2]);
+  return SELM_OK;
+}
+
 /* A FENE bond may reach r0, and a gaussian_well bond r0 + its break distance: past
  * half the box a dumbbell meets its own images, and in a structure that wraps around
  * the box (selm_ix_mark_wrapping) its minimum image would jump to the other side (a
@@ -78,7 +94,9 @@ static int build(const selm_scene *sc, double t0, selm_sim *o) {
     o->have_structures = true;
     const double kT = sc->units.kB * sc->temperature;
     if ((rc = selm_build_structures(sc, &o->fluid.lat, kT, &o->structures))) return rc;
-    if ((rc = check_bond_reach(sc, &o->structures, &o->fluid.lat))) return rc;
+    if ((rc = check_positions(sc, &o->structures, &o->fluid.lat)) ||
+        (rc = check_bond_reach(sc, &o->structures, &o->fluid.lat)))
+      return rc;
     /* A FENE bond at r >= r0 has no force: such a start is the scene's error. */
     selm_ix_violation v = {0};
     if (selm_structures_check(&o->structures, &o->fluid.lat,
