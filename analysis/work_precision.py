@@ -55,7 +55,8 @@ What is measured (one row per run; stdout, and FILE with --csv):
 
   role, method, table          reference or run; the table as selm reports it
   step, rtol, atol             as given (atol as used)
-  status                       ok, unstable (refused), failed: ..., mismatch: ...
+  status                       ok, unstable (refused), strain per step (refused),
+                               no embedding (refused), failed: ..., mismatch: ...
   steps, step_attempts, error_test_failures, rhs_explicit, rhs_implicit,
   linear_solves, wall_seconds  /run_statistics (docs/output-format.md); note that
                                erk and cvode count each whole right-hand side
@@ -76,12 +77,14 @@ What is measured (one row per run; stdout, and FILE with --csv):
 
 An erk fixed step beyond the table's stability limit, which selm refuses (exit
 2, "is unstable at this step"), is reported as "unstable (refused)" with the
-largest stable step selm gives, and is not an error. The errors are against the
+largest stable step selm gives, and is not an error; so are a fixed step that
+strains the lattice by more than 4 ("strain per step (refused)") and adaptive erk
+on a table without an embedding ("no embedding (refused)"). The errors are against the
 reference, so they mean something only well above the reference's own error
 (check with a tighter reference) and observed orders only where both errors are
 well above it; at large steps they are in the pre-asymptotic range.
 
-Exit status: 0 when every run completed or was refused as unstable; 1 when a
+Exit status: 0 when every run completed or was refused as above; 1 when a
 run failed (exit 1 or 3 of selm) or could not be compared (the table is still
 printed, and the message goes to stderr); 2 for a usage error, a scene the
 harness refuses, or a configuration selm check rejects.
@@ -493,14 +496,24 @@ def last_message(stderr):
 
 UNSTABLE = re.compile(r"is unstable at this step")
 STABLE_STEP = re.compile(r"use step <= ([0-9.eE+-]+)")
+# steps selm refuses for what they are, reported as rows like an unstable step
+STEP_REFUSALS = ((re.compile(r"the strain per step, .* exceeds"), "strain per step"),
+                 (re.compile(r"has no embedded method"), "no embedding"))
 
 
 def classify_refusal(rc, stderr):
-    """The note of an unstable-step refusal, or None."""
-    if rc == 2 and UNSTABLE.search(stderr):
+    """(status, note) of a refusal reported as a row (a step the integrator cannot
+    take: unstable, too much strain per step, adaptive without an embedding), or
+    None."""
+    if rc != 2:
+        return None
+    if UNSTABLE.search(stderr):
         m = STABLE_STEP.search(stderr)
-        return (f"largest stable step {m.group(1)}" if m else
-                last_message(stderr))
+        return "unstable (refused)", (f"largest stable step {m.group(1)}" if m else
+                                      last_message(stderr))
+    for pattern, what in STEP_REFUSALS:
+        if pattern.search(stderr):
+            return f"{what} (refused)", last_message(stderr)
     return None
 
 
@@ -524,9 +537,9 @@ def check(selm, run, outdir):
                        capture_output=True, text=True)
     if p.returncode == 0:
         return True
-    note = classify_refusal(p.returncode, p.stderr)
-    if note is not None:
-        run.status, run.note = "unstable (refused)", note
+    refused = classify_refusal(p.returncode, p.stderr)
+    if refused is not None:
+        run.status, run.note = refused
         return False
     raise Refusal(f"selm check rejects the {run.role} configuration "
                   f"\"{run.describe()}\" (exit {p.returncode}; the scene "
@@ -545,9 +558,9 @@ def execute(selm, run, outdir):
         if p.stderr.strip():
             run.note = last_message(p.stderr)      # warnings (e.g. bond reach)
         return True
-    note = classify_refusal(p.returncode, p.stderr)
-    if note is not None:
-        run.status, run.note = "unstable (refused)", note
+    refused = classify_refusal(p.returncode, p.stderr)
+    if refused is not None:
+        run.status, run.note = refused
         return False
     run.status = f"failed (exit {p.returncode})"
     run.note = last_message(p.stderr)
@@ -746,7 +759,7 @@ def study(selm, template, ref, runs, outdir, args):
     # derived atol needs the reference's velocity scale: write those scenes later
     write_scene(template, ref, outdir, used)
     if not check(selm, ref, outdir):
-        raise Refusal(f"the reference is refused as unstable: {ref.note}")
+        raise Refusal(f"the reference is refused ({ref.status}): {ref.note}")
     pending = [r for r in runs if "rtol" in r.values and "atol" not in r.values]
     for r in runs:
         if r not in pending:
@@ -781,7 +794,7 @@ def study(selm, template, ref, runs, outdir, args):
 
     bad = 0
     for r in runs:
-        if r.status == "unstable (refused)":
+        if r.status.endswith("(refused)"):
             continue
         if not execute(selm, r, outdir):
             if r.status.startswith("failed"):
