@@ -793,7 +793,9 @@ static int parse_sweep_values(const selm_ynode *sw, selm_scene *s) {
                      selm_yaml_has(sw, "points") || selm_yaml_has(sw, "spacing");
   if (list == range)
     return selm_yaml_error(sw, "values",
-                           "give either values (a list) or from, to and points");
+                           list ? "a list (values) and a range (from, to, points, "
+                                  "spacing) exclude each other: give one"
+                                : "give either values (a list) or from, to and points");
   if (list) {
     selm_ynode seq;
     SELM_YAML_TRY(selm_yaml_child(sw, "values", YAML_SEQUENCE_NODE, &seq));
@@ -863,6 +865,10 @@ static int parse_sweep(const selm_ynode *root, selm_scene *s) {
       selm_yaml_pair_span(root, "sweep", &s->sweep.section[0], &s->sweep.section[1]));
   SELM_YAML_TRY(parse_sweep_values(&sw, s));
   SELM_YAML_TRY(selm_yaml_string(&sw, "directory", &s->sweep.directory));
+  struct stat dst; /* created by selm sweep if missing; a file there cannot be it */
+  if (s->sweep.directory && stat(s->sweep.directory, &dst) == 0 && !S_ISDIR(dst.st_mode))
+    return selm_yaml_error(&sw, "directory", "%s exists and is not a directory",
+                           s->sweep.directory);
   rc = selm_yaml_double(&sw, "transient", &s->sweep.transient);
   if (rc == SELM_OK && !(s->sweep.transient >= 0))
     return selm_yaml_error(&sw, "transient",

@@ -1,5 +1,5 @@
 # expect: 16 sweep.values
-# expect-text: either values
+# expect-text: a list (values) and a range (from, to, points, spacing) exclude each other
 # a list and a range at once
 units: reduced
 regime: overdamped
