@@ -8,9 +8,10 @@
 
 double ref_fluctuating_mobility(ref_fluid p, int n, const double X[3]) {
   /* h in the fluid's viscous time rho dx^2 / mu; F such that the particle moves the
-   * same distance in dx during the run (the mobility varies with the position in the
-   * cell, by 1.5%, so a run that moved it further would measure another mean) */
-  const double h = 2e4 * p.rho * p.dx * p.dx / p.mu, F = 1e-6 * p.mu * p.mu / p.rho;
+   * same distance in dx during the run, 5e-6 dx: the mobility varies with the position
+   * in the cell, by 1.5%, so at F = 1e-6 (a move of 5e-3 dx) the measurement was 1e-4
+   * off the mobility at X (test_mobility's lattice Green's function) */
+  const double h = 2e4 * p.rho * p.dx * p.dx / p.mu, F = 1e-9 * p.mu * p.mu / p.rho;
   char text[1024];
   snprintf(text, sizeof text,
            "units: reduced\ngrid: {N: %d, dx: %.17g}\n"

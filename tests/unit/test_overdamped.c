@@ -7,7 +7,8 @@
  *    translations by less than the kernel's variation with position (docs/structures.md:
  *    about 1.5% of the self-mobility; the bound checked is 2%);
  *  - the self-mobility equals the fluctuating regime's steady constant-force value in
- *    the same box, within 1% (the issue's bound; the two agree far better);
+ *    the same box to 1e-6 (measured 7e-10 and 6e-8; the issue asked for 1%: the
+ *    fluctuating measurement moves the particle by 5e-6 dx, about 1e-7 of bias);
  *  - the Brownian displacement has covariance 2 kT h H: every entry of the sample
  *    covariance of 40000 draws within 4 standard errors, SE_ij^2 = (C_ii C_jj +
  *    C_ij^2)/M for Gaussian samples;
@@ -153,7 +154,7 @@ static int self_mobility(void) {
     printf("self-mobility at (%.2f, %.2f, %.2f) dx, N = 16: overdamped %.8e, "
            "fluctuating %.8e (relative difference %.1e)\n",
            spots[p][0], spots[p][1], spots[p][2], H[0], mf, rel);
-    CHECK(rel < 0.01, "self-mobility differs from the fluctuating regime by %.3g%%",
+    CHECK(rel < 1e-6, "self-mobility differs from the fluctuating regime by %.3g%%",
           100 * rel);
     selm_sim_free(&sim);
     selm_scene_free(&sc);
