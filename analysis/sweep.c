@@ -40,13 +40,21 @@ static void default_directory(const char *scene_path, char *dir, size_t cap) {
 }
 
 /* A path that cannot be the sweep directory is the caller's mistake (exit code 2, as
- * selm run's unwritable output), like any other bad file name. */
-static int make_directory(const char *dir) {
+ * selm run's unwritable output), like any other bad file name; at the scene's key
+ * when the scene named it (selm check sees it too). A missing one is created. */
+static int check_directory(const selm_scene *base, const char *dir) {
   struct stat st;
-  if (stat(dir, &st) == 0)
-    return S_ISDIR(st.st_mode)
-               ? SELM_OK
-               : selm_fail(SELM_EINVAL, "%s: exists and is not a directory", dir);
+  if (stat(dir, &st) || S_ISDIR(st.st_mode)) return SELM_OK;
+  return base->sweep.directory && !strcmp(dir, base->sweep.directory)
+             ? selm_scene_error(base, "sweep.directory",
+                                "%s exists and is not a directory", dir)
+             : selm_fail(SELM_EINVAL, "%s: exists and is not a directory", dir);
+}
+
+static int make_directory(const selm_scene *base, const char *dir) {
+  SELM_TRY(check_directory(base, dir));
+  struct stat st;
+  if (stat(dir, &st) == 0) return SELM_OK;
   if (mkdir(dir, 0777) && errno != EEXIST)
     return selm_fail(SELM_EINVAL, "%s: cannot create the sweep directory: %s", dir,
                      strerror(errno));
@@ -405,7 +413,8 @@ int selm_sweep_check(const selm_scene *base) {
   const int n = base->sweep.nvalues;
   selm_scene *pts = calloc((size_t)n, sizeof *pts);
   if (!pts) return selm_fail(SELM_ENOMEM, "out of memory");
-  const int rc = prepare_points(base, pts);
+  int rc = prepare_points(base, pts);
+  if (!rc && base->sweep.directory) rc = check_directory(base, base->sweep.directory);
   for (int i = 0; i < n; i++) selm_scene_free(&pts[i]);
   free(pts);
   return rc;
@@ -436,7 +445,7 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
       snprintf(outs[i], PATH_CAP, "%s/point_%03d.h5", dir, i);
   }
   if (!rc) rc = prepare_points(base, pts);
-  if (!rc) rc = make_directory(dir);
+  if (!rc) rc = make_directory(base, dir);
   for (int i = 0; i < n && !rc; i++)
     rc = classify(&pts[i], outs[i], opt->force, &acts[i]);
   for (int i = 0; i < n && !rc; i++) {

@@ -760,8 +760,9 @@ static int parse_coupling(const selm_ynode *root, selm_scene *s) {
   s->kernel_width = (int)w;
   /* a support wider than the box wraps onto itself: the periodic sum of the kernel
    * flattens towards a uniform force, which the held k = 0 mode cancels */
-  const int nmin = s->n[0] < s->n[1] ? (s->n[0] < s->n[2] ? s->n[0] : s->n[2])
-                                     : (s->n[1] < s->n[2] ? s->n[1] : s->n[2]);
+  int nmin = s->n[0];
+  for (int j = 1; j < 3; j++)
+    if (s->n[j] < nmin) nmin = s->n[j];
   if (4 * w > nmin)
     return selm_yaml_error(&c, "kernel_width",
                            "%ld spans %ld nodes, more than the grid's %d in its smallest "
@@ -865,10 +866,6 @@ static int parse_sweep(const selm_ynode *root, selm_scene *s) {
       selm_yaml_pair_span(root, "sweep", &s->sweep.section[0], &s->sweep.section[1]));
   SELM_YAML_TRY(parse_sweep_values(&sw, s));
   SELM_YAML_TRY(selm_yaml_string(&sw, "directory", &s->sweep.directory));
-  struct stat dst; /* created by selm sweep if missing; a file there cannot be it */
-  if (s->sweep.directory && stat(s->sweep.directory, &dst) == 0 && !S_ISDIR(dst.st_mode))
-    return selm_yaml_error(&sw, "directory", "%s exists and is not a directory",
-                           s->sweep.directory);
   rc = selm_yaml_double(&sw, "transient", &s->sweep.transient);
   if (rc == SELM_OK && !(s->sweep.transient >= 0))
     return selm_yaml_error(&sw, "transient",

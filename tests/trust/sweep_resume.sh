@@ -154,3 +154,16 @@ done
 grep -q '^0,0.5,1,"completed"' fails/summary.csv && grep -q '^1,1,0,"failed: FENE' fails/summary.csv ||
   fail "the summary of a sweep with a failed point: $(cat fails/summary.csv)"
 echo "a failed point: exit 3, reported with -q, summary written: $(head -1 fails.txt)"
+
+# A sweep directory the scene names that is a file: selm check and selm sweep refuse it
+# at sweep.directory, with the scene's line (selm run, which ignores the sweep, runs)
+echo "not a directory" > plain.txt
+sed 's/^sweep: {parameter: run.duration, values: \[0.5, 1\]}$/sweep: {parameter: run.duration, values: [0.5, 1], directory: plain.txt}/' \
+  fails.yaml > dirfile.yaml
+for cmd in check sweep; do
+  set +e; "$selm" $cmd dirfile.yaml -q 2> dirfile.txt; code=$?; set -e
+  [ $code -eq 2 ] && grep -q "dirfile.yaml:9: sweep.directory: plain.txt exists and is not a directory" dirfile.txt ||
+    fail "selm $cmd took a file for the sweep directory (exit $code): $(cat dirfile.txt)"
+done
+[ "$(cat plain.txt)" = "not a directory" ] || fail "the file named as the directory changed"
+echo "refused: $(cat dirfile.txt)"
