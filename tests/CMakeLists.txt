@@ -41,6 +41,13 @@ endforeach()
 # oversubscribe the cores (the repro test sets its own thread counts).
 set_tests_properties(test_noise_equilibrium_fdt test_noise_equilibrium_exp PROPERTIES
                      ENVIRONMENT OMP_NUM_THREADS=1)
+add_executable(test_noise_components unit/test_noise_components.c)
+target_link_libraries(test_noise_components PRIVATE selm_testref)
+foreach(scheme fdt exp)
+  add_test(NAME test_noise_components_${scheme} COMMAND test_noise_components ${scheme})
+  set_tests_properties(test_noise_components_${scheme} PROPERTIES LABELS noise
+                       ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
 selm_test(test_noise_em noise)
 selm_test(test_exp_pair noise)
 selm_test(test_noise_spectrum noise)
