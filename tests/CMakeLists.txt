@@ -97,9 +97,14 @@ selm_test(test_rheology_fit rheology)
 # Hookean dumbbells against the dumbbell model (overdamped; about 3 minutes)
 selm_test(test_hookean rheology heavy)
 set_tests_properties(test_hookean PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
-# A vesicle's configurational temperature in the overdamped regime
-selm_test(test_vesicle_equipartition overdamped heavy)
-set_tests_properties(test_vesicle_equipartition PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+# Configurational temperature of a vesicle and of a gel, overdamped (about a minute each)
+add_executable(test_conf_temperature unit/test_conf_temperature.c)
+target_link_libraries(test_conf_temperature PRIVATE selm_testref)
+foreach(kind vesicle gel)
+  add_test(NAME test_conf_temperature_${kind} COMMAND test_conf_temperature ${kind})
+  set_tests_properties(test_conf_temperature_${kind} PROPERTIES
+                       LABELS "overdamped;heavy" ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
 selm_test(test_sweep_points rheology)
 
 # Long studies (label long; ctest -L long runs them, the default run and CI leave
