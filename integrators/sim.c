@@ -33,12 +33,15 @@ void selm_sim_free(selm_sim *o) {
 
 /* Positions within 1e6 box lengths of the box: beyond, the position in the box (the
  * kernel's weights) keeps fewer than 10 of a double's digits, and at 1e300 none (the
- * run failed later with "too much accuracy requested"). */
+ * run failed later with "too much accuracy requested"). A run stops where a particle
+ * gets there (check_escape). */
+static const double position_range = 1e6; /* box lengths, as the messages say */
+
 static int check_positions(const selm_scene *sc, const selm_structures *st,
                            const selm_lattice *lat) {
   for (size_t j = 0; j < st->np; j++)
     for (int c = 0; c < 3; c++)
-      if (!(fabs(st->x0[3 * j + c]) <= 1e6 * lat->len[c]))
+      if (!(fabs(st->x0[3 * j + c]) <= position_range * lat->len[c]))
         return selm_scene_error(sc, sc->structures[st->owner[j]].key,
                                 "particle %zu starts at (%g, %g, %g), more than 1e6 box "
                                 "lengths from the box: "
@@ -245,6 +248,31 @@ static int fene_message(selm_sim *sim, const selm_ix_violation *v, const char *w
       v->i, v->j, v->r, v->r0, where, sim->step, sim->t);
 }
 
+/* A blow-up caught long before it overflows: a particle past the positions a scene
+ * may start from (check_positions) has lost its place in the box to rounding, and an
+ * explicit force past its stability limit, growing geometrically, gets there from the
+ * box in a few tens of steps (a stiff spring in the fluid: 16, where without this
+ * check ARKODE failed 20 steps later, at x = 9e15, with "too much accuracy
+ * requested"). A jump
+ * of half the box in a step is no criterion: free tracers at huge exact steps make it
+ * (test_tracer_diffusion, 8 dx a step at h = 1000). */
+static int check_escape(const selm_sim *sim, const double *X, double t_good) {
+  const selm_lattice *lat = &sim->fluid.lat;
+  for (size_t j = 0; j < sim->structures.np; j++)
+    for (int c = 0; c < 3; c++)
+      if (!(fabs(X[3 * j + c]) <= position_range * lat->len[c]))
+        return selm_fail(
+            SELM_ENUMERIC,
+            "numerical failure in step %ld at t = %.9g: particle %zu is at "
+            "(%.6g, %.6g, %.6g), more than 1e6 box lengths from the box, where "
+            "its place in the box is lost to rounding: a blow-up (the "
+            "explicit forces past their stability limit?); the last good "
+            "state is at t = %.9g (use a smaller integrator.step, or "
+            "adaptive steps)",
+            sim->step, sim->t, j, X[3 * j], X[3 * j + 1], X[3 * j + 2], t_good);
+  return SELM_OK;
+}
+
 /* A step of the overdamped regime: positions only; a failed step is undone. */
 static int overdamped_step(selm_sim *sim) {
   selm_overdamped *od = &sim->od;
@@ -272,6 +300,8 @@ static int overdamped_step(selm_sim *sim) {
            selm_structures_check(&sim->structures, &sim->fluid.lat,
                                  selm_fluid_strain(&sim->fluid, sim->t), od->X, &v))
     rc = fene_message(sim, &v, "at the end of the step");
+  else if (!rc)
+    rc = check_escape(sim, od->X, t_good);
   if (rc) {
     memcpy(od->X, od->keep, sizeof *od->X * m);
     sim->step--;
@@ -337,6 +367,8 @@ static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *
                               selm_fluid_strain(&sim->fluid, sim->t),
                               selm_sim_positions(sim), &v))
       return restore(sim, s0, fene_message(sim, &v, "at the end of the step"));
+    const int rc = check_escape(sim, selm_sim_positions(sim), s0->t);
+    if (rc) return restore(sim, s0, rc);
   }
   return SELM_OK;
 }

@@ -3,7 +3,8 @@
  *    has steps rejected and retried with smaller steps (and the test requires that it
  *    did); a fixed step that would cross r0 stops the run with a clear error.
  *  - At T = 0 under steady shear a free particle moves with U at its height, also
- *    while a force carries it across the Lees-Edwards boundary. */
+ *    while a force carries it across the Lees-Edwards boundary.
+ *  - A blow-up of the explicit forces stops the run before it overflows. */
 #include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -68,6 +69,46 @@ static int check_fene_fixed(void) {
             strstr(selm_last_error(), "step"),
         "the message does not name the bond and the step");
   CHECK(rmax < 4.0, "the kept state has r = %.6f >= r0", rmax);
+  selm_sim_free(&sim);
+  selm_scene_free(&sc);
+  return 0;
+}
+
+/* A blow-up stops the run when a particle is 1e6 box lengths out, long before
+ * anything overflows, with a diagnostic naming the step, the time and the particle,
+ * and keeps the last good state. In the fluid: a stiff Hookean spring
+ * (tests/data/stiff_pair.yaml) at a step past the explicit forces' stability limit,
+ * its separation flipping and growing about twofold a step, 16 steps in (without
+ * the check it went on to x = 9e15, where ARKODE failed in step 36 with "too much
+ * accuracy requested", naming no particle). Overdamped, the same spring stays in the box
+ * (its force is the minimum image's, bounded), so a particle is driven out by a huge
+ * force (tests/data/driven_tracer.yaml) to reach the check. */
+static int check_blowup(const char *regime, const char *integrator, const char *file) {
+  char text[1024];
+  snprintf(text, sizeof text,
+           "units: reduced\n%sgrid: {N: 16, dx: 1.0}\nfluid: {viscosity: 1.0, "
+           "density: 1.0}\nintegrator: {%s}\nrun: {duration: 50}\n"
+           "structures: [{type: file, path: %s}]\n"
+           "fft: {planner: estimate}\n",
+           regime, integrator, file);
+  selm_scene sc;
+  selm_sim sim;
+  REQUIRE_OK(selm_scene_parse(SELM_SOURCE_DIR "/tests/data/scene.yaml", text,
+                              strlen(text), &sc));
+  REQUIRE_OK(selm_sim_create(&sc, 0, &sim));
+  int rc = 0;
+  while (!rc && sim.step < sc.steps) rc = selm_sim_step(&sim, sc.duration);
+  const char *msg = selm_last_error();
+  const double *X = selm_sim_positions(&sim);
+  printf("%s, %s: stopped after %ld steps (of %ld), particle 0 kept at x = %.4g: %s\n",
+         file, integrator, sim.step, sc.steps, X[0], msg);
+  CHECK(rc == SELM_ENUMERIC, "the blow-up did not stop the run (rc %d)", rc);
+  CHECK(strstr(msg, "step") && strstr(msg, "t =") && strstr(msg, "particle") &&
+            strstr(msg, "box lengths from the box"),
+        "the diagnostic does not name the step, the time and the particle: %s", msg);
+  CHECK(sim.step < 40, "the blow-up took %ld steps to be seen", sim.step);
+  for (int c = 0; c < 3 * (int)sim.structures.np; c++)
+    CHECK(fabs(X[c]) <= 1e6 * 16, "the kept state has a particle at %g", X[c]);
   selm_sim_free(&sim);
   selm_scene_free(&sc);
   return 0;
@@ -183,7 +224,9 @@ static int check_gel_breaks(void) {
 
 int main(void) {
   if (check_fene_adaptive() || check_fene_fixed() || check_shear_advection() ||
-      check_gel_breaks())
+      check_gel_breaks() ||
+      check_blowup("", "method: imex, step: 0.5", "stiff_pair.yaml") ||
+      check_blowup("regime: overdamped\n", "method: em, step: 1", "driven_tracer.yaml"))
     return 1;
   TEST_END();
 }
