@@ -33,15 +33,13 @@ void selm_sim_free(selm_sim *o) {
 
 /* Positions within 1e6 box lengths of the box: beyond, the position in the box (the
  * kernel's weights) keeps fewer than 10 of a double's digits, and at 1e300 none (the
- * run failed later with "too much accuracy requested"). A run stops where a particle
- * gets there (check_escape). */
-static const double position_range = 1e6; /* box lengths, as the messages say */
+ * run failed later with "too much accuracy requested"). */
 
 static int check_positions(const selm_scene *sc, const selm_structures *st,
                            const selm_lattice *lat) {
   for (size_t j = 0; j < st->np; j++)
     for (int c = 0; c < 3; c++)
-      if (!(fabs(st->x0[3 * j + c]) <= position_range * lat->len[c]))
+      if (!(fabs(st->x0[3 * j + c]) <= 1e6 * lat->len[c]))
         return selm_scene_error(sc, sc->structures[st->owner[j]].key,
                                 "particle %zu starts at (%g, %g, %g), more than 1e6 box "
                                 "lengths from the box: "
@@ -248,28 +246,32 @@ static int fene_message(selm_sim *sim, const selm_ix_violation *v, const char *w
       v->i, v->j, v->r, v->r0, where, sim->step, sim->t);
 }
 
-/* A blow-up caught long before it overflows: a particle past the positions a scene
- * may start from (check_positions) has lost its place in the box to rounding, and an
- * explicit force past its stability limit, growing geometrically, gets there from the
- * box in a few tens of steps (a stiff spring in the fluid: 16, where without this
- * check ARKODE failed 20 steps later, at x = 9e15, with "too much accuracy
- * requested"). A jump
- * of half the box in a step is no criterion: free tracers at huge exact steps make it
- * (test_tracer_diffusion, 8 dx a step at h = 1000). */
+/* A blow-up caught before the integrator fails on it: a particle 1e9 box lengths
+ * from the origin keeps only about 6 digits of its place in the box, and an explicit
+ * force past its stability limit, growing geometrically, gets there in a few tens of
+ * steps (a stiff spring in the fluid: 22, where without this check ARKODE failed in
+ * step 36, at x = 9e15, with "too much accuracy requested", naming nothing). Not
+ * sooner: the shear carries a particle's unwrapped x along, by the strain times its
+ * height, so a sound run gets to 1e6 box lengths after a strain of 1e6 (a review's
+ * fast tracer did); 1e9 takes a strain of 1e9. Nor by a jump of half the box in a
+ * step: free tracers at huge exact steps make it (test_tracer_diffusion, 8 dx a step
+ * at h = 1000). */
+static const double escape_range = 1e9; /* box lengths */
+
 static int check_escape(const selm_sim *sim, const double *X, double t_good) {
   const selm_lattice *lat = &sim->fluid.lat;
   for (size_t j = 0; j < sim->structures.np; j++)
     for (int c = 0; c < 3; c++)
-      if (!(fabs(X[3 * j + c]) <= position_range * lat->len[c]))
-        return selm_fail(
-            SELM_ENUMERIC,
-            "numerical failure in step %ld at t = %.9g: particle %zu is at "
-            "(%.6g, %.6g, %.6g), more than 1e6 box lengths from the box, where "
-            "its place in the box is lost to rounding: a blow-up (the "
-            "explicit forces past their stability limit?); the last good "
-            "state is at t = %.9g (use a smaller integrator.step, or "
-            "adaptive steps)",
-            sim->step, sim->t, j, X[3 * j], X[3 * j + 1], X[3 * j + 2], t_good);
+      if (!(fabs(X[3 * j + c]) <= escape_range * lat->len[c]))
+        return selm_fail(SELM_ENUMERIC,
+                         "numerical failure in step %ld at t = %.9g: particle %zu is at "
+                         "(%.6g, %.6g, %.6g), more than %g box lengths from the origin, "
+                         "where its place in the box is lost to rounding: a blow-up (the "
+                         "explicit forces past their stability limit?); the last good "
+                         "state is at t = %.9g (use a smaller integrator.step, or "
+                         "adaptive steps)",
+                         sim->step, sim->t, j, X[3 * j], X[3 * j + 1], X[3 * j + 2],
+                         escape_range, t_good);
   return SELM_OK;
 }
 
@@ -428,6 +430,18 @@ static int fixed_step(selm_sim *sim, double tstop, double t_tol, const step_star
   return rc ? rc : rc_h;
 }
 
+/* After a failed step the state is the last good one (restore); the integrator goes
+ * back there too (adaptive ARKStep and ERKStep from the control they had then), so
+ * that whoever steps on (a library caller, a notebook) steps from the last good state
+ * and meets the same failure. Returns code, or the restart's own failure. */
+static int rewind_stepper(selm_sim *sim, const selm_step_control *ctl, int code) {
+  selm_stepper st = sim->stepper;
+  const int rc = st->exact_restart
+                     ? selm_stepper_restart(st, sim->t_integrator, sim->y, ctl)
+                     : selm_stepper_reset(st, sim->t_integrator, sim->y);
+  return rc ? rc : code;
+}
+
 int selm_sim_step(selm_sim *sim, double tstop) {
   const selm_scene *sc = sim->scene;
   if (sim->overdamped) {
@@ -441,6 +455,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   }
   N_VScale(1.0, sim->y, sim->good);
   const step_start s0 = start_of_step(sim);
+  selm_step_control ctl0 = {0}; /* adaptive steps: the control the step starts from */
   /* Adaptive runs stop at the remap, so they remap exactly at s = +-1/2; fixed steps
    * at T = 0 are split at the remaps inside them (fixed_step). */
   const bool fixed = sc->integrator.step > 0;
@@ -452,8 +467,8 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   } else {
     t_remap = selm_shear_next_remap(&sc->shear, sim->t, sim->fluid.branch, &next_branch);
     if (t_remap < tstop + 1e-12 * fabs(tstop)) tstop = t_remap;
-    selm_step_control ctl;
-    SELM_TRY(selm_stepper_control(sim->stepper, &ctl));
+    SELM_TRY(selm_stepper_control(sim->stepper, &ctl0));
+    selm_step_control ctl = ctl0;
     rc = attempt(sim, tstop, NAN, &s0);
     /* An adaptive step that stretched a FENE bond past r0 is rejected and retried
      * with a smaller step (the integrator retries by itself when a stage does): a
@@ -469,7 +484,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
       rc = attempt(sim, tstop, NAN, &s0);
     }
   }
-  if (rc) return rc;
+  if (rc) return rewind_stepper(sim, &ctl0, rc);
   int broken;
   if ((rc = take_breaks(sim, &broken))) return rc;
   bool reset = broken > 0; /* the forces changed discontinuously */

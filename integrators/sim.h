@@ -127,10 +127,10 @@ int selm_sim_settle(selm_sim *sim);
 enum { SELM_SETTLE_AFTER = 8 };
 
 /* One step, never past tstop for adaptive integrators. On failure (SELM_ENUMERIC
- * for a non-finite state, a FENE bond at r0 or a particle 1e6 box lengths out of
- * the box, SELM_ESOLVER for an integrator failure) the message names
- * the step, the time and the quantity, and the simulation is back at the last good
- * state (its time and step count too). */
+ * for a non-finite state, a FENE bond at r0 or a particle 1e9 box lengths from the
+ * origin, SELM_ESOLVER for an integrator failure) the message names the step, the
+ * time and the quantity, and the simulation is back at the last good state (its
+ * time, step count and integrator too: stepping on meets the same failure). */
 int selm_sim_step(selm_sim *sim, double tstop);
 
 #endif

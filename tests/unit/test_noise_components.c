@@ -1,14 +1,21 @@
 /* The equilibrium covariance by component, resolved in the strain (DESIGN.md §5):
- * under shear each mode's covariance is C0 P(k, s(t)), exactly, at the strain of the
- * step, on the current remap branch. The per-node covariance tensor of the field,
+ * under shear each mode's covariance is C0 P(k, s(t)) at the strain of the step, on
+ * the current remap branch. That is exact in the model, which has no (w'.grad)U term
+ * (DESIGN §2): with the constraint's motion dP/dt w, Sigma = C0 P solves
+ * dSigma/dt = -2a Sigma + P'P Sigma + Sigma P P' + 2a C0 P since P^2 = P. exp keeps it
+ * exactly (the motion in closed form); fdt to the accuracy of its explicit stages on
+ * P' w, below this test's SE (5e-4) at a strain of 0.37 a step. The per-node
+ * covariance tensor of the field,
  *   S_ij(t) = (1/N^3) sum_x w_i w_j = (1/N^3) sum_k Re(w_i(k) conj w_j(k)),
  * then has the mean C0 (1/N^3) sum_k P_ij(k, s(t)), which moves with the strain: at
  * s != 0 the x and z components correlate at a node (the lattice of modes is
- * sheared), by up to 0.04 C0 at |s| = 1/2 on N = 8. test_noise_equilibrium checks the
- * trace alone, and test_noise_spectrum its distribution over |k|; this test checks
- * all six entries, in four bins of the branch strain, so noise drawn with the wrong
- * strain's projection, or variance restored along the wrong direction (DESIGN §5's
- * remap and shear restorations), is seen even where the trace is right.
+ * sheared), by 0.042 C0 at |s| = 1/4 and 0.084 C0 at |s| = 1/2 on N = 8.
+ * test_noise_equilibrium checks the trace alone, and test_noise_spectrum its
+ * distribution over |k|; this test checks all six entries, in four bins of the branch
+ * strain, so noise drawn with the wrong strain's projection, or variance restored
+ * along the wrong direction at a remap (DESIGN §5), is seen even where the trace is
+ * right. C0 = k_B T/(rho dx^3) is computed here from the scene's constants, not taken
+ * from the code.
  *
  * P is written here from DESIGN §3's formulas alone (d = (s1, s2, s3 - s s1), s_j =
  * sin(k_j dx)/dx, zero at k_j dx = pi; P = I where d = 0), not from the code's
@@ -16,16 +23,22 @@
  * their x-component deterministically (the sawtooth of DESIGN §2), and the shear does
  * not move their d, so they carry nothing this test is for.
  *
+ * Cases: oscillatory shear of amplitude 1 (through the remaps at |s| = 1/2) over 600
+ * steps a period (a strain of at most 0.01 a step) at a_max h = 1 and 100, and over 20
+ * (0.31 a step, where errors that grow with the strain per step show); steady shear
+ * at 0.37 a step (a remap every 2.7 steps); N = 9 with dx, rho, k_B T != 1.
+ *
  * Statistics: the run is cut into B = 50 batches of whole shear periods (the
  * oscillation's period is a whole number of steps; under steady shear a batch holds
- * 600 steps, over 200 remaps), each far longer than the slowest mode's decorrelation
- * time (1/(a_min h) = 20 steps at a_max h = 1). The residual S_ij - mean is averaged
- * per batch and bin; the standard error is the batches' standard deviation over
- * sqrt(B). With K = 24 statistics a case (6 entries, 4 bins), each must lie within
- * z* SE, z* the Student-t quantile (B - 1 degrees of freedom) at which K tests have a
- * family-wise false-alarm rate of 1e-3 (Bonferroni): z* = 4.6. And the test must be
- * able to fail: in the outer bins the expected x-z correlation itself must be more
- * than 10 SE from zero, so noise isotropic in the unsheared frame would be caught. */
+ * 600 steps, a strain of 222, so every batch sees the same strains), each far longer than
+ * the slowest mode's decorrelation time (1/(a_min h) = 20 steps at a_max h = 1). The
+ * residual S_ij - mean is averaged per batch and bin; the standard error is the batches'
+ * standard deviation over sqrt(B). With K = 24 statistics a case (6 entries, 4 bins),
+ * each must lie within z* SE, z* the Student-t quantile (B - 1 degrees of freedom) at
+ * which K tests have a family-wise false-alarm rate of 1e-3 (Bonferroni): z* = 4.50. And
+ * the test must be able to fail: in the outer bins the expected x-z correlation itself
+ * must be more than 10 SE from zero, so noise isotropic in the unsheared frame would be
+ * caught. */
 #include <gsl/gsl_cdf.h>
 #include <math.h>
 
@@ -88,7 +101,7 @@ static int run_case(const char *scheme, const comp_case *k, unsigned seed) {
   REQUIRE_OK(noise_scene_units(&sc, k->u, k->n, k->ah, k->shear, scheme,
                                k->batch * BATCHES, seed));
   REQUIRE_OK(selm_sim_create(&sc, 0.0, &sim));
-  const double C0 = sim.noise.th.C0;
+  const double C0 = k->u.kT / (k->u.rho * k->u.dx * k->u.dx * k->u.dx);
   /* per batch and bin: sums of the residual and of the expected value, and counts */
   static double res[BATCHES][BINS][PAIRS], ex[BATCHES][BINS][PAIRS];
   static long cnt[BATCHES][BINS];
@@ -152,13 +165,16 @@ static int run_case(const char *scheme, const comp_case *k, unsigned seed) {
 int main(int argc, char **argv) {
   const char *scheme = argc > 1 ? argv[1] : "fdt";
   const noise_units one = {1.0, 1.0, 1.0}, other = {0.7, 2.3, 1.9};
-  /* omega = 2 pi / 600: a period of 600 steps; amplitude 1 crosses the remap at 1/2 */
+  /* omega = 2 pi / 600 and 2 pi / 20: periods of 600 and 20 steps; amplitude 1
+   * crosses the remap at 1/2 */
   const char *osc =
-                 "{protocol: oscillatory, amplitude: 1.0, omega: 0.010471975511965976}",
-             *steady = "{protocol: steady, rate: 0.37}";
+      "{protocol: oscillatory, amplitude: 1.0, omega: 0.010471975511965976}";
+  const char *fast = "{protocol: oscillatory, amplitude: 1.0, omega: 0.3141592653589793}";
+  const char *steady = "{protocol: steady, rate: 0.37}";
   const comp_case cases[] = {
       {"oscillatory", osc, 1, 8, 1200, one},
       {"oscillatory", osc, 100, 8, 600, one},
+      {"oscillatory, 20 steps a period", fast, 1, 8, 600, one},
       {"steady, remap/2.7 steps", steady, 1, 8, 600, one},
       {"oscillatory, N = 9, units", osc, 1, 9, 1200, other},
   };

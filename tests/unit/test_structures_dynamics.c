@@ -74,15 +74,16 @@ static int check_fene_fixed(void) {
   return 0;
 }
 
-/* A blow-up stops the run when a particle is 1e6 box lengths out, long before
- * anything overflows, with a diagnostic naming the step, the time and the particle,
- * and keeps the last good state. In the fluid: a stiff Hookean spring
- * (tests/data/stiff_pair.yaml) at a step past the explicit forces' stability limit,
- * its separation flipping and growing about twofold a step, 16 steps in (without
- * the check it went on to x = 9e15, where ARKODE failed in step 36 with "too much
- * accuracy requested", naming no particle). Overdamped, the same spring stays in the box
- * (its force is the minimum image's, bounded), so a particle is driven out by a huge
- * force (tests/data/driven_tracer.yaml) to reach the check. */
+/* A blow-up stops the run when a particle is 1e9 box lengths out, before the
+ * integrator fails on it, with a diagnostic naming the step, the time and the
+ * particle, and keeps the last good state, from which stepping on meets the same
+ * failure. In the fluid: a stiff Hookean spring (tests/data/stiff_pair.yaml) at a
+ * step past the explicit forces' stability limit, its separation flipping and growing
+ * about twofold a step, 22 steps in (without the check it went on to x = 9e15, where
+ * ARKODE failed in step 36 with "too much accuracy requested", naming no particle).
+ * Overdamped, the same spring stays in the box (its force is the minimum image's,
+ * bounded), so a particle is driven out by a huge force
+ * (tests/data/driven_tracer.yaml) to reach the check. */
 static int check_blowup(const char *regime, const char *integrator, const char *file) {
   char text[1024];
   snprintf(text, sizeof text,
@@ -104,11 +105,19 @@ static int check_blowup(const char *regime, const char *integrator, const char *
          file, integrator, sim.step, sc.steps, X[0], msg);
   CHECK(rc == SELM_ENUMERIC, "the blow-up did not stop the run (rc %d)", rc);
   CHECK(strstr(msg, "step") && strstr(msg, "t =") && strstr(msg, "particle") &&
-            strstr(msg, "box lengths from the box"),
+            strstr(msg, "box lengths from the origin"),
         "the diagnostic does not name the step, the time and the particle: %s", msg);
   CHECK(sim.step < 40, "the blow-up took %ld steps to be seen", sim.step);
   for (int c = 0; c < 3 * (int)sim.structures.np; c++)
-    CHECK(fabs(X[c]) <= 1e6 * 16, "the kept state has a particle at %g", X[c]);
+    CHECK(fabs(X[c]) <= 1e9 * 16, "the kept state has a particle at %g", X[c]);
+  /* stepping on from the kept state meets the same failure, word for word: the
+   * integrator was put back there too (a review found it stepping from the failed
+   * state: x = 2.14439e7 instead of 2.07842e7) */
+  char first[1024];
+  snprintf(first, sizeof first, "%s", msg);
+  const int again = selm_sim_step(&sim, sc.duration);
+  CHECK(again == rc && strcmp(first, selm_last_error()) == 0,
+        "stepping on after the failure gave (rc %d) %s", again, selm_last_error());
   selm_sim_free(&sim);
   selm_scene_free(&sc);
   return 0;
