@@ -431,15 +431,21 @@ static int fixed_step(selm_sim *sim, double tstop, double t_tol, const step_star
 }
 
 /* After a failed step the state is the last good one (restore); the integrator goes
- * back there too (adaptive ARKStep and ERKStep from the control they had then), so
- * that whoever steps on (a library caller, a notebook) steps from the last good state
- * and meets the same failure. Returns code, or the restart's own failure. */
+ * back there too, so that whoever steps on (a library caller, a notebook) steps from
+ * the last good state: at fixed steps it meets the same failure, word for word; at
+ * adaptive steps it restarts as a continuation would (ARKStep and ERKStep from the
+ * control they had at the step's start, CVODE without its BDF history). Returns code
+ * with its message; a failed restart is added to the message. */
 static int rewind_stepper(selm_sim *sim, const selm_step_control *ctl, int code) {
+  char why[SELM_ERROR_LEN];
+  snprintf(why, sizeof why, "%s", selm_last_error());
   selm_stepper st = sim->stepper;
   const int rc = st->exact_restart
                      ? selm_stepper_restart(st, sim->t_integrator, sim->y, ctl)
                      : selm_stepper_reset(st, sim->t_integrator, sim->y);
-  return rc ? rc : code;
+  return rc ? selm_fail(code, "%s; then the integrator could not be restarted there: %s",
+                        why, selm_last_error())
+            : code;
 }
 
 int selm_sim_step(selm_sim *sim, double tstop) {

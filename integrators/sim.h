@@ -130,7 +130,8 @@ enum { SELM_SETTLE_AFTER = 8 };
  * for a non-finite state, a FENE bond at r0 or a particle 1e9 box lengths from the
  * origin, SELM_ESOLVER for an integrator failure) the message names the step, the
  * time and the quantity, and the simulation is back at the last good state (its
- * time, step count and integrator too: stepping on meets the same failure). */
+ * time, step count and integrator too: at fixed steps stepping on meets the same
+ * failure; adaptive steps restart there as a continuation would). */
 int selm_sim_step(selm_sim *sim, double tstop);
 
 #endif

@@ -16,6 +16,17 @@ static void cut_planes(int n, const double *x, const double *f, int d, double L,
       order[b - 1] = t;
     }
   const double lo = x[3 * order[0] + d], hi = x[3 * order[n - 1] + d];
+  /* The images tile the line, so the sum is f_j (x*_top - x*_j) exactly: the virial
+   * (test_stress checks the two agree). The images are summed as the paper does
+   * while they are few; an interaction spanning many box lengths (only a blown-up
+   * state's, which the run's last row records; 1e9 of them cost 19 s a bond) takes
+   * the closed form. */
+  if (hi - lo > 8 * L) {
+    for (int j = 0; j + 1 < n; j++)
+      for (int l = 0; l < 3; l++)
+        tau[3 * d + l] += f[3 * order[j] + l] * (hi - x[3 * order[j] + d]);
+    return;
+  }
   /* the images x + m L with [lo, hi] + m L meeting (0, L) */
   for (long m = (long)floor(-hi / L); m <= (long)ceil(-lo / L) + 1; m++) {
     double z[3];

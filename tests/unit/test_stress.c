@@ -7,7 +7,8 @@
  *    it is given with one of its particles in a periodic or Lees-Edwards image (it
  *    then wraps: selm_ix_mark_wrapping);
  *  - one stretched Hookean bond along z gives tau_zz = K r^2 / V > 0 (tension
- *    positive) and nothing else.
+ *    positive) and nothing else, also stretched over 7 box lengths (the images
+ *    summed) and 20 (the closed form models/stress.c takes past 8).
  * Tolerance: 1e-12 of the largest component (roundoff). */
 #include <math.h>
 #include <stdlib.h>
@@ -133,24 +134,32 @@ int main(void) {
   check_case("triple", triple, &lat);
   check_case("mixed", pair | triple, &lat);
 
-  /* one Hookean bond along z across the top boundary: tension positive */
-  selm_structures st;
-  selm_structures_init(&st);
-  const double a[3] = {3.0, 2.0, 7.5}, b[3] = {3.0, 2.0, 9.5}, K = 2.0, r = 2.0;
-  selm_structures_add(&st, a, 0);
-  selm_structures_add(&st, b, 0);
-  const int m[2] = {0, 1};
-  const double par[2] = {K, 0.0};
-  selm_ix_list_add(&st.ix[SELM_IX_HARMONIC], m, par);
-  double tau[9];
-  REQUIRE_OK(selm_stress_cutplane(&st, &lat, 0.3, st.x0, tau));
-  const double V = 8 * 6 * 8, want = K * r * r / V;
-  double other = 0;
-  for (int i = 0; i < 8; i++) other = fmax(other, fabs(tau[i]));
-  printf("one Hookean bond along z: tau_zz = %.15g (K r^2/V = %.15g), others %.1e\n",
-         tau[8], want, other);
-  CHECK(fabs(tau[8] - want) < 1e-14, "tau_zz = %.17g, expected %.17g", tau[8], want);
-  CHECK(other < 1e-15, "a bond along z gives other stress components (%.3g)", other);
-  selm_structures_free(&st);
+  /* one Hookean bond along z across the top boundary: tension positive; also
+   * stretched over 7 box lengths (the images summed) and 20 (the closed form) */
+  const double lengths[3] = {2.0, 56.0, 160.0};
+  for (int c = 0; c < 3; c++) {
+    selm_structures st;
+    selm_structures_init(&st);
+    const double r = lengths[c], K = 2.0;
+    const double a[3] = {3.0, 2.0, 7.5}, b[3] = {3.0, 2.0, 7.5 + r};
+    selm_structures_add(&st, a, 0);
+    selm_structures_add(&st, b, 0);
+    const int m[2] = {0, 1};
+    const double par[2] = {K, 0.0};
+    selm_ix_list_add(&st.ix[SELM_IX_HARMONIC], m, par);
+    double tau[9];
+    REQUIRE_OK(selm_stress_cutplane(&st, &lat, 0.3, st.x0, tau));
+    const double V = 8 * 6 * 8, want = K * r * r / V;
+    double other = 0;
+    for (int i = 0; i < 8; i++) other = fmax(other, fabs(tau[i]));
+    printf("one Hookean bond along z, r = %g: tau_zz = %.15g (K r^2/V = %.15g), "
+           "others %.1e\n",
+           r, tau[8], want, other);
+    CHECK(fabs(tau[8] - want) < 1e-14 * want, "r = %g: tau_zz = %.17g, expected %.17g", r,
+          tau[8], want);
+    CHECK(other < 1e-15 * want, "r = %g: a bond along z gives other components (%.3g)", r,
+          other);
+    selm_structures_free(&st);
+  }
   TEST_END();
 }
