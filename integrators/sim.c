@@ -31,21 +31,29 @@ void selm_sim_free(selm_sim *o) {
   memset(o, 0, sizeof *o);
 }
 
+/* The first particle of X (np of them) with a coordinate more than range box lengths
+ * from the origin, or -1. */
+static long particle_beyond(const double *X, size_t np, const selm_lattice *lat,
+                            double range) {
+  for (size_t j = 0; j < np; j++)
+    for (int c = 0; c < 3; c++)
+      if (!(fabs(X[3 * j + c]) <= range * lat->len[c])) return (long)j;
+  return -1;
+}
+
 /* Positions within 1e6 box lengths of the box: beyond, the position in the box (the
  * kernel's weights) keeps fewer than 10 of a double's digits, and at 1e300 none (the
  * run failed later with "too much accuracy requested"). */
-
 static int check_positions(const selm_scene *sc, const selm_structures *st,
                            const selm_lattice *lat) {
-  for (size_t j = 0; j < st->np; j++)
-    for (int c = 0; c < 3; c++)
-      if (!(fabs(st->x0[3 * j + c]) <= 1e6 * lat->len[c]))
-        return selm_scene_error(sc, sc->structures[st->owner[j]].key,
-                                "particle %zu starts at (%g, %g, %g), more than 1e6 box "
-                                "lengths from the box: "
-                                "its place in the box would be lost to rounding",
-                                j, st->x0[3 * j], st->x0[3 * j + 1], st->x0[3 * j + 2]);
-  return SELM_OK;
+  const long j = particle_beyond(st->x0, st->np, lat, 1e6);
+  if (j < 0) return SELM_OK;
+  const double *x = st->x0 + 3 * j;
+  return selm_scene_error(sc, sc->structures[st->owner[j]].key,
+                          "particle %ld starts at (%g, %g, %g), more than 1e6 box "
+                          "lengths from the box: its place in the box would be lost "
+                          "to rounding",
+                          j, x[0], x[1], x[2]);
 }
 
 /* A FENE bond may reach r0, and a gaussian_well bond r0 + its break distance: past
@@ -259,20 +267,16 @@ static int fene_message(selm_sim *sim, const selm_ix_violation *v, const char *w
 static const double escape_range = 1e9; /* box lengths */
 
 static int check_escape(const selm_sim *sim, const double *X, double t_good) {
-  const selm_lattice *lat = &sim->fluid.lat;
-  for (size_t j = 0; j < sim->structures.np; j++)
-    for (int c = 0; c < 3; c++)
-      if (!(fabs(X[3 * j + c]) <= escape_range * lat->len[c]))
-        return selm_fail(SELM_ENUMERIC,
-                         "numerical failure in step %ld at t = %.9g: particle %zu is at "
-                         "(%.6g, %.6g, %.6g), more than %g box lengths from the origin, "
-                         "where its place in the box is lost to rounding: a blow-up (the "
-                         "explicit forces past their stability limit?); the last good "
-                         "state is at t = %.9g (use a smaller integrator.step, or "
-                         "adaptive steps)",
-                         sim->step, sim->t, j, X[3 * j], X[3 * j + 1], X[3 * j + 2],
-                         escape_range, t_good);
-  return SELM_OK;
+  const long j = particle_beyond(X, sim->structures.np, &sim->fluid.lat, escape_range);
+  if (j < 0) return SELM_OK;
+  const double *x = X + 3 * j;
+  return selm_fail(SELM_ENUMERIC,
+                   "numerical failure in step %ld at t = %.9g: particle %ld is at (%.6g, "
+                   "%.6g, %.6g), more than %g box lengths from the origin, where its "
+                   "place in the box is lost to rounding: a blow-up (the explicit forces "
+                   "past their stability limit?); the last good state is at t = %.9g "
+                   "(use a smaller integrator.step, or adaptive steps)",
+                   sim->step, sim->t, j, x[0], x[1], x[2], escape_range, t_good);
 }
 
 /* A step of the overdamped regime: positions only; a failed step is undone. */

@@ -97,7 +97,11 @@ static int conf_temperature(const char *structures, const char *scheme, double h
   SELM_TRY(selm_scene_parse("conf-temperature", text, strlen(text), &sc));
   SELM_TRY(selm_sim_create(&sc, 0, &sim));
   const int dim = 3 * (int)sim.structures.np;
-  if (dim > MAXDIM) return SELM_EINVAL;
+  if (dim > MAXDIM) {
+    selm_sim_free(&sim);
+    selm_scene_free(&sc);
+    return selm_fail(SELM_EINVAL, "%d coordinates, more than the test's %d", dim, MAXDIM);
+  }
   const long steps = sc.steps, burn = steps / 10, every = lround(0.1 / h);
   const size_t n = (size_t)((steps - burn) / every);
   double *a = malloc(sizeof *a * n), *b = malloc(sizeof *b * n);
