@@ -40,6 +40,13 @@ static int from_snapshot(const selm_scene *sc, selm_fluid *f, selm_fft *fft, dou
   return SELM_OK;
 }
 
+/* The scene key behind each kind of initial field (at rest: the shear's start). */
+static const char *const initial_key[] = {
+    [SELM_INIT_ZERO] = "shear.start",
+    [SELM_INIT_MODES] = "initial.modes",
+    [SELM_INIT_SNAPSHOT] = "initial.file",
+};
+
 int selm_initial_fluid(const selm_scene *sc, selm_fluid *f, selm_fft *fft, double t0,
                        double complex *w) {
   memset(w, 0, sizeof *w * 3 * f->lat.nspec);
@@ -62,5 +69,14 @@ int selm_initial_fluid(const selm_scene *sc, selm_fluid *f, selm_fft *fft, doubl
   }
   if (sc->start_at_rest) selm_fluid_add_rest(f, t0, w);
   selm_fluid_project(f, selm_fluid_strain(f, t0), w);
+  /* A field whose energy overflows a double (modes of amplitude 1e200; a snapshot
+   * written by a run that blew up) would fail in the first step as "not finite";
+   * refuse it here, where the scene's key can be named. */
+  const double energy = selm_fluid_kinetic_energy(f, w);
+  if (!isfinite(energy))
+    return selm_scene_error(sc, initial_key[sc->initial.kind],
+                            "the initial fluid velocity's kinetic energy is %g: not "
+                            "finite (an amplitude too large for a double, or a NaN)",
+                            energy);
   return SELM_OK;
 }
