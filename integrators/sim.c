@@ -279,6 +279,55 @@ static int check_escape(const selm_sim *sim, const double *X, double t_good) {
                    sim->step, sim->t, j, x[0], x[1], x[2], escape_range, t_good);
 }
 
+/* The first entry of a 3-component half spectrum w that is not finite, as "the NAME's
+ * mode m = (m1, m2, m3), component c, is V", at buf + *used; else its largest entry,
+ * if the sum of squares overflows (each entry finite); else nothing. */
+static void describe_field(const selm_lattice *lat, const double complex *w,
+                           const char *name, char *buf, size_t size, size_t *used) {
+  const size_t n = 3 * lat->nspec;
+  size_t at = 0;
+  double sum = 0, big = -1;
+  for (size_t i = 0; i < n; i++) {
+    const double a = cabs(w[i]);
+    sum += a * a;
+    if (!isfinite(a) || a > big) big = a, at = i;
+    if (!isfinite(a)) break;
+  }
+  if (isfinite(sum) || *used >= size) return;
+  const size_t c = at / lat->nspec, r = at % lat->nspec;
+  const int m2 = (int)(r % (size_t)lat->n2h), m13 = (int)(r / (size_t)lat->n2h);
+  *used += (size_t)snprintf(
+      buf + *used, size - *used,
+      "%sthe %s's %s mode m = (%d, %d, %d), component %c, %s %g%+gi", *used ? "; " : "",
+      name, isfinite(big) ? "largest" : "first non-finite",
+      selm_lattice_signed(m13 / lat->n[2], lat->n[0]), m2,
+      selm_lattice_signed(m13 % lat->n[2], lat->n[2]), "xyz"[c],
+      isfinite(big) ? "at" : "is", creal(w[at]), cimag(w[at]));
+}
+
+/* What in the state is not finite, into buf: the fluid state's, the exp scheme's
+ * thermal part's and the positions' first entry that is NaN or Inf (or the largest,
+ * where the squares overflowed), so a diagnostic names the quantity. */
+static void describe_not_finite(selm_sim *sim, char *buf, size_t size) {
+  size_t used = 0;
+  buf[0] = '\0';
+  if (!sim->overdamped)
+    describe_field(&sim->fluid.lat, selm_sim_fluid_state(sim), "fluid velocity", buf,
+                   size, &used);
+  if (sim->have_noise && sim->noise.thermal)
+    describe_field(&sim->fluid.lat, sim->noise.thermal, "thermal velocity (exp scheme)",
+                   buf, size, &used);
+  const double *X = sim->have_structures ? selm_sim_positions(sim) : NULL;
+  for (size_t j = 0; X && j < sim->structures.np && used < size; j++)
+    if (!isfinite(X[3 * j] * X[3 * j] + X[3 * j + 1] * X[3 * j + 1] +
+                  X[3 * j + 2] * X[3 * j + 2])) {
+      used += (size_t)snprintf(buf + used, size - used, "%sparticle %zu at (%g, %g, %g)",
+                               used ? "; " : "", j, X[3 * j], X[3 * j + 1], X[3 * j + 2]);
+      break;
+    }
+  if (!used) snprintf(buf, size, "no entry found (the sum of their squares overflowed)");
+}
+
 /* A step of the overdamped regime: positions only; a failed step is undone. */
 static int overdamped_step(selm_sim *sim) {
   selm_overdamped *od = &sim->od;
@@ -296,15 +345,17 @@ static int overdamped_step(selm_sim *sim) {
                       od->scheme == SELM_METHOD_TRAPEZOIDAL
                           ? "where the forces were evaluated (start or predictor)"
                           : "at the start of the step");
-  else if (!rc && !isfinite(norm))
+  else if (!rc && !isfinite(norm)) {
+    char what[400];
+    describe_not_finite(sim, what, sizeof what);
     rc =
         selm_fail(SELM_ENUMERIC,
                   "numerical failure in step %ld at t = %.9g: the particle positions are "
-                  "not finite (NaN or Inf); the last good state is at t = %.9g",
-                  sim->step, sim->t, t_good);
-  else if (!rc &&
-           selm_structures_check(&sim->structures, &sim->fluid.lat,
-                                 selm_fluid_strain(&sim->fluid, sim->t), od->X, &v))
+                  "not finite (NaN or Inf): %s; the last good state is at t = %.9g",
+                  sim->step, sim->t, what, t_good);
+  } else if (!rc &&
+             selm_structures_check(&sim->structures, &sim->fluid.lat,
+                                   selm_fluid_strain(&sim->fluid, sim->t), od->X, &v))
     rc = fene_message(sim, &v, "at the end of the step");
   else if (!rc)
     rc = check_escape(sim, od->X, t_good);
@@ -359,14 +410,16 @@ static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *
   /* The step count is exact; ARKODE's running sum of fixed steps drifts. */
   sim->t = isnan(t_end) ? t : t_end;
   if (!isfinite(N_VDotProd(sim->y, sim->y)) ||
-      (sim->have_noise && !selm_splitting_finite(&sim->noise, sim->fluid.lat.nspec)))
+      (sim->have_noise && !selm_splitting_finite(&sim->noise, sim->fluid.lat.nspec))) {
+    char what[400];
+    describe_not_finite(sim, what, sizeof what);
     return restore(
         sim, s0,
         selm_fail(SELM_ENUMERIC,
-                  "numerical failure in step %ld at t = %.9g: the state (fluid "
-                  "velocity or particle positions) is not finite (NaN or Inf); "
-                  "the last good state is at t = %.9g",
-                  sim->step, sim->t, s0->t));
+                  "numerical failure in step %ld at t = %.9g: the state is not "
+                  "finite (NaN or Inf): %s; the last good state is at t = %.9g",
+                  sim->step, sim->t, what, s0->t));
+  }
   if (sim->have_structures) {
     selm_ix_violation v = {0};
     if (selm_structures_check(&sim->structures, &sim->fluid.lat,

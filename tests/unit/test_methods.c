@@ -171,8 +171,9 @@ static void check_erk_instability(const char *dir) {
   printf("forced to run: %s\n", msg);
   CHECK(rc == SELM_ENUMERIC,
         "the blow-up was not reported as a numerical failure (rc %d)", rc);
-  CHECK(strstr(msg, "step") && strstr(msg, "t =") && strstr(msg, "not finite"),
-        "the diagnostic does not name the step, the time and the quantity");
+  CHECK(strstr(msg, "step") && strstr(msg, "t =") && strstr(msg, "not finite") &&
+            strstr(msg, "fluid velocity's largest mode m = ("),
+        "the diagnostic does not name the step, the time and the quantity (the mode)");
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   CHECK(f >= 0, "no output file after a numerical failure");
   if (f >= 0) {
