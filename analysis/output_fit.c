@@ -189,13 +189,19 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
   }
   fprintf(to, "  oscillatory shear, amplitude %g, omega %g%s%s\n", r->shear.amplitude,
           r->shear.omega, *rate ? " " : "", rate);
-  if (r->penetration > 0 && r->penetration < r->height)
-    fprintf(to,
-            "  warning: the viscous penetration depth sqrt(2 mu / (rho omega)) = %.3g is "
-            "below the box height %.3g: the fluid's inertia makes the shear across the "
-            "box non-uniform and out of phase, so G' and G'' below are responses to the "
-            "imposed strain, not material moduli\n",
-            r->penetration, r->height);
+  if (r->penetration > 0 && r->penetration < r->height) {
+    char length[64];
+    selm_units_text(u, 0, 1, 0, length, sizeof length);
+    if (u->kind == SELM_UNITS_REDUCED) length[0] = '\0';
+    fprintf(
+        to,
+        "  warning: the viscous penetration depth sqrt(2 mu / (rho omega)) = %.3g%s%s "
+        "is below the box height %.3g%s%s: the fluid's inertia makes the shear across "
+        "the box non-uniform and out of phase, so G' and G'' below are responses to "
+        "the imposed strain, not material moduli\n",
+        r->penetration, *length ? " " : "", length, r->height, *length ? " " : "",
+        length);
+  }
   if (r->has_polymer) {
     const selm_rheo_oscillatory *p = &r->polymer;
     char how[80] = "given";

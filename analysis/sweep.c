@@ -487,12 +487,16 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
                 "again to continue it and the points after it",
                 stopped + 1, n, outs[stopped], base->file, dir);
   }
-  if ((!rc || rc == SELM_EINTR) && !opt->quiet)
+  if ((!rc || rc == SELM_EINTR) && !opt->quiet) {
+    /* the counts add up to the points: after an interruption, the rest are waiting */
+    char rest[64] = "";
+    if (rc)
+      snprintf(rest, sizeof rest, ", 1 interrupted, %d not started", n - stopped - 1);
     fprintf(stderr,
             "selm sweep: %d points (%d kept, %d resumed, %d run, %d failed%s); "
             "summary in %s/summary.h5 and %s/summary.csv\n",
-            n, st.kept, st.resumed, st.ran, st.failed, rc ? ", 1 interrupted" : "", dir,
-            dir);
+            n, st.kept, st.resumed, st.ran, st.failed, rest, dir, dir);
+  }
   /* the sweep went on past its failed points, but did not succeed */
   if (!rc && st.failed)
     rc = selm_fail(SELM_ENUMERIC,

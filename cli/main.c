@@ -266,6 +266,10 @@ static int check_scene(selm_scene *sc, const char *path) {
     fprintf(stderr, "selm: warning: %s\n", stiff);
   if (!rc && selm_run_bond_warning_now(&sim, stiff, sizeof stiff))
     fprintf(stderr, "selm: warning: at the start, %s\n", stiff);
+  /* an earlier run's files: no error for check, but `selm run` would refuse them */
+  if (!rc && !sc->sweep.parameter && selm_run_check_files(sc, NULL, false, NULL, false))
+    fprintf(stderr, "selm: note: `selm run` would refuse this scene as it stands: %s\n",
+            selm_last_error());
   selm_sim_free(&sim);
   if (rc) {
     fprintf(stderr, "selm: %s\n", selm_last_error());
@@ -337,7 +341,8 @@ int main(int argc, char **argv) {
   }
   if (is_rheology) return rheology(&a);
   if (is_check && (a.output || a.force)) {
-    fprintf(stderr, "selm: check takes only SCENE.yaml (and -q); it writes nothing\n");
+    fprintf(stderr, "selm: check takes only SCENE.yaml (-q is accepted and changes "
+                    "nothing); it writes nothing\n");
     return EXIT_USAGE;
   }
   selm_scene sc;

@@ -43,7 +43,7 @@ static int check_files(const selm_scene *sc, const char *output, bool force,
   else
     snprintf(w[2].path, NAME_CAP, "%s.ckpt", out);
   snprintf(w[3].path, NAME_CAP, "%s.part", w[2].path);
-  char msg[3 * NAME_CAP];
+  char msg[4 * NAME_CAP];
   for (int i = 0; i < 4; i++)
     if ((w[i].key || !named_only) && selm_file_check_writable(w[i].path, w[i].what)) {
       snprintf(msg, sizeof msg, "%s", selm_last_error());
@@ -82,11 +82,20 @@ static int check_files(const selm_scene *sc, const char *output, bool force,
    * being resumed. */
   if (force || append) return SELM_OK;
   const named_file *f = NULL;
+  const bool own_checkpoint =
+      access(w[2].path, F_OK) == 0 && !(resume && selm_file_same(w[2].path, resume));
   if (access(w[0].path, F_OK) == 0) {
     f = &w[0];
-    snprintf(msg, sizeof msg,
-             "%s: %s exists; choose another name or pass --force to overwrite it",
-             f->path, f->what);
+    if (own_checkpoint) /* an interrupted run's: --force would start it again */
+      snprintf(msg, sizeof msg,
+               "%s: %s exists, with its checkpoint %s; continue that run with --resume "
+               "%s, or choose another name, or pass --force to start again (overwriting "
+               "both)",
+               f->path, f->what, w[2].path, w[2].path);
+    else
+      snprintf(msg, sizeof msg,
+               "%s: %s exists; choose another name or pass --force to overwrite it",
+               f->path, f->what);
   } else if (access(w[1].path, F_OK) == 0) {
     f = &w[1];
     if (access(w[2].path, F_OK) == 0)
@@ -99,8 +108,7 @@ static int check_files(const selm_scene *sc, const char *output, bool force,
                "%s: left by a run that was killed (without a checkpoint); pass --force "
                "to start again",
                f->path);
-  } else if (access(w[2].path, F_OK) == 0 &&
-             !(resume && selm_file_same(w[2].path, resume))) {
+  } else if (own_checkpoint) {
     f = &w[2];
     snprintf(msg, sizeof msg,
              "%s: %s of an earlier run exists; continue that run with --resume %s, or "

@@ -594,8 +594,9 @@ bool selm_sim_stiffness_warning(selm_sim *sim, char *buf, size_t size) {
            "the structures' stiffest mode relaxes in 1/(lambda M) = %.3g, under half the "
            "step %g (h lambda M = %.3g, from the energy's Hessian at the start and the "
            "self-mobility M = 1/(6 pi mu a)): the explicit forces may go unstable, or be "
-           "wrong without blowing up; check against a halved step or adaptive steps "
+           "wrong without blowing up; check against a halved step%s "
            "(docs/structures.md)",
-           1 / (lambda * M), h, h * lambda * M);
+           1 / (lambda * M), h, h * lambda * M,
+           sim->overdamped ? "" : " or adaptive steps"); /* overdamped: fixed only */
   return true;
 }

@@ -73,6 +73,16 @@ refused "continue that run with --resume first.h5.ckpt" run s.yaml -o first.h5
 "$selm" run s.yaml -o first.h5 -q --resume first.h5.ckpt ||
   fail "resuming from the run's own checkpoint was refused"
 "$selm" run s.yaml -o first.h5 -q --force || fail "--force did not start again"
+# an output with its checkpoint (an interrupted run's): the refusal offers --resume
+refused "with its checkpoint first.h5.ckpt; continue that run with --resume first.h5.ckpt" \
+  run s.yaml -o first.h5
+# selm check is content with an earlier run's files, and says run would refuse them
+"$selm" run s.yaml -q
+"$selm" check s.yaml 2> err.txt > /dev/null || fail "check refused an earlier run's output"
+grep -qF "note: \`selm run\` would refuse this scene as it stands: " err.txt &&
+  grep -qF "s.h5: the output file exists, with its checkpoint s.h5.ckpt" err.txt ||
+  fail "check did not say the output exists: $(cat err.txt)"
+echo "check: $(cat err.txt)"
 # an earlier output that is not HDF5 cannot be continued: it stays under its own name
 cp first.h5.ckpt keep.ckpt
 echo "not an output" > first.h5

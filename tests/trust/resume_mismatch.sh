@@ -56,7 +56,7 @@ EOF2
 "$selm" run tol.yaml -o tol.h5 -q
 sed 's/rtol: 1.0e-6/rtol: 1.0e-5/; s/duration: 1}/duration: 2}/' tol.yaml > tol2.yaml
 set +e; "$selm" run tol2.yaml -o tol.h5 -q --resume tol.h5.ckpt 2> err4.txt; code=$?; set -e
-[ $code -eq 2 ] && grep -q "integrator.rtol: is 1.0000000000000001e-05 here but 9.9999999999999995e-07" err4.txt ||
+[ $code -eq 2 ] && grep -q "integrator.rtol: is 1e-05 here but 1e-06 " err4.txt ||
   fail "other tolerances were accepted (exit $code): $(cat err4.txt)"
 echo "refused: $(cat err4.txt)"
 cp tol.h5.ckpt older.ckpt

@@ -115,8 +115,13 @@ K=$(awk 'BEGIN { printf "%.10g", 4 * 6 * atan2(0, -1) * 1.2522 }') # 2K M h = 8
 stiff_scene "$K" > stiffbond.yaml
 stiff_scene "$(awk -v k="$K" 'BEGIN { printf "%.10g", k / 10 }')" > softbond.yaml
 "$selm" check stiffbond.yaml > /dev/null 2> check.txt
-grep -q "warning: the structures' stiffest mode .* (h lambda M = 8," check.txt ||
+grep -q "warning: the structures' stiffest mode .* (h lambda M = 8,.* halved step or adaptive steps" check.txt ||
   fail "selm check did not warn of the stiff bond: $(cat check.txt)"
+# overdamped, the advice is a halved step alone (it has no adaptive steps)
+sed 's/^integrator: .*/regime: overdamped\nintegrator: {method: em, step: 1}/' stiffbond.yaml > stiffod.yaml
+"$selm" check stiffod.yaml > /dev/null 2> check_od.txt
+grep -q "(h lambda M = 8,.* against a halved step (docs" check_od.txt ||
+  fail "the overdamped warning's advice: $(cat check_od.txt)"
 "$selm" run stiffbond.yaml -o stiffbond.h5 -q 2> run.txt || true
 grep -q "warning: the structures' stiffest mode" run.txt ||
   fail "selm run did not warn of the stiff bond: $(cat run.txt)"
