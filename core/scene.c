@@ -131,6 +131,25 @@ static int parse_temperature(const selm_ynode *root, selm_scene *s) {
   return SELM_OK;
 }
 
+/* fdt and em carry the noise in the integrator's state, and a T > 0 fixed step is
+ * taken whole on its branch, up to a lattice strain of 1/2 + max|rate| h, its
+ * explicit stages moving the noise by the constraint's motion P'w. Past a strain of 1
+ * a step that is not accurate: fdt's covariance, exact to 5e-4 C0 at 0.97 a step, was
+ * off by 0.3% of C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components' steady
+ * case); exp moves its thermal part in closed form and held at 3.7. */
+static int fdt_strain_per_step(const selm_ynode *root, selm_scene *s) {
+  const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
+  if (s->overdamped || s->noise.scheme == SELM_NOISE_EXP || !(ds > 1)) return SELM_OK;
+  selm_ynode in = *root; /* integrator is there: a fixed step was given */
+  SELM_YAML_TRY(selm_yaml_child(root, "integrator", YAML_MAPPING_NODE, &in));
+  return selm_yaml_error(
+      &in, "step",
+      "the strain per step, max |rate| * step = %g, exceeds 1, past which noise.scheme "
+      "%s does not keep the equilibrium covariance under shear; use step <= %g, or "
+      "noise.scheme exp (up to a strain of 4 a step)",
+      ds, s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt", s->integrator.step / ds);
+}
+
 /* noise: the stochastic splitting layer; needs temperature > 0 and a fixed step. */
 static int parse_noise(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {"scheme", "seed", "base_step", NULL};
@@ -158,7 +177,7 @@ static int parse_noise(const selm_ynode *root, selm_scene *s) {
         root, "temperature",
         "thermal noise needs a fixed integrator.step (the splitting layer "
         "injects it between steps)");
-  if (rc == SELM_YAML_ABSENT) return SELM_OK;
+  if (rc == SELM_YAML_ABSENT) return fdt_strain_per_step(root, s);
   if (s->overdamped && (selm_yaml_has(&nz, "scheme") || selm_yaml_has(&nz, "base_step")))
     return selm_yaml_error(
         &nz, selm_yaml_has(&nz, "scheme") ? "scheme" : "base_step",
@@ -182,7 +201,7 @@ static int parse_noise(const selm_ynode *root, selm_scene *s) {
     return selm_yaml_error(&nz, "base_step", "step / base_step = %g exceeds 4096",
                            round(r));
   s->noise.substeps = (int)lround(r);
-  return SELM_OK;
+  return fdt_strain_per_step(root, s);
 }
 
 /* checkpoint: periodic restart files (selm run --resume FILE). */

@@ -2,7 +2,6 @@
 
 #include <math.h>
 #include <stdint.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -213,16 +212,6 @@ static int read_alive(hid_t f, selm_ix_list *l) {
   return rc;
 }
 
-/* x in the fewest significant digits that read back as x ("0.06", not
- * "0.059999999999999998"): two values that differ still print differently. */
-static const char *shortest(double x, char buf[32]) {
-  for (int p = 1; p <= 17; p++) {
-    snprintf(buf, 32, "%.*g", p, x);
-    if (strtod(buf, NULL) == x) break;
-  }
-  return buf;
-}
-
 static int read_all(selm_sim *sim, hid_t f, const char *path) {
   const char *g = "/checkpoint";
   fp_entry fp[FP_ENTRIES];
@@ -253,10 +242,12 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
                               "%s 32-bit half is %.17g here, %.17g there)",
                               path, fp[i].key + 11, fp[i].value, have);
     if (have != fp[i].value) {
-      char here[32], there[32];
+      char here[32], there[32]; /* "0.06", not "0.059999999999999998" */
+      selm_scene_format_number(fp[i].value, here, sizeof here);
+      selm_scene_format_number(have, there, sizeof there);
       return selm_scene_error(sim->scene, fp[i].key,
                               "is %s here but %s in the run that wrote the checkpoint %s",
-                              shortest(fp[i].value, here), shortest(have, there), path);
+                              here, there, path);
     }
   }
   char *table = NULL;
