@@ -704,6 +704,26 @@ static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
   return SELM_OK;
 }
 
+/* With structures at T > 0 the particles move by the noise of a step taken whole on
+ * its branch, where the lattice strain reaches 1/2 + max|rate| h: past 1/2 the
+ * sheared stencils' viscous rates are larger and the particles diffuse too little.
+ * exp tracers at a_min h = 154 (test_tracer_diffusion) read D_y against kT <M_yy>
+ * -0.5 +- 0.4% at 0.5 a step and -0.8 +- 0.6% at 0.47, but -4.5% (-8.6 SE) at 0.97,
+ * -3.8% at 1 and -37% at 4. */
+static int structures_strain_per_step(const selm_ynode *root, const selm_scene *s) {
+  const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
+  if (!s->nstructures || s->overdamped || s->temperature == 0 || !(ds > 0.5))
+    return SELM_OK;
+  selm_ynode in = *root; /* integrator is there: T > 0 needs a fixed step */
+  SELM_YAML_TRY(selm_yaml_child(root, "integrator", YAML_MAPPING_NODE, &in));
+  return selm_yaml_error(
+      &in, "step",
+      "the strain per step, max |rate| * step = %g, exceeds 1/2, past which the "
+      "structures' thermal motion is too slow (the step is taken on its remap branch, "
+      "up to a lattice strain of 1/2 + %g); use step <= %g",
+      ds, ds, 0.5 * s->integrator.step / ds);
+}
+
 static int parse_structures(const selm_ynode *root, selm_scene *s) {
   static const char *const types[] = {"particles", "dimers", "vesicle",
                                       "gel",       "file",   NULL};
@@ -764,7 +784,7 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
     }
     }
   }
-  return SELM_OK;
+  return structures_strain_per_step(root, s);
 }
 
 static int parse_coupling(const selm_ynode *root, selm_scene *s) {
