@@ -131,23 +131,34 @@ static int parse_temperature(const selm_ynode *root, selm_scene *s) {
   return SELM_OK;
 }
 
+/* Refuse a fixed step that strains the lattice by more than `bound`, at
+ * integrator.step, saying why (`why`) and which step would do. */
+static int strain_per_step(const selm_ynode *root, const selm_scene *s, double bound,
+                           const char *why) {
+  const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
+  if (!(ds > bound)) return SELM_OK;
+  selm_ynode in = *root; /* integrator is there: the step was given */
+  SELM_YAML_TRY(selm_yaml_child(root, "integrator", YAML_MAPPING_NODE, &in));
+  return selm_yaml_error(&in, "step",
+                         "the strain per step, max |rate| * step = %g, exceeds %g (%s); "
+                         "use step <= %g",
+                         ds, bound, why, bound * s->integrator.step / ds);
+}
+
 /* fdt and em carry the noise in the integrator's state, and a T > 0 fixed step is
  * taken whole on its branch, up to a lattice strain of 1/2 + max|rate| h, its
  * explicit stages moving the noise by the constraint's motion P'w. Past a strain of 1
  * a step that is not accurate: fdt's covariance, exact to 5e-4 C0 at 0.97 a step, was
  * off by 0.3% of C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components' steady
  * case); exp moves its thermal part in closed form and held at 3.7. */
-static int fdt_strain_per_step(const selm_ynode *root, selm_scene *s) {
-  const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
-  if (s->overdamped || s->noise.scheme == SELM_NOISE_EXP || !(ds > 1)) return SELM_OK;
-  selm_ynode in = *root; /* integrator is there: a fixed step was given */
-  SELM_YAML_TRY(selm_yaml_child(root, "integrator", YAML_MAPPING_NODE, &in));
-  return selm_yaml_error(
-      &in, "step",
-      "the strain per step, max |rate| * step = %g, exceeds 1, past which noise.scheme "
-      "%s does not keep the equilibrium covariance under shear; use step <= %g, or "
-      "noise.scheme exp (up to a strain of 4 a step)",
-      ds, s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt", s->integrator.step / ds);
+static int fdt_strain_per_step(const selm_ynode *root, const selm_scene *s) {
+  if (s->overdamped || s->noise.scheme == SELM_NOISE_EXP) return SELM_OK;
+  char why[160];
+  snprintf(why, sizeof why,
+           "past it noise.scheme %s does not keep the equilibrium covariance under "
+           "shear; noise.scheme exp allows 4",
+           s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt");
+  return strain_per_step(root, s, 1, why);
 }
 
 /* noise: the stochastic splitting layer; needs temperature > 0 and a fixed step. */
@@ -356,13 +367,7 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
      * at T > 0 it remaps once at its end): a strain of 1e8 per step was 1e8 sub-steps
      * in one step, which no signal could stop; a few remaps a step are supported
      * (test_shear_remaps takes 1.5) */
-    const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
-    if (ds > 4)
-      return selm_yaml_error(
-          &in, "step",
-          "the strain per step, max |rate| * step = %g, exceeds 4 (more "
-          "than four remaps in a step); use step <= %g",
-          ds, 4 * s->integrator.step / ds);
+    SELM_YAML_TRY(strain_per_step(root, s, 4, "more than four remaps in a step"));
   } else {
     SELM_YAML_TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
     if (!(s->integrator.rtol > 0 && s->integrator.rtol < 1))
@@ -711,17 +716,11 @@ static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
  * -0.5 +- 0.4% at 0.5 a step and -0.8 +- 0.6% at 0.47, but -4.5% (-8.6 SE) at 0.97,
  * -3.8% at 1 and -37% at 4. */
 static int structures_strain_per_step(const selm_ynode *root, const selm_scene *s) {
-  const double ds = selm_shear_max_rate(&s->shear) * s->integrator.step;
-  if (!s->nstructures || s->overdamped || s->temperature == 0 || !(ds > 0.5))
-    return SELM_OK;
-  selm_ynode in = *root; /* integrator is there: T > 0 needs a fixed step */
-  SELM_YAML_TRY(selm_yaml_child(root, "integrator", YAML_MAPPING_NODE, &in));
-  return selm_yaml_error(
-      &in, "step",
-      "the strain per step, max |rate| * step = %g, exceeds 1/2, past which the "
-      "structures' thermal motion is too slow (the step is taken on its remap branch, "
-      "up to a lattice strain of 1/2 + %g); use step <= %g",
-      ds, ds, 0.5 * s->integrator.step / ds);
+  if (!s->nstructures || s->overdamped || s->temperature == 0) return SELM_OK;
+  return strain_per_step(root, s, 0.5,
+                         "past it the structures' thermal motion is too slow: a step is "
+                         "taken on its remap branch, up to a lattice strain of 1/2 + "
+                         "the strain per step");
 }
 
 static int parse_structures(const selm_ynode *root, selm_scene *s) {
