@@ -711,13 +711,15 @@ static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
 
 /* With structures at T > 0 the particles move by the noise of a step taken whole on
  * its branch, where the lattice strain reaches 1/2 + max|rate| h: past 1/2 the
- * sheared stencils' viscous rates are larger and the particles diffuse too little.
- * exp tracers at a_min h = 154 (test_tracer_diffusion) read D_y against kT <M_yy>
- * -0.5 +- 0.4% at 0.5 a step and -0.8 +- 0.6% at 0.47, but -4.5% (-8.6 SE) at 0.97,
- * -3.8% at 1 and -37% at 4. */
+ * sheared stencils' mobility is lower (-8% at s = 3/4, -13% at 1) and the particles
+ * diffuse too little. exp tracers at a_min h = 154 (test_tracer_diffusion) read D_y
+ * against kT <M_yy> -4.5% (-8.6 SE) at 0.97 a step, -3.8% at 1, -37% at 4, and
+ * -0.8 +- 0.6% at 0.47; a mode-sum model of these formulas (docs/design-errata.md)
+ * matches all of them within 1 SE and puts 0.47 at -1.4%, 0.23 at -0.6% (of which
+ * -0.24% is the step's finite a h, as without shear). */
 static int structures_strain_per_step(const selm_ynode *root, const selm_scene *s) {
   if (!s->nstructures || s->overdamped || s->temperature == 0) return SELM_OK;
-  return strain_per_step(root, s, 0.5,
+  return strain_per_step(root, s, 0.25,
                          "past it the structures' thermal motion is too slow: a step is "
                          "taken on its remap branch, up to a lattice strain of 1/2 + "
                          "the strain per step");

@@ -1,5 +1,5 @@
 # expect: 19 integrator.step
-# expect-text: the strain per step, max |rate| * step = 0.8, exceeds 0.5 (past it the structures' thermal motion is too slow: a step is taken on its remap branch, up to a lattice strain of 1/2 + the strain per step); use step <= 0.00625
+# expect-text: the strain per step, max |rate| * step = 0.8, exceeds 0.25 (past it the structures' thermal motion is too slow: a step is taken on its remap branch, up to a lattice strain of 1/2 + the strain per step); use step <= 0.003125
 # inconsistent: structures at T > 0 and a strain of 0.8 a step (exp allows 4 for the fluid alone)
 name: bad
 units: paper

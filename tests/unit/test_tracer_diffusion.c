@@ -152,18 +152,19 @@ int main(void) {
   printf("sheared (trapezoidal): D_y - kT <M_yy> = %+.2f SE\n", zs);
   CHECK(fabs(zs) < 3, "under shear D_y - kT <M_yy> is %.2f SE", zs);
   /* The fluctuating regime (exp) under steady shear at the widest strain a step that
-   * scenes with structures may take, 0.47 (under 1/2; incommensurate with the remaps,
+   * scenes with structures may take, 0.23 (under 1/4; incommensurate with the remaps,
    * so the step ends sweep the strains). A T > 0 step is taken whole on its branch,
-   * up to a lattice strain of 1/2 + 0.47: at 0.97 a step D_y read -4.5% (-8.6 SE of
-   * this run), at 4 -37%, where scenes are now refused (scene-format.md); here -0.83%
-   * (-1.5 SE; the zero-shear run's bias at this h is -0.24%). */
+   * up to a lattice strain of 1/2 + 0.23, where the mobility is lower: at 0.97 a step
+   * D_y read -4.5% (-8.6 SE of this run), at 4 -37%, where scenes are now refused
+   * (scene-format.md). A mode-sum model of the code's formulas puts 0.23 at -0.56%,
+   * -0.24% of it the finite a h of the step, as without shear. */
   double Dx, sx, unused = NAN;
   char sheared[640];
   snprintf(sheared, sizeof sheared, "%s\nshear: {protocol: steady, rate: %g}", fluct,
-           0.47 / h);
+           0.23 / h);
   if (diffusion(sheared, 10 * steps, true, &Dx, &sx, &unused)) return 1;
   const double zx = (Dx - kT * Ms) / sx;
-  printf("sheared (exp, 0.47 a step): D_y - kT <M_yy> = %+.2f SE (%+.2f%%)\n", zx,
+  printf("sheared (exp, 0.23 a step): D_y - kT <M_yy> = %+.2f SE (%+.2f%%)\n", zx,
          100 * (Dx / (kT * Ms) - 1));
   CHECK(fabs(zx) < 3, "under shear (exp) D_y - kT <M_yy> is %.2f SE", zx);
   TEST_END();
