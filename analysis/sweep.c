@@ -491,7 +491,7 @@ int selm_sweep_run(const selm_scene *base, const selm_sweep_options *opt,
     /* the counts add up to the points: after an interruption, the rest are waiting */
     char rest[64] = "";
     if (rc)
-      snprintf(rest, sizeof rest, ", 1 interrupted, %d not started", n - stopped - 1);
+      snprintf(rest, sizeof rest, ", 1 interrupted, %d not reached", n - stopped - 1);
     fprintf(stderr,
             "selm sweep: %d points (%d kept, %d resumed, %d run, %d failed%s); "
             "summary in %s/summary.h5 and %s/summary.csv\n",

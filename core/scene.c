@@ -148,15 +148,15 @@ static int strain_per_step(const selm_ynode *root, const selm_scene *s, double b
 /* fdt and em carry the noise in the integrator's state, and a T > 0 fixed step is
  * taken whole on its branch, up to a lattice strain of 1/2 + max|rate| h, its
  * explicit stages moving the noise by the constraint's motion P'w. Past a strain of 1
- * a step that is not accurate: fdt's covariance, exact to 5e-4 C0 at 0.97 a step, was
- * off by 0.3% of C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components' steady
- * case); exp moves its thermal part in closed form and held at 3.7. */
+ * a step that is not accurate: fdt's covariance, within its SE at 0.97 a step (|z|
+ * <= 2.2), was off by 0.3% of C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components'
+ * steady case); exp moves its thermal part in closed form and held at 3.7. */
 static int fdt_strain_per_step(const selm_ynode *root, const selm_scene *s) {
   if (s->overdamped || s->noise.scheme == SELM_NOISE_EXP) return SELM_OK;
   char why[160];
   snprintf(why, sizeof why,
            "past it noise.scheme %s does not keep the equilibrium covariance under "
-           "shear; noise.scheme exp allows 4",
+           "shear; noise.scheme exp allows 4 for the fluid alone, 1/4 with structures",
            s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt");
   return strain_per_step(root, s, 1, why);
 }

@@ -3,11 +3,13 @@
  * .part — and what it reads — the scene, its structure files, its initial snapshot,
  * the checkpoint it resumes. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "error.h"
 #include "files.h"
+#include "h5io.h"
 #include "run.h"
 
 enum { NAME_CAP = 4200 };
@@ -22,6 +24,24 @@ typedef struct {
 static int refuse(const selm_scene *sc, const named_file *f, const char *msg) {
   return f->key ? selm_scene_error(sc, f->key, "%s", msg)
                 : selm_fail(SELM_EINVAL, "%s", msg);
+}
+
+enum { STATUS_UNKNOWN, STATUS_COMPLETED, STATUS_UNFINISHED };
+
+/* Whether an earlier output at path completed (its status attribute, "completed") or
+ * did not ("interrupted at ...", "failed: ...", "running": killed); unknown if it is
+ * not a selm output that can be read. */
+static int output_status(const char *path) {
+  hid_t file;
+  char *status = NULL;
+  if (selm_h5_open_read(path, &file)) return STATUS_UNKNOWN;
+  const int rc = selm_h5_read_attr_string(file, "/", "status", &status);
+  H5Fclose(file);
+  const int kind = rc                             ? STATUS_UNKNOWN
+                   : !strcmp(status, "completed") ? STATUS_COMPLETED
+                                                  : STATUS_UNFINISHED;
+  free(status);
+  return kind;
 }
 
 /* The checks of selm_run_check_files; named_only: only where the scene named the file
@@ -86,11 +106,18 @@ static int check_files(const selm_scene *sc, const char *output, bool force,
       access(w[2].path, F_OK) == 0 && !(resume && selm_file_same(w[2].path, resume));
   if (access(w[0].path, F_OK) == 0) {
     f = &w[0];
-    if (own_checkpoint) /* an interrupted run's: --force would start it again */
+    const int status = own_checkpoint ? output_status(w[0].path) : STATUS_UNKNOWN;
+    if (status == STATUS_UNFINISHED) /* --force would start it again */
       snprintf(msg, sizeof msg,
                "%s: %s exists, with its checkpoint %s; continue that run with --resume "
                "%s, or choose another name, or pass --force to start again (overwriting "
                "both)",
+               f->path, f->what, w[2].path, w[2].path);
+    else if (status == STATUS_COMPLETED)
+      snprintf(msg, sizeof msg,
+               "%s: %s of a completed run exists, with its checkpoint %s; choose another "
+               "name, or pass --force to overwrite both (or extend the run: a longer "
+               "run.duration with --resume %s)",
                f->path, f->what, w[2].path, w[2].path);
     else
       snprintf(msg, sizeof msg,

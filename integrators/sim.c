@@ -351,7 +351,8 @@ static int overdamped_step(selm_sim *sim) {
     rc =
         selm_fail(SELM_ENUMERIC,
                   "numerical failure in step %ld at t = %.9g: the particle positions are "
-                  "not finite (NaN or Inf): %s; the last good state is at t = %.9g",
+                  "not finite (NaN or Inf, or their squares overflow): %s; the last good "
+                  "state is at t = %.9g",
                   sim->step, sim->t, what, t_good);
   } else if (!rc &&
              selm_structures_check(&sim->structures, &sim->fluid.lat,
@@ -417,7 +418,8 @@ static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *
         sim, s0,
         selm_fail(SELM_ENUMERIC,
                   "numerical failure in step %ld at t = %.9g: the state is not "
-                  "finite (NaN or Inf): %s; the last good state is at t = %.9g",
+                  "finite (NaN or Inf, or its squares overflow): %s; the last good state "
+                  "is at t = %.9g",
                   sim->step, sim->t, what, s0->t));
   }
   if (sim->have_structures) {

@@ -73,14 +73,22 @@ refused "continue that run with --resume first.h5.ckpt" run s.yaml -o first.h5
 "$selm" run s.yaml -o first.h5 -q --resume first.h5.ckpt ||
   fail "resuming from the run's own checkpoint was refused"
 "$selm" run s.yaml -o first.h5 -q --force || fail "--force did not start again"
-# an output with its checkpoint (an interrupted run's): the refusal offers --resume
-refused "with its checkpoint first.h5.ckpt; continue that run with --resume first.h5.ckpt" \
+# a completed output with its checkpoint: the refusal says how to extend it; an
+# interrupted one's offers --resume (--force would start it again)
+refused "of a completed run exists, with its checkpoint first.h5.ckpt; choose another name, or pass --force to overwrite both (or extend the run: a longer run.duration with --resume first.h5.ckpt)" \
   run s.yaml -o first.h5
+sed 's/^run: {duration: 1}/run: {duration: 100000}/' s.yaml > long.yaml
+code=0
+timeout --preserve-status -s INT 1 "$selm" run long.yaml -o cut.h5 -q 2> /dev/null || code=$?
+[ $code -eq 130 ] && [ -f cut.h5 ] && [ -f cut.h5.ckpt ] ||
+  fail "the interrupted run: exit $code, $(ls cut.h5*)"
+refused "cut.h5: the output file exists, with its checkpoint cut.h5.ckpt; continue that run with --resume cut.h5.ckpt" \
+  run long.yaml -o cut.h5
 # selm check is content with an earlier run's files, and says run would refuse them
 "$selm" run s.yaml -q
 "$selm" check s.yaml 2> err.txt > /dev/null || fail "check refused an earlier run's output"
 grep -qF "note: \`selm run\` would refuse this scene as it stands: " err.txt &&
-  grep -qF "s.h5: the output file exists, with its checkpoint s.h5.ckpt" err.txt ||
+  grep -qF "s.h5: the output file of a completed run exists, with its checkpoint s.h5.ckpt" err.txt ||
   fail "check did not say the output exists: $(cat err.txt)"
 echo "check: $(cat err.txt)"
 # an earlier output that is not HDF5 cannot be continued: it stays under its own name

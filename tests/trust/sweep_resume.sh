@@ -35,7 +35,7 @@ set +e; wait $pid; code=$?; set -e
 [ $code -eq 130 ] || fail "SIGTERM: exit code $code, expected 130"
 grep -q "interrupted in point 2/3 (run/point_001.h5, checkpointed); run selm sweep .* -o run again" term.txt ||
   fail "the stopped sweep does not say how to continue: $(cat term.txt)"
-grep -qF "3 points (0 kept, 0 resumed, 1 run, 0 failed, 1 interrupted, 1 not started)" \
+grep -qF "3 points (0 kept, 0 resumed, 1 run, 0 failed, 1 interrupted, 1 not reached)" \
   term.txt || fail "the closing counts do not add up to the points: $(cat term.txt)"
 [ -f run/point_000.h5 ] || fail "point 0 is not complete after the stop"
 [ -f run/point_001.h5 ] && [ -f run/point_001.h5.ckpt ] ||

@@ -38,6 +38,12 @@ grep -q "warning: the viscous penetration depth .* = 1 is below the box height 8
   fail "no warning at depth 1 in a box of 8: $(cat fast.txt)"
 ! grep -q "warning" slow.txt || fail "a warning at depth 14 in a box of 8: $(cat slow.txt)"
 echo "warned at depth 1 (box 8), not at depth 14"
+# in paper units the lengths carry their unit
+sed 's/^units: reduced/units: paper/' fast.yaml > fast_nm.yaml
+"$selm" run fast_nm.yaml -o fast_nm.h5 -q
+"$selm" rheology fast_nm.h5 > fast_nm.txt || fail "no fit of fast_nm.h5: $(cat fast_nm.txt)"
+grep -q "warning: the viscous penetration depth .* = 1 nm is below the box height 8 nm" \
+  fast_nm.txt || fail "the warning's lengths in paper units: $(cat fast_nm.txt)"
 
 # bonds K: overdamped Hookean dumbbells in a box of half-width 4, sigma = sqrt(kT/K)
 bonds() {

@@ -219,6 +219,26 @@ static void check_demo_ffts(const char *dir) {
 
 /* A run seeded from the last snapshot of an earlier run starts from that state. The
  * earlier run ends at strain 1 (lattice strain 0 after one remap). */
+/* One NaN into the last frame of an output's /fields/velocity (frames x 3 x N^3). */
+static int poison_last_frame(const char *path) {
+  hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+  if (f < 0) return -1;
+  hid_t d = H5Dopen2(f, "/fields/velocity", H5P_DEFAULT), sp = H5Dget_space(d);
+  hsize_t dims[5], at[5] = {0, 1, 2, 3, 4}, one[5] = {1, 1, 1, 1, 1};
+  int rc = H5Sget_simple_extent_ndims(sp) == 5 ? 0 : -1;
+  H5Sget_simple_extent_dims(sp, dims, NULL);
+  at[0] = dims[0] - 1;
+  const double nan = NAN;
+  hid_t mem = H5Screate_simple(5, one, NULL);
+  if (!rc) rc = H5Sselect_hyperslab(sp, H5S_SELECT_SET, at, NULL, one, NULL);
+  if (!rc) rc = H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, sp, H5P_DEFAULT, &nan) < 0 ? -1 : 0;
+  H5Sclose(mem);
+  H5Sclose(sp);
+  H5Dclose(d);
+  H5Fclose(f);
+  return rc;
+}
+
 static void check_snapshot_restart(const char *dir) {
   char text[2048], path[512];
   snprintf(path, sizeof path, "%s/first.h5", dir);
@@ -264,9 +284,62 @@ static void check_snapshot_restart(const char *dir) {
   CHECK(d < 1e-13, "the seeded state differs from the snapshot by %.3e", d);
   selm_sim_free(&sa);
   selm_sim_free(&sb);
+  /* a snapshot holding a NaN is refused at initial.file when the run is built */
+  CHECK(poison_last_frame(path) == 0, "could not write a NaN into %s", path);
+  const int rc = selm_sim_create(&b, 0.0, &sb);
+  printf("a snapshot holding a NaN: %s\n", selm_last_error());
+  CHECK(rc == SELM_EINVAL && strstr(selm_last_error(), "second.yaml:6: initial.file: ") &&
+            strstr(selm_last_error(), "kinetic energy is nan: not finite"),
+        "a NaN snapshot was not refused at initial.file");
+  if (!rc) selm_sim_free(&sb);
   selm_scene_free(&a);
   selm_scene_free(&b);
   unlink(path);
+}
+
+/* A step from a state holding a NaN fails, and the diagnostic names where: the fluid
+ * mode (signed wave indices, on a grid with N1 != N2 != N3 so that a swapped or
+ * miscounted index shows) or the particle. The fluid alone keeps a NaN in its mode
+ * (the viscous step and the projection act per mode), spread over its components
+ * by the projection, so the first component named is x. */
+static void check_nonfinite_named(void) {
+  static const char *const cases[2] = {"", "structures: [{type: particles, positions: "
+                                           "[[1, 2, 3], [4, 5, 6]]}]\n"};
+  for (int k = 0; k < 2; k++) {
+    char text[1024];
+    snprintf(text, sizeof text,
+             "grid: {N: [8, 6, 10], dx: 1.0}\nfluid: {viscosity: 1, density: 1}\n"
+             "integrator: {method: imex, step: 0.1}\nrun: {steps: 2}\n%s"
+             "fft: {planner: estimate}\n",
+             cases[k]);
+    selm_scene sc;
+    selm_sim sim;
+    if (selm_scene_parse("nan.yaml", text, strlen(text), &sc) ||
+        selm_sim_create(&sc, 0, &sim)) {
+      CHECK(0, "scene: %s", selm_last_error());
+      return;
+    }
+    const selm_lattice *lat = &sim.fluid.lat;
+    const char *want;
+    if (k == 0) { /* mode (3, 2, -2), component y: storage (3, 2, 10 - 2) */
+      selm_sim_fluid_state(&sim)[lat->nspec + selm_lattice_spec_index(lat, 3, 2, 8)] =
+          NAN;
+      want = "the fluid velocity's first non-finite mode m = (3, 2, -2), component x, is "
+             "nan";
+    } else {
+      selm_sim_positions(&sim)[3 * 1 + 2] = NAN;
+      want = "state is not finite (NaN or Inf, or its squares overflow): particle 1 at "
+             "(nan, nan, nan);"; /* its velocity, interpolated there, is NaN */
+    }
+    /* the integrator starts from the state as it is now */
+    const int rc = selm_sim_reset(&sim) ? -1 : selm_sim_step(&sim, INFINITY);
+    const char *msg = selm_last_error();
+    printf("a NaN in the state (%s): %s\n", k ? "a particle" : "the fluid", msg);
+    CHECK(rc == SELM_ENUMERIC && strstr(msg, want), "the diagnostic does not say '%s'",
+          want);
+    selm_sim_free(&sim);
+    selm_scene_free(&sc);
+  }
 }
 
 int main(void) {
@@ -276,6 +349,7 @@ int main(void) {
   check_erk_instability(dir);
   check_demo_ffts(dir);
   check_snapshot_restart(dir);
+  check_nonfinite_named();
   rmdir(dir);
   TEST_END();
 }

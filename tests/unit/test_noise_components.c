@@ -4,8 +4,8 @@
  * (DESIGN §2): with the constraint's motion dP/dt w, Sigma = C0 P solves
  * dSigma/dt = -2a Sigma + P'P Sigma + Sigma P P' + 2a C0 P since P^2 = P. exp keeps it
  * exactly (the motion in closed form); fdt to the accuracy of its explicit stages on
- * P' w, below this test's SE (5e-4 C0) up to a strain of 0.97 a step, but not past 1
- * (+5 SE at 2.3, +10 at 3.7), where scenes with fdt are refused. The per-node
+ * P' w, within this test's SE (about 5e-4 C0) up to a strain of 0.97 a step, but not
+ * past 1 (|z| 5.3 at 2.3, 10 at 3.7), where scenes with fdt are refused. The per-node
  * covariance tensor of the field,
  *   S_ij(t) = (1/N^3) sum_x w_i w_j = (1/N^3) sum_k Re(w_i(k) conj w_j(k)),
  * then has the mean C0 (1/N^3) sum_k P_ij(k, s(t)), which moves with the strain: at
@@ -175,7 +175,7 @@ int main(int argc, char **argv) {
   const char *fast = "{protocol: oscillatory, amplitude: 1.0, omega: 0.3141592653589793}";
   const char *steady = "{protocol: steady, rate: 0.37}";
   /* the largest strain a step the scheme allows: 1 for fdt (scene-format.md), 4 for
-   * exp; past 1 fdt read +5 SE at 2.3 a step, +10 at 3.7 */
+   * exp; past 1 fdt read |z| = 5.3 at 2.3 a step, 10 at 3.7 */
   const bool exp = !strcmp(scheme, "exp");
   const char *widest =
       exp ? "{protocol: steady, rate: 3.7}" : "{protocol: steady, rate: 0.97}";
