@@ -37,15 +37,17 @@ void selm_kernel_stencil_at(const selm_kernel *k, const selm_lattice *lat,
                             const double Q[3], selm_kernel_stencil *st) {
   const double dx = lat->dx, a = k->width;
   for (int j = 0; j < 3; j++) {
-    /* nodes i with |Q/dx - i| < 2a: i from floor(Q/dx) - 2a + 1 */
-    const double u = Q[j] / dx;
-    const int first = (int)floor(u) - 2 * k->width + 1;
+    /* nodes i with |Q/dx - i| < 2a: i from floor(Q/dx) - 2a + 1. A coordinate that
+     * is not finite (a blow-up inside a step) takes node 0, so the int conversion is
+     * defined, and its weights stay NaN, which the step's end check reports. */
+    const double u = Q[j] / dx, fl = isfinite(u) ? floor(u) : 0.0;
+    const int first = (int)fl - 2 * k->width + 1;
     for (int i = 0; i < k->support; i++)
       st->node[j][i] = selm_lattice_wrap(first + i, lat->n[j]);
     if (k->width == 1) {
       /* phi(f + 1), phi(f), phi(f - 1), phi(f - 2) with f = u - floor(u) in [0, 1):
        * (B.1)'s square roots at these four points are all sqrt(1 + 4f - 4f^2) */
-      const double f = u - floor(u), q = sqrt(1.0 + 4.0 * f * (1.0 - f)), c = 0.125 / dx;
+      const double f = u - fl, q = sqrt(1.0 + 4.0 * f * (1.0 - f)), c = 0.125 / dx;
       st->w[j][0] = c * (3.0 - 2.0 * f - q);
       st->w[j][1] = c * (3.0 - 2.0 * f + q);
       st->w[j][2] = c * (1.0 + 2.0 * f + q);
