@@ -158,10 +158,11 @@ static void line(FILE *to, const selm_units *u, const char *name, selm_estimate 
 
 void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
   const selm_units *u = &r->units;
-  char rate[64], time[64];
+  char rate[64], time[64], length[64];
   selm_units_text(u, 0, 0, -1, rate, sizeof rate);
   selm_units_text(u, 0, 0, 1, time, sizeof time);
-  if (u->kind == SELM_UNITS_REDUCED) rate[0] = time[0] = '\0';
+  selm_units_text(u, 0, 1, 0, length, sizeof length);
+  if (u->kind == SELM_UNITS_REDUCED) rate[0] = time[0] = length[0] = '\0';
   fprintf(to, "  run status             %s\n", r->status);
   if (r->fit_rc) {
     fprintf(to, "  no fit: %s\n", r->fit_error);
@@ -189,10 +190,7 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
   }
   fprintf(to, "  oscillatory shear, amplitude %g, omega %g%s%s\n", r->shear.amplitude,
           r->shear.omega, *rate ? " " : "", rate);
-  if (r->penetration > 0 && r->penetration < r->height) {
-    char length[64];
-    selm_units_text(u, 0, 1, 0, length, sizeof length);
-    if (u->kind == SELM_UNITS_REDUCED) length[0] = '\0';
+  if (r->penetration > 0 && r->penetration < r->height)
     fprintf(
         to,
         "  warning: the viscous penetration depth sqrt(2 mu / (rho omega)) = %.3g%s%s "
@@ -201,7 +199,6 @@ void selm_rheo_output_print(const selm_rheo_output *r, FILE *to) {
         "the imposed strain, not material moduli\n",
         r->penetration, *length ? " " : "", length, r->height, *length ? " " : "",
         length);
-  }
   if (r->has_polymer) {
     const selm_rheo_oscillatory *p = &r->polymer;
     char how[80] = "given";

@@ -145,22 +145,6 @@ static int strain_per_step(const selm_ynode *root, const selm_scene *s, double b
                          ds, bound, why, bound * s->integrator.step / ds);
 }
 
-/* fdt and em carry the noise in the integrator's state, and a T > 0 fixed step is
- * taken whole on its branch, up to a lattice strain of 1/2 + max|rate| h, its
- * explicit stages moving the noise by the constraint's motion P'w. Past a strain of 1
- * a step that is not accurate: fdt's covariance, within its SE at 0.97 a step (|z|
- * <= 2.2), was off by 0.3% of C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components'
- * steady case); exp moves its thermal part in closed form and held at 3.7. */
-static int fdt_strain_per_step(const selm_ynode *root, const selm_scene *s) {
-  if (s->overdamped || s->noise.scheme == SELM_NOISE_EXP) return SELM_OK;
-  char why[160];
-  snprintf(why, sizeof why,
-           "past it noise.scheme %s does not keep the equilibrium covariance under "
-           "shear; noise.scheme exp allows 4 for the fluid alone, 1/4 with structures",
-           s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt");
-  return strain_per_step(root, s, 1, why);
-}
-
 /* noise: the stochastic splitting layer; needs temperature > 0 and a fixed step. */
 static int parse_noise(const selm_ynode *root, selm_scene *s) {
   static const char *const keys[] = {"scheme", "seed", "base_step", NULL};
@@ -188,7 +172,7 @@ static int parse_noise(const selm_ynode *root, selm_scene *s) {
         root, "temperature",
         "thermal noise needs a fixed integrator.step (the splitting layer "
         "injects it between steps)");
-  if (rc == SELM_YAML_ABSENT) return fdt_strain_per_step(root, s);
+  if (rc == SELM_YAML_ABSENT) return SELM_OK;
   if (s->overdamped && (selm_yaml_has(&nz, "scheme") || selm_yaml_has(&nz, "base_step")))
     return selm_yaml_error(
         &nz, selm_yaml_has(&nz, "scheme") ? "scheme" : "base_step",
@@ -212,7 +196,7 @@ static int parse_noise(const selm_ynode *root, selm_scene *s) {
     return selm_yaml_error(&nz, "base_step", "step / base_step = %g exceeds 4096",
                            round(r));
   s->noise.substeps = (int)lround(r);
-  return fdt_strain_per_step(root, s);
+  return SELM_OK;
 }
 
 /* checkpoint: periodic restart files (selm run --resume FILE). */
@@ -709,22 +693,6 @@ static int parse_gel(const selm_ynode *st, selm_scene_structure *x) {
   return SELM_OK;
 }
 
-/* With structures at T > 0 the particles move by the noise of a step taken whole on
- * its branch, where the lattice strain reaches 1/2 + max|rate| h: past 1/2 the
- * sheared stencils' mobility is lower (-8% at s = 3/4, -13% at 1) and the particles
- * diffuse too little. exp tracers at a_min h = 154 (test_tracer_diffusion) read D_y
- * against kT <M_yy> -4.5% (-8.6 SE) at 0.97 a step, -3.8% at 1, -37% at 4, and
- * -0.8 +- 0.6% at 0.47; a mode-sum model of these formulas (docs/design-errata.md)
- * matches all of them within 1 SE and puts 0.47 at -1.4%, 0.23 at -0.6% (of which
- * -0.24% is the step's finite a h, as without shear). */
-static int structures_strain_per_step(const selm_ynode *root, const selm_scene *s) {
-  if (!s->nstructures || s->overdamped || s->temperature == 0) return SELM_OK;
-  return strain_per_step(root, s, 0.25,
-                         "past it the structures' thermal motion is too slow: a step is "
-                         "taken on its remap branch, up to a lattice strain of 1/2 + "
-                         "the strain per step");
-}
-
 static int parse_structures(const selm_ynode *root, selm_scene *s) {
   static const char *const types[] = {"particles", "dimers", "vesicle",
                                       "gel",       "file",   NULL};
@@ -785,7 +753,39 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
     }
     }
   }
-  return structures_strain_per_step(root, s);
+  return SELM_OK;
+}
+
+/* The bounds on a T > 0 fixed step's strain, which needs the noise scheme and the
+ * structures. A T > 0 step is taken whole on its remap branch (the remap follows the
+ * step), so inside it the lattice strain reaches 1/2 + max|rate| h.
+ * - fdt and em carry the noise in the integrator's state, moved by the constraint's
+ *   motion P'w in the explicit stages. Past a strain of 1 a step that is not accurate:
+ *   fdt's covariance, within its SE at 0.97 a step (|z| <= 2.2), was off by 0.3% of
+ *   C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components' steady case); exp moves
+ *   its thermal part in closed form and held at 3.7.
+ * - Structures move by the noise of the whole step, and past |s| = 1/2 the sheared
+ *   stencils' mobility is lower (-8% at s = 3/4, -13% at 1), so they diffuse too
+ *   little. exp tracers at a_min h = 154 (test_tracer_diffusion) read D_y against
+ *   kT <M_yy> -4.5% (-8.6 SE) at 0.97 a step, -3.8% at 1, -37% at 4, and
+ *   -0.8 +- 0.6% at 0.47; a mode-sum model of these formulas
+ *   (tests/studies/tracer_shear_model.py) matches all of them within 1 SE and puts
+ *   0.47 at -1.4%, 0.23 at -0.6% (of which -0.24% is the step's finite a h, as
+ *   without shear). */
+static int parse_noise_step_bounds(const selm_ynode *root, const selm_scene *s) {
+  if (s->temperature == 0 || s->overdamped) return SELM_OK;
+  if (s->nstructures)
+    SELM_YAML_TRY(strain_per_step(root, s, 0.25,
+                                  "past it the structures' thermal motion is too slow: "
+                                  "a step is taken on its remap branch, up to a lattice "
+                                  "strain of 1/2 + the strain per step"));
+  if (s->noise.scheme == SELM_NOISE_EXP) return SELM_OK; /* structures: under 1 */
+  char why[160];
+  snprintf(why, sizeof why,
+           "past it noise.scheme %s does not keep the equilibrium covariance under "
+           "shear; noise.scheme exp allows 4",
+           s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt");
+  return strain_per_step(root, s, 1, why);
 }
 
 static int parse_coupling(const selm_ynode *root, selm_scene *s) {
@@ -938,6 +938,7 @@ static int parse_document(selm_yaml *y, selm_scene *s) {
   SELM_YAML_TRY(parse_initial(&root, s));
   SELM_YAML_TRY(parse_checkpoint(&root, s));
   SELM_YAML_TRY(parse_structures(&root, s));
+  SELM_YAML_TRY(parse_noise_step_bounds(&root, s));
   SELM_YAML_TRY(parse_coupling(&root, s));
   SELM_YAML_TRY(parse_fft(&root, s));
   SELM_YAML_TRY(parse_sweep(&root, s));

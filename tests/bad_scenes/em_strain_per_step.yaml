@@ -1,5 +1,5 @@
 # expect: 10 integrator.step
-# expect-text: the strain per step, max |rate| * step = 1.01, exceeds 1 (past it noise.scheme em does not keep the equilibrium covariance under shear; noise.scheme exp allows 4 for the fluid alone, 1/4 with structures); use step <= 0.990099
+# expect-text: the strain per step, max |rate| * step = 1.01, exceeds 1 (past it noise.scheme em does not keep the equilibrium covariance under shear; noise.scheme exp allows 4); use step <= 0.990099
 # inconsistent: em at T > 0 just past its bound of 1 strain a step
 units: reduced
 grid: {N: 8, dx: 1}

@@ -1,5 +1,5 @@
 # expect: 18 integrator.step
-# expect-text: the strain per step, max |rate| * step = 2, exceeds 1 (past it noise.scheme fdt does not keep the equilibrium covariance under shear; noise.scheme exp allows 4 for the fluid alone, 1/4 with structures); use step <= 0.005
+# expect-text: the strain per step, max |rate| * step = 2, exceeds 1 (past it noise.scheme fdt does not keep the equilibrium covariance under shear; noise.scheme exp allows 4); use step <= 0.005
 # inconsistent: fdt (the default scheme) at a strain of 2 a step (exp allows up to 4)
 name: bad
 units: paper

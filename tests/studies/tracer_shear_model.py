@@ -12,7 +12,7 @@ test's 8 positions and 16 midpoint strains in [-1/2, 1/2) (self_mobility, y only
 Cross-step covariances are neglected (the particle moves ~8 dx a step: decorrelated).
 
 It backs the bound of 1/4 strain a step for structures at T > 0 (core/scene.c
-structures_strain_per_step; docs/design-errata.md item 6): it reproduces the measured
+parse_noise_step_bounds; docs/design-errata.md item 6): it reproduces the measured
 D_y / (kT <M_yy>) - 1 of the tracers (test_tracer_diffusion's sheared exp case, and the
 same run at other rates) within about 1 SE, and predicts the bias if T > 0 steps were
 split at the remaps. A model, not a test: it checks nothing and runs outside ctest.

@@ -217,8 +217,6 @@ static void check_demo_ffts(const char *dir) {
   unlink(path);
 }
 
-/* A run seeded from the last snapshot of an earlier run starts from that state. The
- * earlier run ends at strain 1 (lattice strain 0 after one remap). */
 /* One NaN into the last frame of an output's /fields/velocity (frames x 3 x N^3). */
 static int poison_last_frame(const char *path) {
   hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
@@ -239,6 +237,8 @@ static int poison_last_frame(const char *path) {
   return rc;
 }
 
+/* A run seeded from the last snapshot of an earlier run starts from that state. The
+ * earlier run ends at strain 1 (lattice strain 0 after one remap). */
 static void check_snapshot_restart(const char *dir) {
   char text[2048], path[512];
   snprintf(path, sizeof path, "%s/first.h5", dir);
