@@ -347,8 +347,8 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
   if (fixed) {
     SELM_YAML_TRY(selm_yaml_double(&in, "step", &s->integrator.step));
     SELM_YAML_TRY(positive(&in, "step", s->integrator.step));
-    /* at T = 0 a fixed step is split at every remap inside it (docs/output-format.md;
-     * at T > 0 it remaps once at its end): a strain of 1e8 per step was 1e8 sub-steps
+    /* a fixed step is split at every remap inside it (docs/output-format.md): a
+     * strain of 1e8 per step was 1e8 sub-steps
      * in one step, which no signal could stop; a few remaps a step are supported
      * (test_shear_remaps takes 1.5) */
     SELM_YAML_TRY(strain_per_step(root, s, 4, "more than four remaps in a step"));
@@ -756,36 +756,27 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
   return SELM_OK;
 }
 
-/* The bounds on a T > 0 fixed step's strain, which needs the noise scheme and the
- * structures. A T > 0 step is taken whole on its remap branch (the remap follows the
- * step), so inside it the lattice strain reaches 1/2 + max|rate| h.
- * - fdt and em carry the noise in the integrator's state, moved by the constraint's
- *   motion P'w in the explicit stages. Past a strain of 1 a step that is not accurate:
- *   fdt's covariance, within its SE at 0.97 a step (|z| <= 2.2), was off by 0.3% of
- *   C0 (5 SE) at 2.3 and 0.6% at 3.7 (test_noise_components' steady case); exp moves
- *   its thermal part in closed form and held at 3.7.
- * - Structures move by the noise of the whole step, and past |s| = 1/2 the sheared
- *   stencils' mobility is lower (-8% at s = 3/4, -13% at 1), so they diffuse too
- *   little. exp tracers at a_min h = 154 (test_tracer_diffusion) read D_y against
- *   kT <M_yy> -4.5% (-8.6 SE) at 0.97 a step, -3.8% at 1, -37% at 4, and
- *   -0.8 +- 0.6% at 0.47; a mode-sum model of these formulas
- *   (tests/studies/tracer_shear_model.py) matches all of them within 1 SE and puts
- *   0.47 at -1.4%, 0.23 at -0.6% (of which -0.24% is the step's finite a h, as
- *   without shear). */
+/* The bound on a T > 0 fixed step's strain with structures (which needs the noise
+ * scheme and the structures parsed). The step is split at the remaps inside it, so the
+ * lattice strain stays within +-1/2 (integrators/sim.c fixed_step), but exp moves the
+ * structures by W, the thermal velocity's integral over the step, with the rate and
+ * the constraint frozen at their part's averages (integrators/splitting.c): the
+ * sheared lattice turns the constraint within a part, and the structures diffuse a
+ * little too slowly, more so the more strain a step. exp tracers at a_min h = 154
+ * (test_tracer_diffusion) read D_y against kT <M_yy> -0.7 +- 0.5% at 0.47 a step,
+ * -0.9 +- 0.5% at 0.97 and -2.1 +- 0.5% at 4; the mode-sum model of these formulas
+ * (tests/studies/tracer_shear_model.py) puts them at -0.6%, -1.0% and -2.0%, of which
+ * -0.24% is the step's finite a h, as without shear. 1/2 keeps the bias where 1/4 kept
+ * it before the steps were split (-0.6%; then -4.5% at 0.97, -37% at 4: the step was
+ * taken whole on its branch, up to a lattice strain of 1/2 + the strain a step, where
+ * the stencils' mobility is lower). The fluid's noise alone holds its covariance to
+ * the scene's general bound of 4 (test_noise_components: fdt and exp at 3.7). */
 static int parse_noise_step_bounds(const selm_ynode *root, const selm_scene *s) {
-  if (s->temperature == 0 || s->overdamped) return SELM_OK;
-  if (s->nstructures)
-    SELM_YAML_TRY(strain_per_step(root, s, 0.25,
-                                  "past it the structures' thermal motion is too slow: "
-                                  "a step is taken on its remap branch, up to a lattice "
-                                  "strain of 1/2 + the strain per step"));
-  if (s->noise.scheme == SELM_NOISE_EXP) return SELM_OK; /* structures: under 1 */
-  char why[160];
-  snprintf(why, sizeof why,
-           "past it noise.scheme %s does not keep the equilibrium covariance under "
-           "shear; noise.scheme exp allows 4",
-           s->noise.scheme == SELM_NOISE_EM ? "em" : "fdt");
-  return strain_per_step(root, s, 1, why);
+  if (s->temperature == 0 || s->overdamped || !s->nstructures) return SELM_OK;
+  return strain_per_step(root, s, 0.5,
+                         "past it the structures diffuse too slowly, by about 0.6% at "
+                         "1/2, 1% at 1 and 2% at 4: the noise that moves them freezes "
+                         "the shear over a step");
 }
 
 static int parse_coupling(const selm_ynode *root, selm_scene *s) {

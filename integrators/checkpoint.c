@@ -18,8 +18,8 @@ typedef struct {
 } fp_entry;
 
 /* The last FP_LATER entries were added later: compared where present (older
- * checkpoints lack them). */
-enum { FP_ENTRIES = 30, FP_LATER = 4 };
+ * checkpoints lack them; noise.split_steps is required where it is 1). */
+enum { FP_ENTRIES = 31, FP_LATER = 5 };
 
 /* FNV-1a over n bytes, continuing from h. */
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
@@ -87,6 +87,9 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
        sc->integrator.method == SELM_METHOD_CVODE ? sc->integrator.max_order : 0},
       {"integrator.stage_solver",
        sc->integrator.method == SELM_METHOD_IMEX ? sc->integrator.stage_solver : 0},
+      /* a T > 0 sheared run's steps are split at the remaps inside them (sim.c
+       * fixed_step); earlier versions took them whole, another path */
+      {"noise.split_steps", sim->have_noise && sc->shear.kind != SELM_SHEAR_NONE},
   };
   memcpy(fp, v, sizeof v);
 }
@@ -223,9 +226,16 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
                      path, path);
   for (int i = 0; i < FP_ENTRIES; i++) {
     double have;
-    if (i >= FP_ENTRIES - FP_LATER &&
-        !selm_h5_attr_exists(f, "/checkpoint/fingerprint", fp[i].key))
-      continue;
+    const bool absent = i >= FP_ENTRIES - FP_LATER &&
+                        !selm_h5_attr_exists(f, "/checkpoint/fingerprint", fp[i].key);
+    if (absent && !strcmp(fp[i].key, "noise.split_steps") && fp[i].value != 0)
+      return selm_fail(SELM_EINVAL,
+                       "%s: was written by a selm version that took a fluctuating "
+                       "sheared run's steps whole across the remaps; this one splits "
+                       "them there, so it would not continue the same run (start it "
+                       "again, or resume with the version that wrote it)",
+                       path);
+    if (absent) continue;
     if (selm_h5_read_attr_double(f, "/checkpoint/fingerprint", fp[i].key, &have))
       return selm_fail(
           SELM_EINVAL,

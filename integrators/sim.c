@@ -12,6 +12,7 @@
 
 #include "error.h"
 #include "initial.h"
+#include "rng.h"
 
 void selm_sim_free(selm_sim *o) {
   if (o->overdamped) selm_overdamped_free(&o->od);
@@ -390,11 +391,7 @@ static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *
   const double t_part = sim->t;
   sim->fene_failed = false;
   if (sim->step == s0->step) {
-    if (sim->have_noise) { /* the step the noise layer completes */
-      sim->noise.step = (uint64_t)sim->step;
-      sim->noise.t0 = sim->t;
-      selm_splitting_save(&sim->noise, sim->fluid.lat.nspec);
-    }
+    if (sim->have_noise) selm_splitting_save(&sim->noise, sim->fluid.lat.nspec);
     sim->step++;
   }
   if (sim->have_structures) sim->coupling.violation.hit = false;
@@ -434,8 +431,10 @@ static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *
   return SELM_OK;
 }
 
-/* Remap the fluid state to the lattice branch `branch` at the current time. */
-static void remap(selm_sim *sim, int branch) {
+/* Remap the fluid state to the lattice branch `branch` at the current time; the noise
+ * that restores the variance is keyed by part `part` of the step (the part after the
+ * remap; 0 for a remap at the step's end). */
+static void remap(selm_sim *sim, int branch, int part) {
   const int delta = branch - sim->fluid.branch;
   double removed;
   double complex *w = selm_sim_fluid_state(sim);
@@ -447,39 +446,60 @@ static void remap(selm_sim *sim, int branch) {
     if (noisy != w) removed = selm_fluid_remap_field(&sim->fluid, sim->t, delta, noisy);
     selm_thermal_restore_remap(&sim->noise.th, &sim->fluid,
                                selm_fluid_strain(&sim->fluid, sim->t), delta,
-                               (uint64_t)sim->step, noisy);
+                               selm_rng_part_key((uint64_t)sim->step, part), noisy);
   }
   sim->remaps++;
   sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
   sim->removed_energy_sum += removed;
 }
 
-/* A fixed step. At T = 0 it is taken in parts that end at the remaps strictly inside
- * it, where the lattice remaps at s = +-1/2 exactly, as adaptive runs do: remapping at
- * the end of the step that crossed would integrate up to a step on the old branch,
- * whose discrete operators differ from the new branch's by their truncation error,
- * first order in h (ARK436 read order 1.00 through a remap; test_order's remap case).
- * At T > 0 the noise layer's increments are those of whole steps, so the step is
- * whole and the remap waits for its end (selm_sim_step). t_tol: a remap this close
- * to the step's ends is taken at the end. */
+/* The noise layer completes part `part` of the step from s0, dt long from now. */
+static void noise_part(selm_sim *sim, const step_start *s0, const selm_step_part *part,
+                       double dt) {
+  if (!sim->have_noise) return;
+  sim->noise.step = (uint64_t)s0->step;
+  sim->noise.t0 = sim->t;
+  sim->noise.dt = dt;
+  sim->noise.th.part = *part;
+}
+
+/* A fixed step, taken in parts that end at the remaps strictly inside it, where the
+ * lattice remaps at s = +-1/2 exactly, as adaptive runs do. Remapping at the end of
+ * the step that crossed would integrate up to a step on the old branch: at T = 0 its
+ * discrete operators differ from the new branch's by their truncation error, first
+ * order in h (ARK436 read order 1.00 through a remap; test_order's remap case); at
+ * T > 0 the noise of the lattice strains past 1/2 is wrong (the equilibrium covariance
+ * drifted by 10 SE at 3.7 strain a step under fdt, tracers diffused 4.5% too slowly at
+ * 1 a step: test_noise_components, test_tracer_diffusion). At T > 0 the parts share
+ * the step's Brownian increment by a bridge (models/thermal.h), keyed by the step, so
+ * a step draws the same path however it is split. t_tol: a remap this close to the
+ * step's ends is taken at the end (selm_sim_step). */
 static int fixed_step(selm_sim *sim, double tstop, double t_tol, const step_start *s0) {
   const selm_shear *sh = &sim->scene->shear;
   const double h = sim->scene->integrator.step, t_end = (s0->step + 1) * h;
+  selm_step_part part = {0};
   int rc = SELM_OK, next;
-  bool split = false;
   double tr;
-  while (!rc && !sim->have_noise &&
+  while (!rc &&
          (tr = selm_shear_next_remap(sh, sim->t, sim->fluid.branch, &next)) >
              sim->t + t_tol &&
          tr < t_end - t_tol) {
-    split = true;
+    if (part.index == SELM_STEP_PARTS - 1) { /* the scene check allows 4 remaps a step */
+      rc = selm_fail(SELM_ESOLVER, "step %ld has more than %d remaps inside it",
+                     s0->step + 1, SELM_STEP_PARTS - 1);
+      break;
+    }
+    part.rest[part.index] = (t_end - tr) / (t_end - sim->t);
+    noise_part(sim, s0, &part, tr - sim->t);
     if ((rc = selm_stepper_set_fixed_step(sim->stepper, tr - sim->t))) break;
     if ((rc = attempt(sim, INFINITY, tr, s0))) break; /* attempt restores on failure */
-    remap(sim, next);
+    remap(sim, next, ++part.index);
     rc = selm_sim_reset(sim);
   }
+  const bool split = part.index > 0;
   if (!rc && split) rc = selm_stepper_set_fixed_step(sim->stepper, t_end - sim->t);
   if (!rc) {
+    noise_part(sim, s0, &part, split ? t_end - sim->t : h);
     rc = attempt(sim, tstop, t_end, s0);
   } else if (sim->step != s0->step) {
     restore(sim, s0, rc); /* a remap was taken, then a set-up call failed */
@@ -522,7 +542,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   const step_start s0 = start_of_step(sim);
   selm_step_control ctl0 = {0}; /* adaptive steps: the control the step starts from */
   /* Adaptive runs stop at the remap, so they remap exactly at s = +-1/2; fixed steps
-   * at T = 0 are split at the remaps inside them (fixed_step). */
+   * are split at the remaps inside them (fixed_step). */
   const bool fixed = sc->integrator.step > 0;
   const double t_tol = fixed ? 1e-9 * sc->integrator.step : 0.0;
   int next_branch, rc;
@@ -555,7 +575,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   bool reset = broken > 0; /* the forces changed discontinuously */
   /* The remap at the end of the step: the one the adaptive step stopped at, one within
    * t_tol of a fixed step's end (either side), else the nearest branch once
-   * |S - n| > 1/2 (a T > 0 step that crossed, perhaps more than once). */
+   * |S - n| > 1/2. */
   if (fixed)
     t_remap = selm_shear_next_remap(&sc->shear, sim->t - 2 * t_tol, sim->fluid.branch,
                                     &next_branch);
@@ -564,7 +584,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
           ? next_branch
           : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
   if (branch != sim->fluid.branch) {
-    remap(sim, branch);
+    remap(sim, branch, 0);
     reset = true;
   }
   if (reset) return selm_sim_reset(sim);

@@ -15,7 +15,7 @@ int selm_splitting_init(selm_splitting *sp, const selm_scene *sc, const selm_flu
   sp->th.C0 = sc->units.kB * sc->temperature / (sc->density * sc->dx * sc->dx * sc->dx);
   sp->scheme = sc->noise.scheme;
   sp->substeps = sc->noise.substeps;
-  sp->h = sc->integrator.step;
+  sp->dt = sc->integrator.step;
   if (sp->scheme == SELM_NOISE_EXP) {
     sp->thermal = calloc(3 * f->lat.nspec, sizeof *sp->thermal);
     sp->thermal_good = calloc(3 * f->lat.nspec, sizeof *sp->thermal_good);
@@ -59,7 +59,7 @@ void selm_splitting_free(selm_splitting *sp) {
 static void fdt_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
   const selm_splitting *sp = ctx;
   const selm_fluid *f = sp->fluid;
-  const double hnu = sp->h * f->mu / f->rho;
+  const double hnu = sp->dt * f->mu / f->rho;
   for (int m2 = 0; m2 < len; m2++) {
     const int m[3] = {r->m1, m2, r->m3};
     double z[32];
@@ -76,14 +76,14 @@ static void em_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) 
   const double nu = -sp->fluid->mu / sp->fluid->rho; /* a = nu l */
   for (int m2 = 0; m2 < len; m2++)
     a[m2] =
-        sqrt(2.0 * (nu * selm_mode_row_lap(r, &sp->fluid->sym, m2)) * sp->h * sp->th.C0);
+        sqrt(2.0 * (nu * selm_mode_row_lap(r, &sp->fluid->sym, m2)) * sp->dt * sp->th.C0);
 }
 
 /* A = int a dt over the step of mode m2 of row r. */
 static double row_decay_exponent(const selm_splitting *sp, const selm_mode_row *r,
                                  int m2) {
   const int m[3] = {r->m1, m2, r->m3};
-  return selm_fluid_decay_exponent(sp->fluid, m, sp->h, sp->m1, sp->m2);
+  return selm_fluid_decay_exponent(sp->fluid, m, sp->dt, sp->m1, sp->m2);
 }
 
 /* exp: sqrt(C0 (1 - exp(-2 A))), A = int a dt over the step. */
@@ -141,7 +141,7 @@ static void exp_pair_amplitudes(const selm_mode_row *r, int len, void *ctx, doub
   const selm_splitting *sp = ctx;
   for (int m2 = 0; m2 < len; m2++) {
     double a[4];
-    selm_splitting_exp_pair(row_decay_exponent(sp, r, m2), sp->h, sp->th.C0, a);
+    selm_splitting_exp_pair(row_decay_exponent(sp, r, m2), sp->dt, sp->th.C0, a);
     for (int k = 0; k < 4; k++) out[k * len + m2] = a[k];
   }
 }
@@ -188,7 +188,7 @@ void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,
   }
   if (sp->scheme == SELM_NOISE_FDT) {
     for (int i = 0; i < sp->table->stages; i++)
-      sp->stage_strain[i] = selm_fluid_strain(f, sp->t0 + sp->table->c[i] * sp->h);
+      sp->stage_strain[i] = selm_fluid_strain(f, sp->t0 + sp->table->c[i] * sp->dt);
     amp = fdt_amplitude;
   } else {
     amp = em_amplitude;

@@ -12,6 +12,10 @@
  *        exactly: decay exp(-int a dt), the exact constraint motion, and noise of
  *        variance C0 (1 - exp(-2 int a dt)) in the new constraint plane.
  *
+ * A step that a remap falls inside is taken in parts that end at the remaps, each of
+ * them one integrator step on one lattice branch; the layer completes each part, with
+ * its share of the step's Brownian increment (the bridge of models/thermal.h).
+ *
  * fdt and em inject in the integrator's post-process step function, so the injected
  * noise is part of the integrator's state and costs no extra RHS evaluation (with the
  * Lagrange interpolant). At a remap the layer restores the variance the re-projection
@@ -33,15 +37,16 @@ typedef struct selm_splitting {
   selm_thermal th;
   selm_noise_scheme scheme;
   int substeps;             /* fine Brownian increments per step */
-  double h;                 /* the fixed step */
   ARKodeButcherTable table; /* for fdt (not owned) */
   double complex *thermal;  /* exp: the thermal part of w' (3 components); else NULL */
   double complex *thermal_good; /* exp: the thermal part before the current step */
   double complex *W;            /* exp with particles: its time integral over the step */
   double *displacement;         /* exp with particles: Gamma W, 3 per particle */
-  /* the step being completed (set by the simulation before each step) */
+  /* the step being completed, or its part (th.part), which begins at t0 and lasts dt
+   * (set by the simulation before each; a step at T > 0 is split at the remaps inside
+   * it, integrators/sim.c) */
   uint64_t step;
-  double t0;
+  double t0, dt;
   /* per-step data for the amplitude functions */
   const selm_fluid *fluid;
   double stage_strain[32];

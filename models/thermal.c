@@ -17,18 +17,34 @@ static size_t partner_index(const selm_lattice *lat, const selm_mode *md, bool *
 
 /* Unit normals for a row of modes, the stored indices lo .. lo + len - 1 (one m1, m3;
  * all m2), 4 per mode: the normalised sum over the r substeps, so a coarse step's
- * normals are formed from its fine steps' (DESIGN.md §5). Drawn a row at a time so the
- * generator vectorizes across modes. Returns the variates drawn. */
+ * normals are formed from its fine steps' (DESIGN.md §5); with part, those of that
+ * part of the step (the bridge of thermal.h: part j needs the j + 1 bridge draws up to
+ * its own). Drawn a row at a time so the generator vectorizes across modes. Returns
+ * the variates drawn. */
 static long row_normals(const selm_thermal *th, uint32_t stream, uint64_t step, int r,
-                        size_t lo, size_t len, double *g, double *tmp) {
+                        const selm_step_part *part, size_t lo, size_t len, double *g,
+                        double *tmp) {
+  const size_t n = 4 * len;
   selm_rng_normals4(th->seed, stream, step * (uint64_t)r, lo, len, g);
   for (int j = 1; j < r; j++) {
     selm_rng_normals4(th->seed, stream, step * (uint64_t)r + (uint64_t)j, lo, len, tmp);
-    for (size_t i = 0; i < 4 * len; i++) g[i] += tmp[i];
+    for (size_t i = 0; i < n; i++) g[i] += tmp[i];
   }
   if (r > 1)
-    for (size_t i = 0; i < 4 * len; i++) g[i] /= sqrt((double)r);
-  return 4L * r * (long)len;
+    for (size_t i = 0; i < n; i++) g[i] /= sqrt((double)r);
+  long drawn = 4L * r * (long)len;
+  if (!part) return drawn;
+  for (int j = 0; j <= part->index; j++) {
+    const double rest = part->rest[j], p = 1 - rest;
+    if (rest == 0) break; /* the last part takes what is left: u = R */
+    selm_rng_normals4(th->seed, SELM_STREAM_BRIDGE, selm_rng_part_key(step, j), lo, len,
+                      tmp);
+    drawn += (long)n;
+    const double a = j < part->index ? sqrt(rest) : sqrt(p),
+                 b = j < part->index ? -sqrt(p) : sqrt(rest);
+    for (size_t i = 0; i < n; i++) g[i] = a * g[i] + b * tmp[i];
+  }
+  return drawn;
 }
 
 /* Add (or, with set, write) n at the mode and conj(n) at its stored partner. */
@@ -128,6 +144,7 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
   const selm_lattice *lat = &f->lat;
   const int len = (int)lat->n2h, hi = lat->n[1] % 2 == 0 ? len - 1 : len;
   double g[4 * len], tmp[4 * len], up[6 * len], ue[6 * len], amp[4][len];
+  const selm_step_part *path = stream == SELM_STREAM_NOISE ? &th->part : NULL;
   long drawn = 0;
   for (int m3 = 0; m3 < lat->n[2]; m3++) {
     selm_mode_row r;
@@ -144,10 +161,11 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
     bool extra = false;
     if (spec->pair)
       for (int m2 = 0; m2 < len; m2++) extra |= amp[1][m2] != 0 || amp[3][m2] != 0;
-    drawn += row_normals(th, stream, step, substeps, row, (size_t)len, g, tmp);
+    drawn += row_normals(th, stream, step, substeps, path, row, (size_t)len, g, tmp);
     row_unit_noise(&f->sym, s, m1, m3, len, g, up);
     if (extra) {
-      drawn += row_normals(th, SELM_STREAM_EXP, step, 1, row, (size_t)len, g, tmp);
+      drawn += row_normals(th, SELM_STREAM_EXP, selm_rng_part_key(step, th->part.index),
+                           1, NULL, row, (size_t)len, g, tmp);
       row_unit_noise(&f->sym, s, m1, m3, len, g, ue);
     }
     const double *e = extra ? ue : NULL;
@@ -205,7 +223,7 @@ void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint
 }
 
 static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_new,
-                         int delta, uint64_t step, double complex *w, int m1) {
+                         int delta, uint64_t key, double complex *w, int m1) {
   const selm_lattice *lat = &f->lat;
   const double s_old = s_new + delta, sc = sqrt(th->C0);
   long drawn = 0;
@@ -227,7 +245,7 @@ static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_n
     for (int c = 0; c < 3; c++) dot += md.d[c] * old.d[c] / no;
     for (int c = 0; c < 3; c++) v[c] = old.d[c] / no - dot * md.d[c] / md.dd;
     double g[4];
-    selm_rng_normals(th->seed, SELM_STREAM_REMAP, step, md.idx, 4, g);
+    selm_rng_normals(th->seed, SELM_STREAM_REMAP, key, md.idx, 4, g);
     drawn += 4;
     const double complex z = (g[0] + I * g[1]) * M_SQRT1_2;
     double complex n[3];
@@ -238,11 +256,11 @@ static long restore_slab(const selm_thermal *th, const selm_fluid *f, double s_n
 }
 
 void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
-                                int delta, uint64_t step, double complex *w) {
+                                int delta, uint64_t key, double complex *w) {
   long drawn = 0;
 #pragma omp parallel for schedule(static) reduction(+ : drawn)
   for (int m1 = 0; m1 < f->lat.n[0]; m1++)
-    drawn += restore_slab(th, f, s_new, delta, step, w, m1);
+    drawn += restore_slab(th, f, s_new, delta, key, w, m1);
   th->variates += drawn;
 }
 

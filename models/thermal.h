@@ -16,10 +16,27 @@
 
 #include "fluid.h"
 
+/* The part of a step that the path increments are drawn for. A fixed step at T > 0
+ * is split at the remaps inside it (integrators/sim.c), and its Brownian increment is
+ * shared among the parts by a Brownian bridge, so that the parts' increments are
+ * independent and add up to the whole step's: with R_0 the step's unit normal and
+ * p_j = 1 - rest[j] part j's share of what was left of the step when it began,
+ *   u_j = sqrt(p_j) R_j + sqrt(rest[j]) xi_j,  R_{j+1} = sqrt(rest[j]) R_j - sqrt(p_j)
+ * xi_j, an orthogonal map of the unit normals (R_j, xi_j), xi_j drawn from
+ * SELM_STREAM_BRIDGE. The last part has rest 0 (u = R); a whole step is part 0 with rest
+ * 0 (zeroed). */
+enum { SELM_STEP_PARTS = 8 };
+typedef struct {
+  int index;                    /* the part being drawn */
+  double rest[SELM_STEP_PARTS]; /* share of the step left after part j, of the left at its
+                                   start */
+} selm_step_part;
+
 typedef struct {
   uint64_t seed;
-  double C0;     /* k_B T / (rho dx^3) */
-  long variates; /* normals drawn so far */
+  double C0;           /* k_B T / (rho dx^3) */
+  long variates;       /* normals drawn so far */
+  selm_step_part part; /* of the step the path stream (SELM_STREAM_NOISE) is drawn for */
 } selm_thermal;
 
 /* a[m2], m2 = 0 .. len - 1: the standard deviations that multiply the unit projected
@@ -32,7 +49,8 @@ typedef void (*selm_thermal_amplitude)(const selm_mode_row *r, int len, void *ct
 /* w += amp(md) P(s) zeta_k for every mode. zeta_k is drawn from stream at step; with
  * substeps r > 1 it is the sum of the r unit increments keyed step*r .. step*r+r-1,
  * over sqrt(r): the Brownian increment of a coarse step is the sum of those of the
- * fine steps it covers (same-path refinement). */
+ * fine steps it covers (same-path refinement). On stream SELM_STREAM_NOISE it is that
+ * of the part th->part of the step (the bridge above; a whole step unless split). */
 void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w);
@@ -44,9 +62,10 @@ void selm_thermal_set(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
                       double complex *w);
 
 /* Amplitudes of a correlated pair of noise fields made of the path increment zeta_p
- * (stream SELM_STREAM_NOISE with substeps) and an extra independent draw zeta_e
- * (SELM_STREAM_EXP): w += P (a[0] zeta_p + a[1] zeta_e), W += P (a[2] zeta_p + a[3]
- * zeta_e). The exp scheme uses it for the velocity and its time integral over a step. */
+ * (stream SELM_STREAM_NOISE with substeps, of the part th->part) and an extra
+ * independent draw zeta_e (SELM_STREAM_EXP, keyed by the step and the part): w += P (a[0]
+ * zeta_p + a[1] zeta_e), W += P (a[2] zeta_p + a[3] zeta_e). The exp scheme uses it for
+ * the velocity and its time integral over a step. */
 typedef void (*selm_thermal_pair_amplitudes)(const selm_mode_row *r, int len, void *ctx,
                                              double *a); /* a[k * len + m2], k < 4 */
 
@@ -56,9 +75,10 @@ void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint
 
 /* Variance restoration after a remap to the fluid's current branch from the branch
  * delta below it (DESIGN §3): the re-projection removed C0 P_new (I - P_old) P_new;
- * add it back, sqrt(C0) (P_new dhat_old) zeta per mode (rank one). */
+ * add it back, sqrt(C0) (P_new dhat_old) zeta per mode (rank one). zeta is keyed by
+ * key (one per remap: selm_rng_part_key). */
 void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
-                                int delta, uint64_t step, double complex *w);
+                                int delta, uint64_t key, double complex *w);
 
 /* The exact equilibrium per-node variance C0 (1/3N) sum_k tr P_k at strain s. */
 double selm_thermal_node_variance(const selm_thermal *th, const selm_fluid *f, double s);

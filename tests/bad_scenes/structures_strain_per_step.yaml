@@ -1,6 +1,6 @@
 # expect: 19 integrator.step
-# expect-text: the strain per step, max |rate| * step = 0.8, exceeds 0.25 (past it the structures' thermal motion is too slow: a step is taken on its remap branch, up to a lattice strain of 1/2 + the strain per step); use step <= 0.003125
-# inconsistent: structures at T > 0 and a strain of 0.8 a step (exp allows 4 for the fluid alone)
+# expect-text: the strain per step, max |rate| * step = 0.8, exceeds 0.5 (past it the structures diffuse too slowly, by about 0.6% at 1/2, 1% at 1 and 2% at 4: the noise that moves them freezes the shear over a step); use step <= 0.00625
+# inconsistent: structures at T > 0 and a strain of 0.8 a step (the fluid alone is allowed 4)
 name: bad
 units: paper
 grid:

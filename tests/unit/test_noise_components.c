@@ -4,8 +4,9 @@
  * (DESIGN §2): with the constraint's motion dP/dt w, Sigma = C0 P solves
  * dSigma/dt = -2a Sigma + P'P Sigma + Sigma P P' + 2a C0 P since P^2 = P. exp keeps it
  * exactly (the motion in closed form); fdt to the accuracy of its explicit stages on
- * P' w, within this test's SE (about 5e-4 C0) up to a strain of 0.97 a step, but not
- * past 1 (|z| 5.3 at 2.3, 10 at 3.7), where scenes with fdt are refused. The per-node
+ * P' w, within this test's SE (about 5e-4 C0) up to a strain of 3.7 a step, with the
+ * steps split at the remaps inside them (sim.c fixed_step; taken whole, fdt read |z|
+ * 5.3 at 2.3 a step and 10 at 3.7, up to a lattice strain of 1/2 + 3.7). The per-node
  * covariance tensor of the field,
  *   S_ij(t) = (1/N^3) sum_x w_i w_j = (1/N^3) sum_k Re(w_i(k) conj w_j(k)),
  * then has the mean C0 (1/N^3) sum_k P_ij(k, s(t)), which moves with the strain: at
@@ -27,9 +28,8 @@
  * Cases: oscillatory shear of amplitude 1 (through the remaps at |s| = 1/2) over 600
  * steps a period (a strain of at most 0.01 a step) at a_max h = 1 and 100, and over 20
  * (0.31 a step, where errors that grow with the strain per step show); steady shear
- * at 0.37 a step (a remap every 2.7 steps) and at the largest strain a step the scheme
- * allows (fdt: 0.97, under its bound of 1; exp: 3.7, under 4); N = 9 with dx, rho,
- * k_B T != 1.
+ * at 0.37 a step (a remap every 2.7 steps) and at 3.7 a step, under the bound of 4
+ * (three or four remaps inside every step); N = 9 with dx, rho, k_B T != 1.
  *
  * Statistics: the run is cut into B = 50 batches of whole shear periods (the
  * oscillation's period is a whole number of steps; under steady shear a batch holds
@@ -174,17 +174,14 @@ int main(int argc, char **argv) {
       "{protocol: oscillatory, amplitude: 1.0, omega: 0.010471975511965976}";
   const char *fast = "{protocol: oscillatory, amplitude: 1.0, omega: 0.3141592653589793}";
   const char *steady = "{protocol: steady, rate: 0.37}";
-  /* the largest strain a step the scheme allows: 1 for fdt (scene-format.md), 4 for
-   * exp; past 1 fdt read |z| = 5.3 at 2.3 a step, 10 at 3.7 */
-  const bool exp = !strcmp(scheme, "exp");
-  const char *widest =
-      exp ? "{protocol: steady, rate: 3.7}" : "{protocol: steady, rate: 0.97}";
+  /* near the largest strain a step scenes allow, 4 (scene-format.md) */
+  const char *widest = "{protocol: steady, rate: 3.7}";
   const comp_case cases[] = {
       {"oscillatory", osc, 1, 8, 1200, one},
       {"oscillatory", osc, 100, 8, 600, one},
       {"oscillatory, 20 steps a period", fast, 1, 8, 600, one},
       {"steady, remap/2.7 steps", steady, 1, 8, 600, one},
-      {exp ? "steady, 3.7 a step" : "steady, 0.97 a step", widest, 1, 8, 600, one},
+      {"steady, 3.7 a step", widest, 1, 8, 600, one},
       {"oscillatory, N = 9, units", osc, 1, 9, 1200, other},
   };
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++)

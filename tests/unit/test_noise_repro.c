@@ -5,6 +5,7 @@
  *    uninterrupted run from step n on;
  *  - same-path refinement: the noise of a coarse step is the sum of the fine steps'
  *    increments it covers, so em converges strongly under refinement on one path;
+ *  - a step split at the remaps inside it shares its increment among its parts;
  *  - temperature 0 draws no random numbers;
  *  - writing the noise (selm_thermal_set) equals adding it to zeros. */
 #include <hdf5.h>
@@ -164,6 +165,81 @@ static void check_same_path_noise(void) {
   selm_fluid_free(&f);
 }
 
+/* The amplitude sqrt(dt) for every mode: a part's Brownian increment, dt long. */
+static void sqrt_dt_amplitude(const selm_mode_row *r, int len, void *ctx, double *a) {
+  (void)r;
+  for (int m2 = 0; m2 < len; m2++) a[m2] = sqrt(*(const double *)ctx);
+}
+
+/* A step split into parts (at the remaps inside it, integrators/sim.c) shares its
+ * Brownian increment among them by the bridge of models/thermal.h: the parts'
+ * increments add up to the whole step's, bit for bit up to rounding, and are
+ * independent, each of variance its length. Shares 0.3, 0.5, 0.2 of h = 1, on N = 16;
+ * the statistics run over the M = 16 x 16 x 7 modes with 0 < m2 < N/2 (no stored
+ * partners; P has rank 2 there, so E |w|^2 = 2 dt per mode): the variance ratio has
+ * SE sqrt(1/(2M)) = 0.017, a correlation coefficient between parts about
+ * 1/sqrt(4M) = 0.012 (4M real degrees of freedom); each must lie within 4 SE. */
+static void check_split_path_noise(void) {
+  const int n[3] = {16, 16, 16}, parts = 3;
+  const double share[3] = {0.3, 0.5, 0.2};
+  const selm_shear none = {.kind = SELM_SHEAR_NONE};
+  selm_fluid f;
+  selm_fluid_init(&f, n, 1.0, 1.0, 1.0, &none);
+  selm_thermal th = {.seed = 5, .C0 = 1.0};
+  const size_t len = 3 * f.lat.nspec;
+  double complex *whole = calloc(len, sizeof *whole), *w[3];
+  double one = 1.0, left = 1.0;
+  selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 11, 2, sqrt_dt_amplitude, &one,
+                   whole);
+  for (int k = 0; k < parts; k++) {
+    w[k] = calloc(len, sizeof *w[k]);
+    double dt = share[k];
+    if (k < parts - 1) th.part.rest[k] = (left - share[k]) / left;
+    th.part.index = k;
+    selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 11, 2, sqrt_dt_amplitude, &dt,
+                     w[k]);
+    left -= share[k];
+  }
+  double err = 0, mx = 0;
+  for (size_t i = 0; i < len; i++) {
+    err = fmax(err, cabs(whole[i] - (w[0][i] + w[1][i] + w[2][i])));
+    mx = fmax(mx, cabs(whole[i]));
+  }
+  double sq[3] = {0, 0, 0}, cross[3] = {0, 0, 0}; /* cross: 01, 12, 02 */
+  long modes = 0;
+  for (int m1 = 0; m1 < n[0]; m1++)
+    for (int m3 = 0; m3 < n[2]; m3++)
+      for (int m2 = 1; 2 * m2 < n[1]; m2++, modes++)
+        for (int c = 0; c < 3; c++) {
+          const size_t i = c * f.lat.nspec + selm_lattice_spec_index(&f.lat, m1, m2, m3);
+          for (int k = 0; k < parts; k++) sq[k] += creal(w[k][i] * conj(w[k][i]));
+          for (int k = 0; k < parts; k++)
+            cross[k] += creal(w[k][i] * conj(w[(k + 1) % parts][i]));
+        }
+  printf("a step's increment split 0.3/0.5/0.2 by the bridge: sum of the parts vs the "
+         "whole %.1e (of %.2f);\n  variance / (2 dt) per mode",
+         err, mx);
+  CHECK(err < 1e-14 * mx, "the parts do not add up to the step (%.3e)", err);
+  const double se_var = sqrt(1.0 / (2.0 * modes)), se_rho = 1 / sqrt(4.0 * modes);
+  for (int k = 0; k < parts; k++) {
+    const double ratio = sq[k] / (2 * share[k] * modes);
+    printf(" %.4f", ratio);
+    CHECK(fabs(ratio - 1) < 4 * se_var, "part %d's variance is %.4f of its length", k,
+          ratio);
+  }
+  printf(" (SE %.4f); correlations", se_var);
+  for (int k = 0; k < parts; k++) {
+    const double rho = cross[k] / sqrt(sq[k] * sq[(k + 1) % parts]);
+    printf(" %+.4f", rho);
+    CHECK(fabs(rho) < 4 * se_rho, "parts %d and %d correlate by %.4f", k, (k + 1) % parts,
+          rho);
+  }
+  printf(" (SE %.4f)\n", se_rho);
+  for (int k = 0; k < parts; k++) free(w[k]);
+  free(whole);
+  selm_fluid_free(&f);
+}
+
 /* em at h, h/2, h/4 on one Brownian path (base_step h/4): differences shrink with h
  * (strong convergence); a different seed gives an O(1) difference. */
 static void check_same_path_convergence(void) {
@@ -315,6 +391,7 @@ int main(void) {
   check_threads_and_resume(dir, "exp");
   check_threads_with_particles();
   check_same_path_noise();
+  check_split_path_noise();
   check_same_path_convergence();
   check_zero_temperature();
   check_set_equals_add();

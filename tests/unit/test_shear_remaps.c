@@ -114,10 +114,12 @@ int main(void) {
                        (int)lround(3 * 4 * M_PI / 0.05), T);
     CHECK(n == 12,
           "oscillatory amplitude 1 over three periods, T = %g: %ld remaps, not 12", T, n);
-    /* 1.5 strain per step: one or two remaps in every step at T = 0; at T > 0 the
-     * step's end takes the nearest branch, two at once where it crossed twice */
+    /* 1.5 strain per step: one or two remaps in every step, each where the lattice
+     * strain reaches +-1/2, at T > 0 as at 0 (the step is split at them; at T > 0 it
+     * used to take the nearest branch at its end, 8 remaps, two at once where it had
+     * crossed twice) */
     const long m = run("{protocol: steady, rate: 6.0}", 0.25, 8, T);
-    CHECK(T > 0 ? m == 8 : m == 12, "rate 6 over strain 12, T = %g: %ld remaps", T, m);
+    CHECK(m == 12, "rate 6 over strain 12, T = %g: %ld remaps, not 12", T, m);
   }
   TEST_END();
 }

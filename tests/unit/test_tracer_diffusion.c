@@ -151,20 +151,23 @@ int main(void) {
   const double zs = (Ds - kT * Ms) / ss;
   printf("sheared (trapezoidal): D_y - kT <M_yy> = %+.2f SE\n", zs);
   CHECK(fabs(zs) < 3, "under shear D_y - kT <M_yy> is %.2f SE", zs);
-  /* The fluctuating regime (exp) under steady shear at the widest strain a step that
-   * scenes with structures may take, 0.23 (under 1/4; incommensurate with the remaps,
-   * so the step ends sweep the strains). A T > 0 step is taken whole on its branch,
-   * up to a lattice strain of 1/2 + 0.23, where the mobility is lower: at 0.97 a step
-   * D_y read -4.5% (-8.6 SE of this run), at 4 -37%, where scenes are now refused
-   * (scene-format.md). A mode-sum model of the code's formulas puts 0.23 at -0.56%,
-   * -0.24% of it the finite a h of the step, as without shear. */
+  /* The fluctuating regime (exp) under steady shear at 0.47 strain a step, under the
+   * bound of 1/2 for scenes with structures (scene-format.md), incommensurate with the
+   * remaps, so the step ends sweep the strains and most steps are split at a remap.
+   * The structures move by the thermal velocity's integral over a part, with the rate
+   * and the constraint frozen (splitting.c): a mode-sum model of the code's formulas
+   * (tests/studies/tracer_shear_model.py) puts D_y at -0.59% (-0.24% of it the finite
+   * a h of the step, as without shear); measured -0.49% (-0.9 SE). Before the steps
+   * were split a T > 0 step was taken whole on its branch, up to a lattice strain of
+   * 1/2 + the strain a step, where the mobility is lower: D_y read -4.5% (-8.6 SE) at
+   * 0.97 a step and -37% at 4 (now -0.9% and -2.1%, as the model says). */
   double Dx, sx, unused = NAN;
   char sheared[640];
   snprintf(sheared, sizeof sheared, "%s\nshear: {protocol: steady, rate: %g}", fluct,
-           0.23 / h);
+           0.47 / h);
   if (diffusion(sheared, 10 * steps, true, &Dx, &sx, &unused)) return 1;
   const double zx = (Dx - kT * Ms) / sx;
-  printf("sheared (exp, 0.23 a step): D_y - kT <M_yy> = %+.2f SE (%+.2f%%)\n", zx,
+  printf("sheared (exp, 0.47 a step): D_y - kT <M_yy> = %+.2f SE (%+.2f%%)\n", zx,
          100 * (Dx / (kT * Ms) - 1));
   CHECK(fabs(zx) < 3, "under shear (exp) D_y - kT <M_yy> is %.2f SE", zx);
   TEST_END();

@@ -1,4 +1,4 @@
-# accepted: structures at T = 0 at 3.9 strain a step (the bound of 1/4 is for T > 0)
+# accepted: structures at T = 0 at 3.9 strain a step (the bound of 1/2 is for T > 0)
 units: reduced
 grid: {N: 8, dx: 1}
 fluid: {viscosity: 1, density: 1}
