@@ -93,12 +93,13 @@ static const selm_stepper_ops erk_ops = {.name = "erkstep",
                                          .set_fixed_step = erk_set_fixed_step,
                                          .destroy = erk_destroy};
 
-/* Refuse a fixed step whose largest viscous rate lies outside the stability region. */
+/* Refuse a fixed step whose largest viscous rate lies outside the stability region:
+ * over the lattice strains |s| <= 1/2, which every stage keeps, the steps being split
+ * at the remaps inside them (sim.c fixed_step; a part is shorter than the step). */
 static int check_stability(const selm_scene *sc, const selm_system *sys,
                            const ARKodeButcherTable B, const char *name) {
   const double h = sc->integrator.step;
-  const double smax =
-      sc->shear.kind == SELM_SHEAR_NONE ? 0.0 : 0.5 + selm_shear_max_rate(&sc->shear) * h;
+  const double smax = sc->shear.kind == SELM_SHEAR_NONE ? 0.0 : 0.5;
   const double ah = selm_fluid_max_rate(sys->fluid, smax) * h;
   const double limit = selm_butcher_real_limit(B);
   if (ah <= limit) return SELM_OK;

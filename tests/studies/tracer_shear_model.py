@@ -6,16 +6,18 @@ steady shear (selm, N = 16, dx = mu = rho = kT = 1, h = 1000), from the code's f
   exp_step's W mean (1-e^-A) h/A * (w + R w)/2 (selm_fluid_rotate), noise in P(s_b)
   (models/thermal.c row_unit_noise: E|W_c|^2 = amp^2 P_cc), interpolation Gamma at s_b
   (kernel.c width-1 Peskin weights at Q = (X1 - s_b X3, X2, X3)),
-  integrators/sim.c: fixed T>0 step whole, then remap to the nearest branch (ties up).
+  integrators/sim.c: a T>0 step whole, then a remap to the nearest branch (ties up),
+  as before d590d91; or ("split") in parts at the remaps inside it, as since.
 Reference <M_yy>: selm_overdamped_mobility = Gamma (-mu P L)^-1 Lambda, averaged over the
 test's 8 positions and 16 midpoint strains in [-1/2, 1/2) (self_mobility, y only).
 Cross-step covariances are neglected (the particle moves ~8 dx a step: decorrelated).
 
-It backs the bound of 1/4 strain a step for structures at T > 0 (core/scene.c
+It backs the bound of 1/2 strain a step for structures at T > 0 (core/scene.c
 parse_noise_step_bounds; docs/design-errata.md item 6): it reproduces the measured
 D_y / (kT <M_yy>) - 1 of the tracers (test_tracer_diffusion's sheared exp case, and the
-same run at other rates) within about 1 SE, and predicts the bias if T > 0 steps were
-split at the remaps. A model, not a test: it checks nothing and runs outside ctest.
+same run at other rates) within about 1 SE, with the steps whole (the code before
+d590d91: the "model" column) and split (since: "split model"; it predicted the split
+before it was written). A model, not a test: it checks nothing and runs outside ctest.
   /usr/bin/python3 tests/studies/tracer_shear_model.py     (about 4 s)"""
 import numpy as np
 from fractions import Fraction as Fr
