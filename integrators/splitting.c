@@ -146,11 +146,14 @@ static void exp_pair_amplitudes(const selm_mode_row *r, int len, void *ctx, doub
   }
 }
 
-static void exp_step(selm_splitting *sp, const selm_fluid *f, double t, selm_coupling *c,
+/* Over [t0, t0 + dt] on the simulation's exact clock, as the amplitudes are: the
+ * integrator's own time drifts from it by its running sum of steps (about 1e-5 h
+ * after 1e6 steps), more than a part ending within 1e-9 h of a remap lasts. */
+static void exp_step(selm_splitting *sp, const selm_fluid *f, selm_coupling *c,
                      double *X) {
   const size_t ns = f->lat.nspec;
+  const double h = sp->dt, t = sp->t0 + h;
   const double sa = selm_fluid_strain(f, sp->t0), sb = selm_fluid_strain(f, t);
-  const double h = t - sp->t0;
   selm_shear_branch_moments(&f->shear, sp->t0, t, f->branch, &sp->m1, &sp->m2);
   double complex *w = sp->thermal, *W = X ? sp->W : NULL;
   SELM_FOR_MODES(&f->sym, sb, md) {
@@ -183,7 +186,7 @@ void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,
   const selm_fluid *f = sys->fluid;
   selm_thermal_amplitude amp;
   if (sp->scheme == SELM_NOISE_EXP) {
-    exp_step(sp, f, t, sys->coupling, selm_state_particles(y));
+    exp_step(sp, f, sys->coupling, selm_state_particles(y));
     return;
   }
   if (sp->scheme == SELM_NOISE_FDT) {

@@ -61,11 +61,11 @@ int selm_splitting_attach(selm_splitting *sp, const selm_scene *sc,
                           ARKodeButcherTable table);
 void selm_splitting_free(selm_splitting *sp);
 
-/* At the end of a step (time t, the integrator's post-process function): fdt and em
- * inject into the fluid state; exp advances its thermal part exactly over
- * [sp->t0, t] and moves the particles by Gamma W, W the thermal velocity's integral
- * over the step (jointly Gaussian with it; rates and constraint frozen at their step
- * averages for W). */
+/* At the end of a step or part (the integrator's post-process function, at its time
+ * t): fdt and em inject into the fluid state, in the projection at t; exp advances
+ * its thermal part exactly over [sp->t0, sp->t0 + sp->dt] and moves the particles by
+ * Gamma W, W the thermal velocity's integral over it (jointly Gaussian with it; rates
+ * and constraint frozen at their averages for W). */
 void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,
                                N_Vector y);
 

@@ -93,7 +93,7 @@ static void node_covariance(selm_sim *sim, double s, double measured[PAIRS],
   }
 }
 
-/* The bin of branch strain s; the remap may leave |s| a step's strain past 1/2. */
+/* The bin of branch strain s (in [-1/2, 1/2]: the steps are split at the remaps). */
 static int strain_bin(double s) {
   return (int)fmax(0, fmin(BINS - 1, floor((s + 0.5) * BINS)));
 }

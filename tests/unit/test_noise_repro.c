@@ -240,6 +240,51 @@ static void check_split_path_noise(void) {
   selm_fluid_free(&f);
 }
 
+/* A step split at the remaps inside it draws the whole step's increment, shared among
+ * the parts by their lengths (sim.c fixed_step sets the shares, thermal.c draws the
+ * bridge). Seen on the modes the shear does not touch, m1 = 0: their d, rate and
+ * label do not depend on the strain, and a remap's restoration adds nothing to them.
+ * One fdt step of h = 1 at rate 1.6 (remaps at t = 0.3125 and 0.9375: three parts)
+ * must inject there what the unsheared, whole step injects, from zero, up to the
+ * parts' decay acting on each other's noise, O(a h) = 1e-5 relatively at
+ * a_max h = 1.2e-5. Shares that are not the parts' lengths leave each part a unit
+ * normal (no covariance test sees it) but break the sum: an O(1) difference. */
+static void check_split_step_path(void) {
+  const char *base =
+      "units: reduced\ngrid: {N: 8, dx: 1.0}\nfluid: {viscosity: 1e-6, density: 1.0}\n"
+      "temperature: 1.0\nintegrator: {method: imex, step: 1.0}\n"
+      "noise: {scheme: fdt, seed: 21}\ninitial: {type: zero, thermal: false}\n"
+      "run: {steps: 1}\nfft: {planner: estimate}\n";
+  char sheared[512];
+  snprintf(sheared, sizeof sheared, "%sshear: {protocol: steady, rate: 1.6}\n", base);
+  selm_scene sa, sb;
+  selm_sim a, b;
+  if (!open_sim("split", sheared, &sa, &a)) return;
+  if (!open_sim("whole", base, &sb, &b)) return;
+  CHECK(selm_sim_step(&a, INFINITY) == 0 && selm_sim_step(&b, INFINITY) == 0, "%s",
+        selm_last_error());
+  CHECK(a.remaps == 2, "the sheared step took %ld remaps, not 2", a.remaps);
+  const selm_lattice *lat = &a.fluid.lat;
+  const double complex *wa = selm_sim_fluid_field(&a), *wb = selm_sim_fluid_field(&b);
+  double err = 0, mx = 0;
+  for (int c = 0; c < 3; c++)
+    for (int m3 = 0; m3 < lat->n[2]; m3++)
+      for (int m2 = 0; m2 < (int)lat->n2h; m2++) {
+        const size_t i = c * lat->nspec + selm_lattice_spec_index(lat, 0, m2, m3);
+        err = fmax(err, cabs(wa[i] - wb[i]));
+        mx = fmax(mx, cabs(wb[i]));
+      }
+  printf("a step split in three at two remaps vs the whole unsheared step, modes "
+         "m1 = 0: max difference %.2e of %.2e\n",
+         err, mx);
+  CHECK(mx > 0 && err < 1e-4 * mx,
+        "the split step's noise differs from the whole step's by %.3e of %.3e", err, mx);
+  selm_sim_free(&a);
+  selm_sim_free(&b);
+  selm_scene_free(&sa);
+  selm_scene_free(&sb);
+}
+
 /* em at h, h/2, h/4 on one Brownian path (base_step h/4): differences shrink with h
  * (strong convergence); a different seed gives an O(1) difference. */
 static void check_same_path_convergence(void) {
@@ -392,6 +437,7 @@ int main(void) {
   check_threads_with_particles();
   check_same_path_noise();
   check_split_path_noise();
+  check_split_step_path();
   check_same_path_convergence();
   check_zero_temperature();
   check_set_equals_add();
