@@ -25,14 +25,14 @@ enum {
   SELM_STREAM_INITIAL = 4, /* equilibrium initial sample */
   SELM_STREAM_BUILD = 5,   /* structure construction (placements, bond lengths) */
   SELM_STREAM_RFD = 6,     /* random finite differences of the thermal drift */
-  SELM_STREAM_BRIDGE = 7,  /* the bridge that shares a step's increment among its parts */
+  SELM_STREAM_BRIDGE = 7,  /* the bridge that shares a substep's increment among parts */
   SELM_STREAM_TEST = 255
 };
 
 /* The counter of part `part` of step `step`, for draws made once per part (a step
- * split at the remaps inside it; models/thermal.h): part 0 keeps the step's own
- * counter, so a step that is not split draws what it always drew; the others lie above
- * every step count (2^56 steps). */
+ * split at the remaps inside it: exp's extra normals; the bridge's, per substep;
+ * models/thermal.h): part 0 keeps the step's own counter, so a step that is not split
+ * draws what it always drew; the others lie above every step count (2^56 steps). */
 static inline uint64_t selm_rng_part_key(uint64_t step, int part) {
   return step + ((uint64_t)part << 56);
 }

@@ -12,7 +12,6 @@
 
 #include "error.h"
 #include "initial.h"
-#include "rng.h"
 
 void selm_sim_free(selm_sim *o) {
   if (o->overdamped) selm_overdamped_free(&o->od);
@@ -432,9 +431,9 @@ static int attempt(selm_sim *sim, double tstop, double t_end, const step_start *
 }
 
 /* Remap the fluid state to the lattice branch `branch` at the current time; the noise
- * that restores the variance is keyed by part `part` of the step (the part after the
- * remap; 0 for a remap at the step's end). */
-static void remap(selm_sim *sim, int branch, int part) {
+ * that restores the variance is keyed by the run's count of remaps so far, which is
+ * the same at every step size (each remap is where the strain reaches +-1/2). */
+static void remap(selm_sim *sim, int branch) {
   const int delta = branch - sim->fluid.branch;
   double removed;
   double complex *w = selm_sim_fluid_state(sim);
@@ -446,7 +445,7 @@ static void remap(selm_sim *sim, int branch, int part) {
     if (noisy != w) removed = selm_fluid_remap_field(&sim->fluid, sim->t, delta, noisy);
     selm_thermal_restore_remap(&sim->noise.th, &sim->fluid,
                                selm_fluid_strain(&sim->fluid, sim->t), delta,
-                               selm_rng_part_key((uint64_t)sim->step, part), noisy);
+                               (uint64_t)sim->remaps, noisy);
   }
   sim->remaps++;
   sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
@@ -471,8 +470,9 @@ static void noise_part(selm_sim *sim, const step_start *s0, const selm_step_part
  * T > 0 the noise of the lattice strains past 1/2 is wrong (the equilibrium covariance
  * drifted by 10 SE at 3.7 strain a step under fdt, tracers diffused 4.5% too slowly at
  * 1 a step: test_noise_components, test_tracer_diffusion). At T > 0 the parts share
- * the step's Brownian increment by a bridge (models/thermal.h), keyed by the step, so
- * a step draws the same path however it is split. t_tol: a remap this close to the
+ * the Brownian increments of the step's substeps by a bridge (models/thermal.h), so a
+ * step draws the same path however it is split, and a run at another step with the
+ * same base_step the same path through the remaps. t_tol: a remap this close to the
  * step's ends is taken at the end (selm_sim_step). */
 static int fixed_step(selm_sim *sim, double tstop, double t_tol, const step_start *s0) {
   const selm_shear *sh = &sim->scene->shear;
@@ -489,16 +489,18 @@ static int fixed_step(selm_sim *sim, double tstop, double t_tol, const step_star
                      s0->step + 1, SELM_STEP_PARTS - 1);
       break;
     }
-    part.rest[part.index] = (t_end - tr) / (t_end - sim->t);
+    part.end[part.index] = (tr - s0->t) / h;
     noise_part(sim, s0, &part, tr - sim->t);
     if ((rc = selm_stepper_set_fixed_step(sim->stepper, tr - sim->t))) break;
     if ((rc = attempt(sim, INFINITY, tr, s0))) break; /* attempt restores on failure */
-    remap(sim, next, ++part.index);
+    remap(sim, next);
+    part.index++;
     rc = selm_sim_reset(sim);
   }
   const bool split = part.index > 0;
   if (!rc && split) rc = selm_stepper_set_fixed_step(sim->stepper, t_end - sim->t);
   if (!rc) {
+    if (split) part.end[part.index] = 1;
     noise_part(sim, s0, &part, split ? t_end - sim->t : h);
     rc = attempt(sim, tstop, t_end, s0);
   } else if (sim->step != s0->step) {
@@ -584,7 +586,7 @@ int selm_sim_step(selm_sim *sim, double tstop) {
           ? next_branch
           : selm_shear_branch_update(&sc->shear, sim->t, sim->fluid.branch);
   if (branch != sim->fluid.branch) {
-    remap(sim, branch, 0);
+    remap(sim, branch);
     reset = true;
   }
   if (reset) return selm_sim_reset(sim);

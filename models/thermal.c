@@ -17,33 +17,70 @@ static size_t partner_index(const selm_lattice *lat, const selm_mode *md, bool *
 
 /* Unit normals for a row of modes, the stored indices lo .. lo + len - 1 (one m1, m3;
  * all m2), 4 per mode: the normalised sum over the r substeps, so a coarse step's
- * normals are formed from its fine steps' (DESIGN.md §5); with part, those of that
- * part of the step (the bridge of thermal.h: part j needs the j + 1 bridge draws up to
- * its own). Drawn a row at a time so the generator vectorizes across modes. Returns
- * the variates drawn. */
+ * normals are formed from its fine steps' (DESIGN.md §5). Drawn a row at a time so the
+ * generator vectorizes across modes. Returns the variates drawn. */
 static long row_normals(const selm_thermal *th, uint32_t stream, uint64_t step, int r,
-                        const selm_step_part *part, size_t lo, size_t len, double *g,
-                        double *tmp) {
-  const size_t n = 4 * len;
+                        size_t lo, size_t len, double *g, double *tmp) {
   selm_rng_normals4(th->seed, stream, step * (uint64_t)r, lo, len, g);
   for (int j = 1; j < r; j++) {
     selm_rng_normals4(th->seed, stream, step * (uint64_t)r + (uint64_t)j, lo, len, tmp);
-    for (size_t i = 0; i < n; i++) g[i] += tmp[i];
+    for (size_t i = 0; i < 4 * len; i++) g[i] += tmp[i];
   }
   if (r > 1)
-    for (size_t i = 0; i < n; i++) g[i] /= sqrt((double)r);
-  long drawn = 4L * r * (long)len;
-  if (!part) return drawn;
-  for (int j = 0; j <= part->index; j++) {
-    const double rest = part->rest[j], p = 1 - rest;
-    if (rest == 0) break; /* the last part takes what is left: u = R */
-    selm_rng_normals4(th->seed, SELM_STREAM_BRIDGE, selm_rng_part_key(step, j), lo, len,
-                      tmp);
+    for (size_t i = 0; i < 4 * len; i++) g[i] /= sqrt((double)r);
+  return 4L * r * (long)len;
+}
+
+/* g += sqrt(piece length) times the unit normal of the piece [xa, xb] of substep k (the
+ * bridge of thermal.h), its cuts at end[m] r - j, m <= index, those inside (0, 1); xa
+ * is 0 or a cut, xb a cut or 1. R and xi are scratch. Returns the variates drawn. */
+static long add_piece(const selm_thermal *th, uint64_t k, int j, int r,
+                      const selm_step_part *part, double xa, double xb, size_t lo,
+                      size_t len, double *g, double *R, double *xi) {
+  const size_t n = 4 * len;
+  long drawn = (long)n;
+  selm_rng_normals4(th->seed, SELM_STREAM_NOISE, k, lo, len, R);
+  double c = 0; /* where R begins */
+  int q = 0;
+  for (int m = 0; m <= part->index; m++) {
+    const double x = part->end[m] * r - j;
+    if (x <= 0) continue;
+    if (x >= 1) break;
+    const double rest = (1 - x) / (1 - c), p = 1 - rest;
+    selm_rng_normals4(th->seed, SELM_STREAM_BRIDGE, selm_rng_part_key(k, q++), lo, len,
+                      xi);
     drawn += (long)n;
-    const double a = j < part->index ? sqrt(rest) : sqrt(p),
-                 b = j < part->index ? -sqrt(p) : sqrt(rest);
-    for (size_t i = 0; i < n; i++) g[i] = a * g[i] + b * tmp[i];
+    if (x > xa) { /* x = xb: the piece ends at this cut */
+      const double a = sqrt(p) * sqrt(xb - xa), b = sqrt(rest) * sqrt(xb - xa);
+      for (size_t i = 0; i < n; i++) g[i] += a * R[i] + b * xi[i];
+      return drawn;
+    }
+    for (size_t i = 0; i < n; i++) R[i] = sqrt(rest) * R[i] - sqrt(p) * xi[i];
+    c = x;
   }
+  const double a = sqrt(1 - xa); /* the piece runs to the substep's end */
+  for (size_t i = 0; i < n; i++) g[i] += a * R[i];
+  return drawn;
+}
+
+/* The unit normals of part part->index of the step split at the remaps: the pieces of
+ * the substeps it overlaps, over the square root of its length in substeps. */
+static long part_normals(const selm_thermal *th, uint64_t step, int r,
+                         const selm_step_part *part, size_t lo, size_t len, double *g,
+                         double *R, double *xi) {
+  const int k = part->index;
+  const double a = (k > 0 ? part->end[k - 1] : 0) * r, b = part->end[k] * r;
+  const int j0 = (int)fmax(0, floor(a)), j1 = (int)fmin(r, ceil(b));
+  long drawn = 0;
+  for (size_t i = 0; i < 4 * len; i++) g[i] = 0;
+  for (int j = j0; j < j1; j++) {
+    const double xa = fmax(a - j, 0), xb = fmin(b - j, 1);
+    if (xb > xa)
+      drawn += add_piece(th, step * (uint64_t)r + (uint64_t)j, j, r, part, xa, xb, lo,
+                         len, g, R, xi);
+  }
+  const double norm = 1 / sqrt(b - a);
+  for (size_t i = 0; i < 4 * len; i++) g[i] *= norm;
   return drawn;
 }
 
@@ -143,8 +180,8 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
                      double complex *w, double complex *W, int m1) {
   const selm_lattice *lat = &f->lat;
   const int len = (int)lat->n2h, hi = lat->n[1] % 2 == 0 ? len - 1 : len;
-  double g[4 * len], tmp[4 * len], up[6 * len], ue[6 * len], amp[4][len];
-  const selm_step_part *path = stream == SELM_STREAM_NOISE ? &th->part : NULL;
+  double g[4 * len], tmp[4 * len], xi[4 * len], up[6 * len], ue[6 * len], amp[4][len];
+  const bool split = stream == SELM_STREAM_NOISE && th->part.end[0] > 0;
   long drawn = 0;
   for (int m3 = 0; m3 < lat->n[2]; m3++) {
     selm_mode_row r;
@@ -161,11 +198,13 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
     bool extra = false;
     if (spec->pair)
       for (int m2 = 0; m2 < len; m2++) extra |= amp[1][m2] != 0 || amp[3][m2] != 0;
-    drawn += row_normals(th, stream, step, substeps, path, row, (size_t)len, g, tmp);
+    drawn +=
+        split ? part_normals(th, step, substeps, &th->part, row, (size_t)len, g, tmp, xi)
+              : row_normals(th, stream, step, substeps, row, (size_t)len, g, tmp);
     row_unit_noise(&f->sym, s, m1, m3, len, g, up);
     if (extra) {
       drawn += row_normals(th, SELM_STREAM_EXP, selm_rng_part_key(step, th->part.index),
-                           1, NULL, row, (size_t)len, g, tmp);
+                           1, row, (size_t)len, g, tmp);
       row_unit_noise(&f->sym, s, m1, m3, len, g, ue);
     }
     const double *e = extra ? ue : NULL;

@@ -17,19 +17,23 @@
 #include "fluid.h"
 
 /* The part of a step that the path increments are drawn for. A fixed step at T > 0
- * is split at the remaps inside it (integrators/sim.c), and its Brownian increment is
- * shared among the parts by a Brownian bridge, so that the parts' increments are
- * independent and add up to the whole step's: with R_0 the step's unit normal and
- * p_j = 1 - rest[j] part j's share of what was left of the step when it began,
- *   u_j = sqrt(p_j) R_j + sqrt(rest[j]) xi_j,  R_{j+1} = sqrt(rest[j]) R_j - sqrt(p_j)
- * xi_j, an orthogonal map of the unit normals (R_j, xi_j), xi_j drawn from
- * SELM_STREAM_BRIDGE. The last part has rest 0 (u = R); a whole step is part 0 with rest
- * 0 (zeroed). */
+ * is split at the remaps inside it (integrators/sim.c), and the Brownian increment of
+ * each of its r substeps (noise.base_step) is shared among the parts it overlaps by a
+ * Brownian bridge, so that the parts' increments are independent and add up to the
+ * whole step's. Within a substep cut at x_1 < x_2 < ... (fractions of it, x_0 = 0),
+ * with R_0 its unit normal and rest_q = (1 - x_{q+1}) / (1 - x_q), the piece from x_q
+ * to x_{q+1} has the unit normal
+ *   u_q = sqrt(1 - rest_q) R_q + sqrt(rest_q) xi_q,
+ *   R_{q+1} = sqrt(rest_q) R_q - sqrt(1 - rest_q) xi_q
+ * (an orthogonal map of the unit normals (R_q, xi_q)), the last piece R. xi_q is drawn
+ * from SELM_STREAM_BRIDGE keyed by the substep's index and q, so the path is the same
+ * at every integrator.step with the same base_step, also across the remaps: a run at
+ * base_step cuts its own step at the same times with the same keys. */
 enum { SELM_STEP_PARTS = 8 };
 typedef struct {
-  int index;                    /* the part being drawn */
-  double rest[SELM_STEP_PARTS]; /* share of the step left after part j, of the left at its
-                                   start */
+  int index;                   /* the part being drawn */
+  double end[SELM_STEP_PARTS]; /* where part j <= index ends, in fractions of the step
+                                  (1 for the last); end[0] = 0: a whole step (zeroed) */
 } selm_step_part;
 
 typedef struct {
@@ -50,7 +54,8 @@ typedef void (*selm_thermal_amplitude)(const selm_mode_row *r, int len, void *ct
  * substeps r > 1 it is the sum of the r unit increments keyed step*r .. step*r+r-1,
  * over sqrt(r): the Brownian increment of a coarse step is the sum of those of the
  * fine steps it covers (same-path refinement). On stream SELM_STREAM_NOISE it is that
- * of the part th->part of the step (the bridge above; a whole step unless split). */
+ * of the part th->part of the step (the bridge above; a whole step unless split),
+ * over the square root of the part's length in substeps. */
 void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w);
@@ -76,7 +81,8 @@ void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint
 /* Variance restoration after a remap to the fluid's current branch from the branch
  * delta below it (DESIGN §3): the re-projection removed C0 P_new (I - P_old) P_new;
  * add it back, sqrt(C0) (P_new dhat_old) zeta per mode (rank one). zeta is keyed by
- * key (one per remap: selm_rng_part_key). */
+ * key: the run's count of remaps before this one, the same at every step size now
+ * that every remap is taken where the strain reaches +-1/2. */
 void selm_thermal_restore_remap(selm_thermal *th, const selm_fluid *f, double s_new,
                                 int delta, uint64_t key, double complex *w);
 

@@ -171,10 +171,23 @@ static void sqrt_dt_amplitude(const selm_mode_row *r, int len, void *ctx, double
   for (int m2 = 0; m2 < len; m2++) a[m2] = sqrt(*(const double *)ctx);
 }
 
+/* w = sqrt(dt) P zeta for part `index` of step `step` (r substeps) cut at ends[]. */
+static void draw_part(selm_thermal *th, const selm_fluid *f, uint64_t step, int r,
+                      const double *ends, int index, double dt, double complex *w) {
+  memset(&th->part, 0, sizeof th->part);
+  for (int m = 0; m <= index; m++) th->part.end[m] = ends[m];
+  th->part.index = index;
+  selm_thermal_add(th, f, 0.0, SELM_STREAM_NOISE, step, r, sqrt_dt_amplitude, &dt, w);
+  memset(&th->part, 0, sizeof th->part);
+}
+
 /* A step split into parts (at the remaps inside it, integrators/sim.c) shares its
  * Brownian increment among them by the bridge of models/thermal.h: the parts'
  * increments add up to the whole step's, bit for bit up to rounding, and are
- * independent, each of variance its length. Shares 0.3, 0.5, 0.2 of h = 1, on N = 16;
+ * independent, each of variance its length. And the path is the same at the finer
+ * step base_step: the fine run cuts its own steps at the same times, and its parts
+ * add up to the coarse parts. Shares 0.3, 0.5, 0.2 of h = 1 in 2 substeps (cuts at
+ * 0.6 of each, so every part has a piece of a cut substep), on N = 16;
  * the statistics run over the M = 16 x 16 x 7 modes with 0 < m2 < N/2 (no stored
  * partners; P has rank 2 there, so E |w|^2 = 2 dt per mode): the variance ratio has
  * SE sqrt(1/(2M)) = 0.017, a correlation coefficient between parts about
@@ -187,19 +200,26 @@ static void check_split_path_noise(void) {
   selm_fluid_init(&f, n, 1.0, 1.0, 1.0, &none);
   selm_thermal th = {.seed = 5, .C0 = 1.0};
   const size_t len = 3 * f.lat.nspec;
-  double complex *whole = calloc(len, sizeof *whole), *w[3];
-  double one = 1.0, left = 1.0;
+  double complex *whole = calloc(len, sizeof *whole), *w[3], *fine[4];
+  double one = 1.0;
+  const double ends[3] = {0.3, 0.8, 1.0}, fine_ends[2] = {0.6, 1.0};
   selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 11, 2, sqrt_dt_amplitude, &one,
                    whole);
   for (int k = 0; k < parts; k++) {
     w[k] = calloc(len, sizeof *w[k]);
-    double dt = share[k];
-    if (k < parts - 1) th.part.rest[k] = (left - share[k]) / left;
-    th.part.index = k;
-    selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 11, 2, sqrt_dt_amplitude, &dt,
-                     w[k]);
-    left -= share[k];
+    draw_part(&th, &f, 11, 2, ends, k, share[k], w[k]);
   }
+  /* the fine run (step 1/2, base_step 1/2): steps 22 and 23, each cut at 0.6 */
+  for (int q = 0; q < 4; q++) {
+    fine[q] = calloc(len, sizeof *fine[q]);
+    draw_part(&th, &f, 22 + (uint64_t)(q / 2), 1, fine_ends, q % 2, q % 2 ? 0.2 : 0.3,
+              fine[q]);
+  }
+  double path = 0;
+  for (size_t i = 0; i < len; i++)
+    path = fmax(path, fmax(fmax(cabs(w[0][i] - fine[0][i]),
+                                cabs(w[1][i] - (fine[1][i] + fine[2][i]))),
+                           cabs(w[2][i] - fine[3][i])));
   double err = 0, mx = 0;
   for (size_t i = 0; i < len; i++) {
     err = fmax(err, cabs(whole[i] - (w[0][i] + w[1][i] + w[2][i])));
@@ -216,10 +236,16 @@ static void check_split_path_noise(void) {
           for (int k = 0; k < parts; k++)
             cross[k] += creal(w[k][i] * conj(w[(k + 1) % parts][i]));
         }
+  printf("a step's 2 substeps cut at 0.6 and 1.6 by remaps: the fine run's parts (step "
+         "1/2) vs the coarse ones %.1e\n",
+         path);
+  CHECK(path < 1e-14 * mx, "the fine run's path differs from the coarse one's (%.3e)",
+        path);
   printf("a step's increment split 0.3/0.5/0.2 by the bridge: sum of the parts vs the "
          "whole %.1e (of %.2f);\n  variance / (2 dt) per mode",
          err, mx);
   CHECK(err < 1e-14 * mx, "the parts do not add up to the step (%.3e)", err);
+
   const double se_var = sqrt(1.0 / (2.0 * modes)), se_rho = 1 / sqrt(4.0 * modes);
   for (int k = 0; k < parts; k++) {
     const double ratio = sq[k] / (2 * share[k] * modes);
@@ -236,6 +262,7 @@ static void check_split_path_noise(void) {
   }
   printf(" (SE %.4f)\n", se_rho);
   for (int k = 0; k < parts; k++) free(w[k]);
+  for (int q = 0; q < 4; q++) free(fine[q]);
   free(whole);
   selm_fluid_free(&f);
 }
@@ -286,8 +313,11 @@ static void check_split_step_path(void) {
 }
 
 /* em at h, h/2, h/4 on one Brownian path (base_step h/4): differences shrink with h
- * (strong convergence); a different seed gives an O(1) difference. */
-static void check_same_path_convergence(void) {
+ * (strong convergence); a different seed gives an O(1) difference. Under shear
+ * (rate 0.9: remaps at t = 0.56, 1.67, 2.78, 3.89, inside a step at every h) the path
+ * is the same through the remaps, which split the steps at the same times at every h:
+ * the bridge is drawn per substep, the restoration keyed by the remap's count. */
+static void check_same_path_convergence(const char *shear) {
   const double h0 = 0.4;
   double complex *w[4];
   size_t len = 0;
@@ -299,12 +329,13 @@ static void check_same_path_convergence(void) {
         "units: reduced\ngrid: {N: 8, dx: 1.0}\nfluid: {viscosity: 0.05, density: 1.0}\n"
         "temperature: 1.0\nintegrator: {method: imex, step: %.17g}\n"
         "noise: {scheme: em, seed: %d, base_step: %.17g}\nrun: {duration: 4.0}\n"
-        "fft: {planner: estimate}\n",
-        h, k < 3 ? 8 : 9, h0 / 4);
+        "fft: {planner: estimate}\n%s",
+        h, k < 3 ? 8 : 9, h0 / 4, shear);
     selm_scene sc;
     selm_sim sim;
     if (!open_sim("path", text, &sc, &sim)) return;
     while (sim.step < sc.steps) selm_sim_step(&sim, INFINITY);
+    if (*shear) CHECK(sim.remaps == 4, "%ld remaps at h = %g, not 4", sim.remaps, h);
     len = 3 * sim.fluid.lat.nspec;
     w[k] = malloc(sizeof *w[k] * len);
     memcpy(w[k], selm_sim_fluid_field(&sim), sizeof *w[k] * len);
@@ -318,10 +349,11 @@ static void check_same_path_convergence(void) {
     d[2] = fmax(d[2], cabs(w[3][i] - w[2][i]));
     scale = fmax(scale, cabs(w[2][i]));
   }
-  printf("em on one path, |w(h) - w(h/4)| = %.3e, |w(h/2) - w(h/4)| = %.3e (ratio %.2f, "
-         "strong order 1 predicts 3); another seed: %.3e (field max %.2f)\n",
-         d[0], d[1], d[0] / d[1], d[2], scale);
-  CHECK(d[0] / d[1] > 2, "no strong convergence on one path: ratio %.2f", d[0] / d[1]);
+  printf("em on one path%s, |w(h) - w(h/4)| = %.3e, |w(h/2) - w(h/4)| = %.3e (ratio "
+         "%.2f, strong order 1 predicts 3); another seed: %.3e (field max %.2f)\n",
+         *shear ? " through 4 remaps" : "", d[0], d[1], d[0] / d[1], d[2], scale);
+  CHECK(d[0] / d[1] > 2, "no strong convergence on one path%s: ratio %.2f",
+        *shear ? " under shear" : "", d[0] / d[1]);
   CHECK(d[2] > 10 * d[0], "a different seed is as close as the refined path");
   for (int k = 0; k < 4; k++) free(w[k]);
 }
@@ -438,7 +470,8 @@ int main(void) {
   check_same_path_noise();
   check_split_path_noise();
   check_split_step_path();
-  check_same_path_convergence();
+  check_same_path_convergence("");
+  check_same_path_convergence("shear: {protocol: steady, rate: 0.9}\n");
   check_zero_temperature();
   check_set_equals_add();
   rmdir(dir);
