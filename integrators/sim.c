@@ -447,7 +447,7 @@ static void remap(selm_sim *sim, int branch) {
                                selm_fluid_strain(&sim->fluid, sim->t), delta,
                                (uint64_t)sim->remaps, noisy);
   }
-  sim->remaps++;
+  sim->remaps += abs(delta); /* a jump of two branches is two remaps at a finer step */
   sim->removed_energy_max = fmax(sim->removed_energy_max, removed);
   sim->removed_energy_sum += removed;
 }
@@ -546,7 +546,10 @@ int selm_sim_step(selm_sim *sim, double tstop) {
   /* Adaptive runs stop at the remap, so they remap exactly at s = +-1/2; fixed steps
    * are split at the remaps inside them (fixed_step). */
   const bool fixed = sc->integrator.step > 0;
-  const double t_tol = fixed ? 1e-9 * sc->integrator.step : 0.0;
+  /* of the finest step, the Brownian path's (noise.base_step; the step at T = 0), so
+   * that a run at another step with the same path cuts its steps at the same remaps
+   * (thermal.c: cut_in_substep) */
+  const double t_tol = fixed ? 1e-9 * sc->noise.base_step : 0.0;
   int next_branch, rc;
   double t_remap = INFINITY;
   if (fixed) {

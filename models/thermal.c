@@ -31,55 +31,70 @@ static long row_normals(const selm_thermal *th, uint32_t stream, uint64_t step, 
   return 4L * r * (long)len;
 }
 
-/* g += sqrt(piece length) times the unit normal of the piece [xa, xb] of substep k (the
- * bridge of thermal.h), its cuts at end[m] r - j, m <= index, those inside (0, 1); xa
- * is 0 or a cut, xb a cut or 1. R and xi are scratch. Returns the variates drawn. */
+/* Where cut m (the end of part m) lies in substep j, as a fraction of it: outside
+ * (0, 1) when the cut is in another substep. Within 1e-9 of the substep's ends it is
+ * put on them, where a run at base_step takes the remap at its step's end, without
+ * a cut (selm_sim_step's t_tol). Every use goes through here, and the pieces are told
+ * apart by the cuts' indices, not by comparing positions, so rounding (a contracted
+ * multiply-add) cannot make a part take its start for its end. */
+static double cut_in_substep(const selm_step_part *part, int m, int r, int j) {
+  const double x = part->end[m] * r - j;
+  return fabs(x) < 1e-9 ? 0.0 : fabs(x - 1) < 1e-9 ? 1.0 : x;
+}
+
+/* g += sqrt(piece length) times the unit normal of the piece of substep j (its index
+ * in the run k) that part->index covers, by the bridge of thermal.h: the cuts inside
+ * (0, 1) up to the part's own are taken in order, those before it advance R, the
+ * part's own ends the piece (else the piece runs to the substep's end). R and xi are
+ * scratch. Returns the variates drawn. */
 static long add_piece(const selm_thermal *th, uint64_t k, int j, int r,
-                      const selm_step_part *part, double xa, double xb, size_t lo,
-                      size_t len, double *g, double *R, double *xi) {
+                      const selm_step_part *part, size_t lo, size_t len, double *g,
+                      double *R, double *xi) {
   const size_t n = 4 * len;
   long drawn = (long)n;
   selm_rng_normals4(th->seed, SELM_STREAM_NOISE, k, lo, len, R);
   double c = 0; /* where R begins */
   int q = 0;
   for (int m = 0; m <= part->index; m++) {
-    const double x = part->end[m] * r - j;
+    const double x = cut_in_substep(part, m, r, j);
     if (x <= 0) continue;
     if (x >= 1) break;
     const double rest = (1 - x) / (1 - c), p = 1 - rest;
     selm_rng_normals4(th->seed, SELM_STREAM_BRIDGE, selm_rng_part_key(k, q++), lo, len,
                       xi);
     drawn += (long)n;
-    if (x > xa) { /* x = xb: the piece ends at this cut */
-      const double a = sqrt(p) * sqrt(xb - xa), b = sqrt(rest) * sqrt(xb - xa);
+    if (m == part->index) { /* the piece ends at the part's own cut */
+      const double a = sqrt(p * (x - c)), b = sqrt(rest * (x - c));
       for (size_t i = 0; i < n; i++) g[i] += a * R[i] + b * xi[i];
       return drawn;
     }
     for (size_t i = 0; i < n; i++) R[i] = sqrt(rest) * R[i] - sqrt(p) * xi[i];
     c = x;
   }
-  const double a = sqrt(1 - xa); /* the piece runs to the substep's end */
+  const double a = sqrt(1 - c); /* the piece runs to the substep's end */
   for (size_t i = 0; i < n; i++) g[i] += a * R[i];
   return drawn;
 }
 
 /* The unit normals of part part->index of the step split at the remaps: the pieces of
- * the substeps it overlaps, over the square root of its length in substeps. */
+ * the substeps it overlaps (those where its start lies before the end and its end
+ * after the start), over the square root of its length in substeps. */
 static long part_normals(const selm_thermal *th, uint64_t step, int r,
                          const selm_step_part *part, size_t lo, size_t len, double *g,
                          double *R, double *xi) {
   const int k = part->index;
-  const double a = (k > 0 ? part->end[k - 1] : 0) * r, b = part->end[k] * r;
-  const int j0 = (int)fmax(0, floor(a)), j1 = (int)fmin(r, ceil(b));
   long drawn = 0;
+  double length = 0;
   for (size_t i = 0; i < 4 * len; i++) g[i] = 0;
-  for (int j = j0; j < j1; j++) {
-    const double xa = fmax(a - j, 0), xb = fmin(b - j, 1);
-    if (xb > xa)
-      drawn += add_piece(th, step * (uint64_t)r + (uint64_t)j, j, r, part, xa, xb, lo,
-                         len, g, R, xi);
+  for (int j = 0; j < r; j++) {
+    const double xa = k > 0 ? fmax(0, cut_in_substep(part, k - 1, r, j)) : 0,
+                 xb = fmin(1, cut_in_substep(part, k, r, j));
+    if (!(xb > xa)) continue;
+    length += xb - xa;
+    drawn +=
+        add_piece(th, step * (uint64_t)r + (uint64_t)j, j, r, part, lo, len, g, R, xi);
   }
-  const double norm = 1 / sqrt(b - a);
+  const double norm = 1 / sqrt(length);
   for (size_t i = 0; i < 4 * len; i++) g[i] *= norm;
   return drawn;
 }

@@ -181,6 +181,52 @@ static void draw_part(selm_thermal *th, const selm_fluid *f, uint64_t step, int 
   memset(&th->part, 0, sizeof th->part);
 }
 
+/* The largest difference between the parts of step `step` (h = 1, r substeps) cut at
+ * ends[0 .. parts - 1] (the last 1) and the same intervals drawn by the run at
+ * base_step, whose step j is substep j of this one, cut where these cuts fall inside
+ * it (whole where none does): each coarse part must be the sum of the fine pieces it
+ * covers. *scale: the coarse parts' largest amplitude. */
+static double fine_mismatch(selm_thermal *th, const selm_fluid *f, uint64_t step, int r,
+                            const double *ends, int parts, double *scale) {
+  const size_t len = 3 * f->lat.nspec;
+  double complex *diff = calloc(len * (size_t)parts, sizeof *diff),
+                 *w = calloc(len, sizeof *w);
+  double worst = 0, start = 0;
+  *scale = 0;
+  for (int k = 0; k < parts; k++) { /* the coarse parts */
+    draw_part(th, f, step, r, ends, k, ends[k] - start, diff + k * len);
+    start = ends[k];
+  }
+  for (size_t i = 0; i < len * (size_t)parts; i++) *scale = fmax(*scale, cabs(diff[i]));
+  for (int j = 0; j < r; j++) { /* minus the fine run's pieces */
+    double cut[SELM_STEP_PARTS] = {0};
+    int nf = 0, owner[SELM_STEP_PARTS], k = 0;
+    for (int m = 0; m < parts; m++) {
+      const double x = ends[m] * r - j;
+      if (x > 1e-9 && x < 1 - 1e-9) { /* a cut inside fine step j (past its t_tol) */
+        owner[nf] = m;
+        cut[nf++] = x;
+      }
+    }
+    while (k < parts && ends[k] * r - j < 1 - 1e-9)
+      k++; /* the part fine step j ends in */
+    owner[nf] = k;
+    cut[nf] = nf ? 1.0 : 0.0; /* uncut: drawn whole, as that run draws it */
+    double a = 0;
+    for (int q = 0; q <= nf; q++) {
+      memset(w, 0, sizeof *w * len);
+      draw_part(th, f, step * (uint64_t)r + (uint64_t)j, 1, cut, q,
+                (nf ? cut[q] - a : 1.0) / r, w);
+      a = cut[q];
+      for (size_t i = 0; i < len; i++) diff[owner[q] * len + i] -= w[i];
+    }
+  }
+  for (size_t i = 0; i < len * (size_t)parts; i++) worst = fmax(worst, cabs(diff[i]));
+  free(diff);
+  free(w);
+  return worst;
+}
+
 /* A step split into parts (at the remaps inside it, integrators/sim.c) shares its
  * Brownian increment among them by the bridge of models/thermal.h: the parts'
  * increments add up to the whole step's, bit for bit up to rounding, and are
@@ -200,26 +246,29 @@ static void check_split_path_noise(void) {
   selm_fluid_init(&f, n, 1.0, 1.0, 1.0, &none);
   selm_thermal th = {.seed = 5, .C0 = 1.0};
   const size_t len = 3 * f.lat.nspec;
-  double complex *whole = calloc(len, sizeof *whole), *w[3], *fine[4];
+  double complex *whole = calloc(len, sizeof *whole), *w[3];
   double one = 1.0;
-  const double ends[3] = {0.3, 0.8, 1.0}, fine_ends[2] = {0.6, 1.0};
+  const double ends[3] = {0.3, 0.8, 1.0};
   selm_thermal_add(&th, &f, 0.0, SELM_STREAM_NOISE, 11, 2, sqrt_dt_amplitude, &one,
                    whole);
   for (int k = 0; k < parts; k++) {
     w[k] = calloc(len, sizeof *w[k]);
     draw_part(&th, &f, 11, 2, ends, k, share[k], w[k]);
   }
-  /* the fine run (step 1/2, base_step 1/2): steps 22 and 23, each cut at 0.6 */
-  for (int q = 0; q < 4; q++) {
-    fine[q] = calloc(len, sizeof *fine[q]);
-    draw_part(&th, &f, 22 + (uint64_t)(q / 2), 1, fine_ends, q % 2, q % 2 ? 0.2 : 0.3,
-              fine[q]);
-  }
-  double path = 0;
-  for (size_t i = 0; i < len; i++)
-    path = fmax(path, fmax(fmax(cabs(w[0][i] - fine[0][i]),
-                                cabs(w[1][i] - (fine[1][i] + fine[2][i]))),
-                           cabs(w[2][i] - fine[3][i])));
+  /* the fine run: r = 2 as above; and r = 3 with cuts at 0.2, 0.42, 0.8 (at 0.6,
+   * 1.26, 2.4 substeps: awkward in binary, where a part compared by position could
+   * take its start for its end), r = 4 with a cut on a substep's end (0.5) and two in
+   * one substep, and r = 10 with a cut 4e-16 past a substep's start (0.1 + 0.2, as
+   * the run computes its cuts), which the run at base_step takes at its step's start,
+   * and another in that substep (0.35) */
+  const double ends3[4] = {0.2, 0.42, 0.8, 1.0},
+               ends4[5] = {0.1, 0.1249999, 0.5, 0.74, 1.0};
+  volatile double tenth = 0.1; /* 0.1 + 0.2 = 0.30000000000000004 */
+  const double ends10[4] = {tenth + 0.2, 0.35, 0.73, 1.0};
+  double scale[4], path[4] = {fine_mismatch(&th, &f, 11, 2, ends, 3, &scale[0]),
+                              fine_mismatch(&th, &f, 7, 3, ends3, 4, &scale[1]),
+                              fine_mismatch(&th, &f, 5, 4, ends4, 5, &scale[2]),
+                              fine_mismatch(&th, &f, 3, 10, ends10, 4, &scale[3])};
   double err = 0, mx = 0;
   for (size_t i = 0; i < len; i++) {
     err = fmax(err, cabs(whole[i] - (w[0][i] + w[1][i] + w[2][i])));
@@ -236,11 +285,14 @@ static void check_split_path_noise(void) {
           for (int k = 0; k < parts; k++)
             cross[k] += creal(w[k][i] * conj(w[(k + 1) % parts][i]));
         }
-  printf("a step's 2 substeps cut at 0.6 and 1.6 by remaps: the fine run's parts (step "
-         "1/2) vs the coarse ones %.1e\n",
-         path);
-  CHECK(path < 1e-14 * mx, "the fine run's path differs from the coarse one's (%.3e)",
-        path);
+  printf("a step cut by remaps vs the run at base_step: the fine pieces vs the coarse "
+         "parts, 2 substeps %.1e, 3 substeps %.1e, 4 substeps %.1e, 10 substeps "
+         "%.1e\n",
+         path[0], path[1], path[2], path[3]);
+  for (int c = 0; c < 4; c++)
+    CHECK(path[c] < 1e-14 * scale[c],
+          "the fine run's path differs from the coarse one's (case %d: %.3e of %.3e)", c,
+          path[c], scale[c]);
   printf("a step's increment split 0.3/0.5/0.2 by the bridge: sum of the parts vs the "
          "whole %.1e (of %.2f);\n  variance / (2 dt) per mode",
          err, mx);
@@ -262,7 +314,6 @@ static void check_split_path_noise(void) {
   }
   printf(" (SE %.4f)\n", se_rho);
   for (int k = 0; k < parts; k++) free(w[k]);
-  for (int q = 0; q < 4; q++) free(fine[q]);
   free(whole);
   selm_fluid_free(&f);
 }
