@@ -3,8 +3,9 @@
 # then try to resume it with other structures of the same particle count (a bond
 # constant changed in the structure file), with another temperature, and from a
 # checkpoint of another random generator (its noise.generator attribute set to 1, the
-# Box-Muller revision); each must be refused with exit code 2 naming the key, and the
-# earlier output kept.
+# Box-Muller revision), and a sheared T > 0 checkpoint without noise.split_steps (from
+# before T > 0 steps were split at the remaps); each must be refused with exit code 2
+# naming the key (the last: the file), and the earlier output kept.
 #   resume_mismatch.sh SELM SCENE (a scene with a `type: file` structure)
 set -euo pipefail
 selm=$1
@@ -64,9 +65,32 @@ cp tol.h5.ckpt older.ckpt
 with h5py.File(sys.argv[1], "r+") as f:
     a = f["/checkpoint/fingerprint"].attrs
     for k in ("integrator.rtol", "integrator.atol", "integrator.max_order",
-              "integrator.stage_solver"):
+              "integrator.stage_solver", "noise.split_steps"):
         del a[k]' older.ckpt
 sed 's/duration: 1}/duration: 2}/' tol.yaml > tol3.yaml
 "$selm" run tol3.yaml -o older.h5 -q --resume older.ckpt ||
   fail "a checkpoint without the integrator's settings was refused"
 echo "continued: a checkpoint without the integrator's settings"
+
+# A fluctuating sheared run's checkpoint from before its steps were split at the remaps
+# (no noise.split_steps) is refused: its continuation would be another path. (The
+# unsheared T = 0 checkpoint above, without it too, was continued.)
+cat > split.yaml <<'EOF2'
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 1
+shear: {protocol: steady, rate: 0.3}
+integrator: {method: imex, step: 0.1}
+run: {duration: 1}
+checkpoint: {every: 0.5}
+fft: {planner: estimate}
+EOF2
+"$selm" run split.yaml -o split.h5 -q
+/usr/bin/python3 -c 'import h5py, sys
+with h5py.File(sys.argv[1], "r+") as f: del f["/checkpoint/fingerprint"].attrs["noise.split_steps"]' split.h5.ckpt
+sed 's/duration: 1}/duration: 2}/' split.yaml > split2.yaml
+set +e; "$selm" run split2.yaml -o split.h5 -q --resume split.h5.ckpt 2> err5.txt; code=$?; set -e
+[ $code -eq 2 ] && grep -q "took a fluctuating sheared run's steps whole" err5.txt ||
+  fail "a checkpoint of whole T > 0 steps was continued (exit $code): $(cat err5.txt)"
+echo "refused: $(cat err5.txt)"
