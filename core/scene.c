@@ -348,9 +348,8 @@ static int parse_integrator(const selm_ynode *root, selm_scene *s) {
     SELM_YAML_TRY(selm_yaml_double(&in, "step", &s->integrator.step));
     SELM_YAML_TRY(positive(&in, "step", s->integrator.step));
     /* a fixed step is split at every remap inside it (docs/output-format.md): a
-     * strain of 1e8 per step was 1e8 sub-steps
-     * in one step, which no signal could stop; a few remaps a step are supported
-     * (test_shear_remaps takes 1.5) */
+     * strain of 1e8 per step was 1e8 sub-steps in one step, which no signal could
+     * stop; a few remaps a step are supported (test_shear_remaps takes 1.5) */
     SELM_YAML_TRY(strain_per_step(root, s, 4, "more than four remaps in a step"));
   } else {
     SELM_YAML_TRY(selm_yaml_double(&in, "rtol", &s->integrator.rtol));
@@ -763,7 +762,7 @@ static int parse_structures(const selm_ynode *root, selm_scene *s) {
  * the constraint frozen at their part's averages (integrators/splitting.c): the
  * sheared lattice turns the constraint within a part, and the structures diffuse a
  * little too slowly, more so the more strain a step. exp tracers at a_min h = 154
- * (test_tracer_diffusion) read D_y against kT <M_yy> -0.7 +- 0.5% at 0.47 a step,
+ * (test_tracer_diffusion) read D_y against kT <M_yy> -0.5 +- 0.5% at 0.47 a step,
  * -0.9 +- 0.5% at 0.97 and -2.1 +- 0.5% at 4; the mode-sum model of these formulas
  * (tests/studies/tracer_shear_model.py) puts them at -0.6%, -1.0% and -2.0%, of which
  * -0.24% is the step's finite a h, as without shear. 1/2 keeps the bias where 1/4 kept
