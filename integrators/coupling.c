@@ -5,6 +5,10 @@
 
 #include "error.h"
 
+/* Spreading and gathering ask for the nodes of the particle this many places ahead
+ * (selm_kernel_prefetch); 1 to 4 measured alike at N = 64, 6 and 8 slower. */
+enum { PREFETCH_AHEAD = 2 };
+
 int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
                        selm_fft *fft) {
   memset(c, 0, sizeof *c);
@@ -42,9 +46,13 @@ void selm_coupling_free(selm_coupling *c) {
 void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V) {
   const size_t np = c->st->np;
 #pragma omp parallel for schedule(static) if (np > 256)
-  for (size_t j = 0; j < np; j++)
+  for (size_t j = 0; j < np; j++) {
+    if (j + PREFETCH_AHEAD < np)
+      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + PREFETCH_AHEAD],
+                           c->fft->real, 3, false);
     selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
                             V + 3 * j);
+  }
 }
 
 /* V = the node field c->fft->real (3 components) interpolated at X. */
@@ -96,6 +104,10 @@ static void spread_slab(selm_coupling *c, const selm_lattice *lat, const double 
   const size_t lo = c->slab_start[b], hi = c->slab_start[b + 1];
   for (size_t k = lo; k < hi; k++) {
     const size_t j = c->slab_member[k];
+    if (k + PREFETCH_AHEAD < hi)
+      selm_kernel_prefetch(&c->kernel, lat,
+                           &c->stencil[c->slab_member[k + PREFETCH_AHEAD]], c->fft->real,
+                           3, true);
     const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
     selm_kernel_spread(&c->kernel, lat, &c->stencil[j], G, 3, c->fft->real);
   }

@@ -65,20 +65,16 @@ static void spread(selm_overdamped *od, double s, const double *X, const double 
 /* The node field becomes scale (-mu P L)^-1 of the force density on it (forced) plus,
  * with noise, the step's Brownian field od->noise; without forcing it becomes the
  * Brownian field alone, without the forward transform. The transforms' two factors
- * N^{-1/2} are folded into the Stokes division, in place. */
+ * N^{-1/2} are folded into the Stokes division, and the Brownian field is added in
+ * its pass, in place. */
 static void solve(selm_overdamped *od, double s, double scale, bool forced, bool noise) {
   selm_fft *fft = od->c->fft;
   const size_t n = 3 * od->fluid->lat.nspec;
   if (forced) {
     selm_fft_forward_unscaled(fft, 3);
-    selm_fluid_stokes(od->fluid, s, scale * fft->norm * fft->norm, fft->spec, fft->spec);
+    selm_fluid_stokes(od->fluid, s, scale * fft->norm * fft->norm, fft->spec,
+                      noise ? od->noise : NULL, fft->spec);
     od->applications++;
-    if (noise) {
-      double complex *restrict w = fft->spec;
-      const double complex *restrict xi = od->noise;
-#pragma omp parallel for schedule(static)
-      for (size_t i = 0; i < n; i++) w[i] += xi[i];
-    }
   } else {
     memcpy(fft->spec, od->noise, sizeof *od->noise * n);
   }

@@ -276,13 +276,14 @@ void selm_fluid_add_projected(const selm_fluid *f, double s, const double comple
   }
 }
 
-/* One row of selm_fluid_stokes: dst = scale (-mu L)^-1 P src (x, y, z the components
- * of src, u, v, w of dst; in place allowed). */
-SELM_ROW_KERNEL static void stokes_row(const selm_symbols *sym, const selm_mode_row *r,
-                                       double mu, double scale, const double complex *x,
-                                       const double complex *y, const double complex *z,
-                                       double complex *u, double complex *v,
-                                       double complex *w) {
+/* One row of selm_fluid_stokes: dst = add + scale (-mu L)^-1 P src (x, y, z the
+ * components of src, u, v, w of dst, a the first of add's, ns apart; in place
+ * allowed). with_add is a constant where it is called, so the loop carries no test. */
+static inline __attribute__((always_inline)) void
+stokes_row_body(const selm_symbols *sym, const selm_mode_row *r, double mu, double scale,
+                const double complex *x, const double complex *y, const double complex *z,
+                const double complex *a, size_t ns, int with_add, double complex *u,
+                double complex *v, double complex *w) {
   const int n2h = (int)sym->lat->n2h;
   /* a local copy: the stores below could alias *r, which would reload its constants */
   const selm_mode_row row = *r;
@@ -300,18 +301,33 @@ SELM_ROW_KERNEL static void stokes_row(const selm_symbols *sym, const selm_mode_
                  yi = cimag(y[m2]), zr = creal(z[m2]), zi = cimag(z[m2]);
     const double pr = (d0 * xr + d1 * yr + d2 * zr) * rdd,
                  pi = (d0 * xi + d1 * yi + d2 * zi) * rdd;
-    u[m2] = selm_cmplx(inv * (xr - pr * d0), inv * (xi - pi * d0));
-    v[m2] = selm_cmplx(inv * (yr - pr * d1), inv * (yi - pi * d1));
-    w[m2] = selm_cmplx(inv * (zr - pr * d2), inv * (zi - pi * d2));
+    const double complex ur = selm_cmplx(inv * (xr - pr * d0), inv * (xi - pi * d0));
+    const double complex vr = selm_cmplx(inv * (yr - pr * d1), inv * (yi - pi * d1));
+    const double complex wr = selm_cmplx(inv * (zr - pr * d2), inv * (zi - pi * d2));
+    u[m2] = with_add ? a[m2] + ur : ur;
+    v[m2] = with_add ? a[ns + m2] + vr : vr;
+    w[m2] = with_add ? a[2 * ns + m2] + wr : wr;
   }
 }
 
+SELM_ROW_KERNEL static void stokes_row(const selm_symbols *sym, const selm_mode_row *r,
+                                       double mu, double scale, const double complex *x,
+                                       const double complex *a, size_t ns,
+                                       double complex *u) {
+  if (a)
+    stokes_row_body(sym, r, mu, scale, x, x + ns, x + 2 * ns, a, ns, 1, u, u + ns,
+                    u + 2 * ns);
+  else
+    stokes_row_body(sym, r, mu, scale, x, x + ns, x + 2 * ns, a, ns, 0, u, u + ns,
+                    u + 2 * ns);
+}
+
 void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
-                       const double complex *src, double complex *dst) {
+                       const double complex *src, const double complex *add,
+                       double complex *dst) {
   const size_t ns = f->lat.nspec;
   SELM_FOR_ROWS(&f->sym, s, r) {
-    const double complex *x = src + r.row;
-    double complex *u = dst + r.row;
-    stokes_row(&f->sym, &r, f->mu, scale, x, x + ns, x + 2 * ns, u, u + ns, u + 2 * ns);
+    stokes_row(&f->sym, &r, f->mu, scale, src + r.row, add ? add + r.row : NULL, ns,
+               dst + r.row);
   }
 }

@@ -68,11 +68,13 @@ void selm_fluid_solve(const selm_fluid *f, double t, double gamma,
 /* w <- P(s) w. */
 void selm_fluid_project(const selm_fluid *f, double s, double complex *w);
 
-/* dst = scale P(s) src / (mu (-l(s))): the steady Stokes response to the force
- * density src (zero at k = 0: no net flow), the fluid eliminated (DESIGN.md §6).
- * dst may be src (in place); scale lets a caller fold in FFT normalisations. */
+/* dst = add + scale P(s) src / (mu (-l(s))): the steady Stokes response to the force
+ * density src (zero at k = 0: no net flow), the fluid eliminated (DESIGN.md §6), plus
+ * add (3 components; NULL: none) in the same pass. dst may be src (in place); scale
+ * lets a caller fold in FFT normalisations. */
 void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
-                       const double complex *src, double complex *dst);
+                       const double complex *src, const double complex *add,
+                       double complex *dst);
 
 /* dst += scale P(s) src (the projected force density of structures, scale = 1/rho). */
 void selm_fluid_add_projected(const selm_fluid *f, double s, const double complex *src,

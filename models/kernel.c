@@ -21,9 +21,14 @@ double selm_kernel_phi(double r) {
   return 0.125 * (3.0 - 2.0 * x + sqrt(fmax(0.0, 1.0 + 4.0 * x - 4.0 * x * x)));
 }
 
+/* x into [0, L). Not fmod: its exact remainder costs a loop over the quotient's
+ * exponent (30 ns a call for the x coordinate of particles sheared far from the
+ * box, 3% of an overdamped step); this one is exact inside the box and off by an
+ * ulp of x outside it, which is x's own precision. */
 static double wrap(double x, double L) {
-  const double y = fmod(x, L);
-  return y < 0 ? y + L : y;
+  if (x >= 0 && x < L) return x;
+  const double y = x - L * floor(x / L);
+  return y < 0 ? y + L : (y >= L ? y - L : y);
 }
 
 void selm_kernel_qcoords(const selm_lattice *lat, double s, const double X[3],
@@ -113,6 +118,36 @@ apply(const selm_kernel *k, const selm_lattice *lat, const selm_kernel_stencil *
   } else {
     apply_nodes(k->support, lat, st, field, ncomp, vec, spread, 0);
   }
+}
+
+/* One stencil's rows: the first node of every 8 (a cache line) and the last. */
+static inline __attribute__((always_inline)) void
+prefetch_rows(const selm_kernel *k, const selm_lattice *lat,
+              const selm_kernel_stencil *st, const double *field, int ncomp, int write) {
+  const int S = k->support;
+  for (int a = 0; a < S; a++)
+    for (int c3 = 0; c3 < S; c3++) {
+      const size_t row = selm_lattice_real_index(lat, st->node[0][a], 0, st->node[2][c3]);
+      for (int c = 0; c < ncomp; c++) {
+        const double *fc = field + (size_t)c * lat->nreal + row;
+        for (int b = 0; b < S + 7; b += 8) {
+          const double *p = fc + st->node[1][b < S ? b : S - 1];
+          if (write)
+            __builtin_prefetch(p, 1, 3);
+          else
+            __builtin_prefetch(p, 0, 3);
+        }
+      }
+    }
+}
+
+void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
+                          const selm_kernel_stencil *st, const double *field, int ncomp,
+                          bool write) {
+  if (write)
+    prefetch_rows(k, lat, st, field, ncomp, 1);
+  else
+    prefetch_rows(k, lat, st, field, ncomp, 0);
 }
 
 void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,

@@ -88,7 +88,7 @@ static int check_rows(selm_fluid *f, double s, const double complex *wh) {
   const double mu = 0.7, scale = 1.3;
   f->mu = mu;
   double complex *u = malloc(sizeof *u * 3 * ns);
-  selm_fluid_stokes(f, s, scale, wh, u);
+  selm_fluid_stokes(f, s, scale, wh, NULL, u);
   double err = 0, big = 0;
   selm_mode_iter it;
   selm_mode md;
@@ -104,13 +104,23 @@ static int check_rows(selm_fluid *f, double s, const double complex *wh) {
       big = fmax(big, cabs(want));
     }
   }
+  /* with an addend (here wh itself) the pass gives u + wh, to the last bit */
+  double complex *ua = malloc(sizeof *ua * 3 * ns);
+  selm_fluid_stokes(f, s, scale, wh, wh, ua);
+  long add_off = 0;
+  for (size_t i = 0; i < 3 * ns; i++) add_off += ua[i] != wh[i] + u[i];
+  free(ua);
   free(u);
   f->mu = 1.0;
   printf("%*s rows: %ld modes as the per-mode symbols; Stokes division |u - (-mu l)^-1 P "
-         "x| / max = %.1e\n",
-         28, "", modes, err / big);
+         "x| / max = %.1e; with an addend, %ld of %zu values differ from u + add\n",
+         28, "", modes, err / big, add_off, 3 * ns);
   CHECK(err <= 1e-13 * big, "s = %g: the Stokes division is off (-mu l)^-1 P by %.3e", s,
         err / big);
+  CHECK(add_off == 0,
+        "s = %g: the Stokes division with an addend differs from u + add at "
+        "%ld values",
+        s, add_off);
   return 0;
 }
 
