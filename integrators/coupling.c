@@ -5,10 +5,6 @@
 
 #include "error.h"
 
-/* Spreading and gathering ask for the nodes of the particle this many places ahead
- * (selm_kernel_prefetch); 1 to 4 measured alike at N = 64, 6 and 8 slower. */
-enum { PREFETCH_AHEAD = 2 };
-
 int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
                        selm_fft *fft) {
   memset(c, 0, sizeof *c);
@@ -16,6 +12,10 @@ int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
   c->fft = fft;
   int rc = selm_kernel_init(&c->kernel, kernel_width);
   if (rc) return rc;
+  /* where it pays, spreading and gathering ask for the nodes of the particle two
+   * places ahead (selm_kernel_prefetch; 1 to 4 measured alike at N = 64, 6 and 8
+   * slower) */
+  c->ahead = selm_kernel_prefetch_pays(&c->kernel, fft->lat, st->np) ? 2 : 0;
   c->forces_on = selm_structures_interactions(st) > 0;
   for (size_t i = 0; i < 3 * st->np; i++) c->forces_on |= st->fext[i] != 0;
   const int n1 = fft->lat->n[0];
@@ -47,9 +47,9 @@ void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V) {
   const size_t np = c->st->np;
 #pragma omp parallel for schedule(static) if (np > 256)
   for (size_t j = 0; j < np; j++) {
-    if (j + PREFETCH_AHEAD < np)
-      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + PREFETCH_AHEAD],
-                           c->fft->real, 3, false);
+    if (c->ahead && j + c->ahead < np)
+      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + c->ahead], c->fft->real,
+                           3, false);
     selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
                             V + 3 * j);
   }
@@ -104,10 +104,9 @@ static void spread_slab(selm_coupling *c, const selm_lattice *lat, const double 
   const size_t lo = c->slab_start[b], hi = c->slab_start[b + 1];
   for (size_t k = lo; k < hi; k++) {
     const size_t j = c->slab_member[k];
-    if (k + PREFETCH_AHEAD < hi)
-      selm_kernel_prefetch(&c->kernel, lat,
-                           &c->stencil[c->slab_member[k + PREFETCH_AHEAD]], c->fft->real,
-                           3, true);
+    if (c->ahead && k + c->ahead < hi)
+      selm_kernel_prefetch(&c->kernel, lat, &c->stencil[c->slab_member[k + c->ahead]],
+                           c->fft->real, 3, true);
     const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
     selm_kernel_spread(&c->kernel, lat, &c->stencil[j], G, 3, c->fft->real);
   }

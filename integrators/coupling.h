@@ -22,8 +22,9 @@ typedef struct {
   double *forces;               /* 3 per particle, at the last evaluation */
   selm_kernel_stencil *stencil; /* per particle, at the last evaluation */
   int nslabs;                   /* x-slabs of the parallel spreading (1: serial) */
-  size_t *slab_start;           /* nslabs + 1 offsets into slab_member */
-  size_t *slab_member;          /* the particles, slab by slab, each in index order */
+  int ahead; /* spreading and gathering prefetch the particle this far on (0: none) */
+  size_t *slab_start;  /* nslabs + 1 offsets into slab_member */
+  size_t *slab_member; /* the particles, slab by slab, each in index order */
   double energy[SELM_IX_KINDS];
   double virial[9];
   selm_ix_violation violation; /* the first interaction that could not be evaluated */

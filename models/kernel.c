@@ -150,6 +150,11 @@ void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
     prefetch_rows(k, lat, st, field, ncomp, 0);
 }
 
+bool selm_kernel_prefetch_pays(const selm_kernel *k, const selm_lattice *lat, size_t np) {
+  const double nodes = (double)lat->n[0] * lat->n[1] * lat->n[2];
+  return (double)np * k->support * k->support * k->support <= nodes;
+}
+
 void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
                              const selm_kernel_stencil *st, const double *w, int ncomp,
                              double *v) {

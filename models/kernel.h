@@ -56,11 +56,19 @@ void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
 /* Asks the cache for the field's nodes under the stencil, to be read (interpolation)
  * or written (spreading) soon. The particles' stencils touch 16 scattered rows per
  * component, each a cache miss on a field larger than the cache: issued a particle or
- * two ahead, the misses overlap instead of stalling one by one (spreading at N = 64
- * took 630 ns a particle without, 330 with; gathering 420 and 200). */
+ * two ahead, the misses overlap instead of stalling one by one. */
 void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
                           const selm_kernel_stencil *st, const double *field, int ncomp,
                           bool write);
+
+/* Whether prefetching pays for np particles: when their stencils cover the lattice at
+ * most once (np support^3 <= N1 N2 N3). bench_kernel measured, plain over prefetched
+ * in three runs (spreading; gathering): 1.5-1.8 and 1.2-1.6 at N = 64 with 1000
+ * particles, 1.4-1.9 and 1.0-1.1 at N = 128 with 1000 or 10000, but 0.5-0.6 and
+ * 0.5-0.6 at N = 36 with 10000 and 0.6-0.7 and 0.9 at N = 48: where the stencils
+ * overlap, most nodes are in cache from the particles before, and the prefetches
+ * only cost. */
+bool selm_kernel_prefetch_pays(const selm_kernel *k, const selm_lattice *lat, size_t np);
 
 /* f += Lambda F at the stencil (force density, ncomp components). */
 void selm_kernel_spread(const selm_kernel *k, const selm_lattice *lat,
