@@ -175,10 +175,27 @@ static void exp_step(selm_splitting *sp, const selm_fluid *f, selm_coupling *c,
                      exp_amplitude, sp, w);
     return;
   }
-  selm_thermal_add_pair(&sp->th, f, sb, sp->step, sp->substeps, exp_pair_amplitudes, sp,
-                        w, W);
+  /* W's noise in the projection of the part's mean strain: W adds up the velocity
+   * over the part, and at the end strain (before) the tracers' <dx dz> per step read
+   * 0.4 rate D dt^2 where the exact flow has none of it (the lattice mobility's M_xz
+   * is odd in s) */
+  const double s_mean = sp->m1 / h;
+  selm_thermal_add_pair(&sp->th, f, sb, s_mean, sp->step, sp->substeps,
+                        exp_pair_amplitudes, sp, w, W);
   selm_coupling_interpolate(c, f, sb, W, X, sp->displacement);
-  for (size_t i = 0; i < 3 * c->st->np; i++) X[i] += sp->displacement[i];
+  /* The thermal displacement D grows through the part, and the flow advects what it
+   * has grown to: x gains int rate(t) D_z(t) dt. With D_z(t) taken to grow linearly
+   * (the mean of a time-symmetric increment given its end), that is kappa D_z,
+   * kappa = (1/dt) int rate(t) (t - t0) dt = s_b - (mean s over the part). Without it
+   * the tracers' <dx dz> lacked rate D dt^2 a step, the within-step Taylor term
+   * (test_tracer_diffusion; the overdamped trapezoidal scheme has it). */
+  const double kappa = sb - s_mean;
+  for (size_t j = 0; j < c->st->np; j++) {
+    const double *d = sp->displacement + 3 * j;
+    X[3 * j] += d[0] + kappa * d[2];
+    X[3 * j + 1] += d[1];
+    X[3 * j + 2] += d[2];
+  }
 }
 
 void selm_splitting_after_step(selm_splitting *sp, selm_system *sys, double t,

@@ -115,7 +115,8 @@ typedef struct {
   selm_thermal_amplitude amp;        /* w += P amp zeta_path */
   selm_thermal_pair_amplitudes pair; /* w, W from zeta_path and zeta_extra */
   void *ctx;
-  bool set; /* w = the noise instead of w += (amp only) */
+  bool set;   /* w = the noise instead of w += (amp only) */
+  double s_W; /* the strain of W's projection (pair only) */
 } noise_spec;
 
 /* The unit projected noise of the modes of row (m1, m3), m2 = 0 .. len - 1, from their
@@ -195,7 +196,8 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
                      double complex *w, double complex *W, int m1) {
   const selm_lattice *lat = &f->lat;
   const int len = (int)lat->n2h, hi = lat->n[1] % 2 == 0 ? len - 1 : len;
-  double g[4 * len], tmp[4 * len], xi[4 * len], up[6 * len], ue[6 * len], amp[4][len];
+  double g[4 * len], ge[4 * len], tmp[4 * len], xi[4 * len], up[6 * len], ue[6 * len],
+      upW[6 * len], ueW[6 * len], amp[4][len];
   const bool split = stream == SELM_STREAM_NOISE && th->part.end[0] > 0;
   long drawn = 0;
   for (int m3 = 0; m3 < lat->n[2]; m3++) {
@@ -219,12 +221,20 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
     row_unit_noise(&f->sym, s, m1, m3, len, g, up);
     if (extra) {
       drawn += row_normals(th, SELM_STREAM_EXP, selm_rng_part_key(step, th->part.index),
-                           1, row, (size_t)len, g, tmp);
-      row_unit_noise(&f->sym, s, m1, m3, len, g, ue);
+                           1, row, (size_t)len, ge, tmp);
+      row_unit_noise(&f->sym, s, m1, m3, len, ge, ue);
     }
     const double *e = extra ? ue : NULL;
+    /* W's noise in its own projection, from the same normals */
+    const double *pW = up, *eW = e;
+    if (W && spec->s_W != s) {
+      row_unit_noise(&f->sym, spec->s_W, m1, m3, len, g, upW);
+      if (extra) row_unit_noise(&f->sym, spec->s_W, m1, m3, len, ge, ueW);
+      pW = upW;
+      eW = extra ? ueW : NULL;
+    }
     add_row(lat, w, row, len, 1, hi, amp[0], amp[1], up, e, spec->set);
-    if (W) add_row(lat, W, row, len, 1, hi, amp[2], amp[3], up, e, false);
+    if (W) add_row(lat, W, row, len, 1, hi, amp[2], amp[3], pW, eW, false);
     const int planes[2] = {0, len - 1}, nplanes = hi < len ? 2 : 1;
     for (int p = 0; p < nplanes; p++) {
       const int m2 = planes[p];
@@ -237,7 +247,7 @@ static long add_slab(const selm_thermal *th, const selm_fluid *f, double s,
       if (!md.zero) mode_noise(len, m2, amp[0][m2], amp[1][m2], up, e, n);
       if (!md.zero || spec->set) add_hermitian(lat, w, md.idx, pidx, plane, n, spec->set);
       if (W && !md.zero) {
-        mode_noise(len, m2, amp[2][m2], amp[3][m2], up, e, n);
+        mode_noise(len, m2, amp[2][m2], amp[3][m2], pW, eW, n);
         add_hermitian(lat, W, md.idx, pidx, plane, n, false);
       }
     }
@@ -258,21 +268,21 @@ static void add_field(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
 void selm_thermal_add(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w) {
-  const noise_spec spec = {amp, NULL, ctx, false};
+  const noise_spec spec = {amp, NULL, ctx, false, s};
   add_field(th, f, s, stream, step, substeps, &spec, w, NULL);
 }
 
 void selm_thermal_set(selm_thermal *th, const selm_fluid *f, double s, uint32_t stream,
                       uint64_t step, int substeps, selm_thermal_amplitude amp, void *ctx,
                       double complex *w) {
-  const noise_spec spec = {amp, NULL, ctx, true};
+  const noise_spec spec = {amp, NULL, ctx, true, s};
   add_field(th, f, s, stream, step, substeps, &spec, w, NULL);
 }
 
-void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint64_t step,
-                           int substeps, selm_thermal_pair_amplitudes amps, void *ctx,
-                           double complex *w, double complex *W) {
-  const noise_spec spec = {NULL, amps, ctx, false};
+void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, double s_W,
+                           uint64_t step, int substeps, selm_thermal_pair_amplitudes amps,
+                           void *ctx, double complex *w, double complex *W) {
+  const noise_spec spec = {NULL, amps, ctx, false, s_W};
   add_field(th, f, s, SELM_STREAM_NOISE, step, substeps, &spec, w, W);
 }
 

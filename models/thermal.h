@@ -68,15 +68,17 @@ void selm_thermal_set(selm_thermal *th, const selm_fluid *f, double s, uint32_t 
 
 /* Amplitudes of a correlated pair of noise fields made of the path increment zeta_p
  * (stream SELM_STREAM_NOISE with substeps, of the part th->part) and an extra
- * independent draw zeta_e (SELM_STREAM_EXP, keyed by the step and the part): w += P (a[0]
- * zeta_p + a[1] zeta_e), W += P (a[2] zeta_p + a[3] zeta_e). The exp scheme uses it for
- * the velocity and its time integral over a step. */
+ * independent draw zeta_e (SELM_STREAM_EXP, keyed by the step and the part):
+ * w += P(s) (a[0] zeta_p + a[1] zeta_e), W += P(s_W) (a[2] zeta_p + a[3] zeta_e), the
+ * same normals in the projections of two strains. The exp scheme uses it for the
+ * velocity at the end of a part (s its end strain) and the velocity's integral over the
+ * part (s_W its mean strain); the amplitudes' row (r) is at s. */
 typedef void (*selm_thermal_pair_amplitudes)(const selm_mode_row *r, int len, void *ctx,
                                              double *a); /* a[k * len + m2], k < 4 */
 
-void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, uint64_t step,
-                           int substeps, selm_thermal_pair_amplitudes amps, void *ctx,
-                           double complex *w, double complex *W);
+void selm_thermal_add_pair(selm_thermal *th, const selm_fluid *f, double s, double s_W,
+                           uint64_t step, int substeps, selm_thermal_pair_amplitudes amps,
+                           void *ctx, double complex *w, double complex *W);
 
 /* Variance restoration after a remap to the fluid's current branch from the branch
  * delta below it (DESIGN §3): the re-projection removed C0 P_new (I - P_old) P_new;

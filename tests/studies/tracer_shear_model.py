@@ -3,9 +3,11 @@
 steady shear (selm, N = 16, dx = mu = rho = kT = 1, h = 1000), from the code's formulas:
   models/fluid.c selm_fluid_decay_exponent (A), core/shear.c branch moments (steady),
   integrators/splitting.c selm_splitting_exp_pair (W amplitudes out[2], out[3]) and
-  exp_step's W mean (1-e^-A) h/A * (w + R w)/2 (selm_fluid_rotate), noise in P(s_b)
-  (models/thermal.c row_unit_noise: E|W_c|^2 = amp^2 P_cc), interpolation Gamma at s_b
-  (kernel.c width-1 Peskin weights at Q = (X1 - s_b X3, X2, X3)),
+  exp_step's W mean (1-e^-A) h/A * (w + R w)/2 (selm_fluid_rotate), noise in P(s_W),
+  s_W the mean strain of the step or part (since stop 24; the end strain s_b before:
+  the "split, end P" column) (models/thermal.c row_unit_noise: E|W_c|^2 =
+  amp^2 P_cc), interpolation Gamma at s_b (kernel.c width-1 Peskin weights at
+  Q = (X1 - s_b X3, X2, X3)),
   integrators/sim.c: a T>0 step whole, then a remap to the nearest branch (ties up),
   as before d590d91; or ("split") in parts at the remaps inside it, as since.
 Reference <M_yy>: selm_overdamped_mobility = Gamma (-mu P L)^-1 Lambda, averaged over the
@@ -109,11 +111,12 @@ def rotation(sa, sb):  # selm_fluid_rotate as a matrix v = R w
     R[2, 2] = np.where(ok, na / np.where(ok, nb, 1), 1.0)
     return R
 
-def step_var(sa, sb, dt, G=G_unif, parts=False):
-    """Var of the y displacement of one (piece of a) step, start/end lattice strain sa, sb."""
+def step_var(sa, sb, dt, G=G_unif, parts=False, end_P=False):
+    """Var of the y displacement of one (piece of a) step, start/end lattice strain sa, sb;
+    W's noise in P of the mean strain (steady: the midpoint), or of sb with end_P."""
     A = decay_A(sa, sb, dt); A = np.where(K0, 1.0, A)
     o0, o1, o2, o3 = exp_pair(A, dt)
-    Pb = Pmat(sb)
+    Pb = Pmat(sb if end_P else 0.5 * (sa + sb))
     noise = (o2 ** 2 + o3 ** 2) * Pb[1, 1]
     lead = 2 * C0 * dt * dt / A * Pb[1, 1]
     # mean term: (1-e^-A) dt/A * (I+R)/2 w_start,  Cov w_start = C0 P(sa)
@@ -164,10 +167,11 @@ if __name__ == '__main__':
           f"with exp_pair + mean terms {(n_+mn)/(2*h)/Munif[1]-1:+.3%}; "
           f"vs code ref {(n_+mn)/(2*h)/Mref-1:+.3%}")
     print()
+    # measured with the steps whole and W's noise in P(s_b) (before d590d91)
     meas = {'0.23': '-0.32 +- 0.54', '0.25': '-0.42 +- 0.55', '0.47': '-0.83 +- 0.55', '0.5': '-0.50 +- 0.37',
             '0.97': '-4.51 +- 0.5', '1': '-3.83 +- 0.5', '4': '-36.7'}
     print(f"{'Delta':>6} {'#sa':>4} {'lead':>8} {'model':>8} {'measured %':>14} "
-          f"{'split model':>11} {'split lead':>10}")
+          f"{'split model':>11} {'split lead':>10} {'split, end P':>12}")
     for key in ('0.23', '0.25', '0.47', '0.5', '0.97', '1', '4'):
         dl = Fr(key)
         pairs = start_strains(dl, 400)
@@ -175,10 +179,10 @@ if __name__ == '__main__':
         # the run visits the pairs periodically: weight by frequency
         from collections import Counter
         cnt = Counter(pairs)
-        Vl = Vm = Vs = Vsl = 0.0; tot = 0
+        Vl = Vm = Vs = Vsl = Ve = 0.0; tot = 0
         for (sa, sb), k in cnt.items():
             dt = h
-            lead, noise, mean = step_var(float(sa), float(sb), dt, parts=True)
+            lead, noise, mean = step_var(float(sa), float(sb), dt, parts=True, end_P=True)
             Vl += k * lead; Vm += k * (noise + mean)
             # split at the remaps: pieces, each on a branch with |s| <= 1/2
             for (pa, pb) in split_pieces(sa, sb):
@@ -186,7 +190,9 @@ if __name__ == '__main__':
                 if hd < 1e-9 * h: continue
                 l2, n2, m2 = step_var(float(pa), float(pb), hd, parts=True)
                 Vs += k * (n2 + m2); Vsl += k * l2
+                l3, n3, m3 = step_var(float(pa), float(pb), hd, parts=True, end_P=True)
+                Ve += k * (n3 + m3)
             tot += k
         r = lambda V: V / tot / (2 * h) / Mref - 1
         print(f"{key:>6} {len(uniq):>4} {r(Vl):+8.2%} {r(Vm):+8.2%} {meas[key]:>14} "
-              f"{r(Vs):+11.2%} {r(Vsl):+10.2%}", flush=True)
+              f"{r(Vs):+11.2%} {r(Vsl):+10.2%} {r(Ve):+12.2%}", flush=True)

@@ -60,11 +60,44 @@ static double self_mobility(selm_sim *sim, bool y_only, bool sheared, double *sp
   return sum / count;
 }
 
+/* The shear's dispersion at a lag of `lag` steps of h: under steady shear at rate g,
+ * with dx' = dx - g z0 t the x displacement less the start height's advection, the
+ * continuous process has <dx' dz> = g D_zz t^2 = (g t / 2) <dz^2> (the particle's z
+ * excursion advected; the lattice mobility's M_xz(s) is odd in the strain and averages
+ * out over the origins, which sweep it). Prints the ratio of the two sides and returns
+ * the mean of dx' dz - (g t / 2) dz^2 (the particles' average per origin) in its
+ * standard errors (Geyer's, over the overlapping origins). */
+static double shear_dispersion(const double *X, long steps, double g, double h, int lag) {
+  const size_t origins = (size_t)(steps + 1 - lag);
+  const double t = lag * h;
+  double *est = malloc(sizeof *est * origins), cross = 0, zz = 0;
+  for (size_t o = 0; o < origins; o++) {
+    double e = 0;
+    for (int p = 0; p < NP; p++) {
+      const double *a = X + 3 * NP * o + 3 * p,
+                   *b = X + 3 * NP * (o + (size_t)lag) + 3 * p;
+      const double dz = b[2] - a[2], dx = b[0] - a[0] - g * a[2] * t;
+      e += dx * dz - 0.5 * g * t * dz * dz;
+      cross += dx * dz;
+      zz += dz * dz;
+    }
+    est[o] = e / NP;
+  }
+  selm_stats_summary st;
+  const double z = selm_stats_summarize(est, origins, &st) ? NAN : st.mean / st.se;
+  printf("    lag %d: <dx' dz> / ((g t/2) <dz^2>) = %.4f, %+.2f SE from 1\n", lag,
+         cross / (0.5 * g * t * zz), z);
+  free(est);
+  return z;
+}
+
 /* D and its standard error from a run of `steps` steps of the scene's regime, from the
  * displacements along y only if y_only; *M is the mean self-mobility (the same
- * components) when the regime is overdamped (untouched otherwise). */
-static int diffusion(const char *regime, long steps, bool y_only, double *D, double *se,
-                     double *M) {
+ * components) when the regime is overdamped (untouched otherwise). Under steady shear
+ * (rate g > 0; the scene names it) zc gets shear_dispersion's statistic at lags 1 and
+ * LAG. */
+static int diffusion(const char *regime, long steps, bool y_only, double g, double *D,
+                     double *se, double *M, double zc[2]) {
   char text[2048];
   snprintf(text, sizeof text,
            "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s\n"
@@ -99,6 +132,10 @@ static int diffusion(const char *regime, long steps, bool y_only, double *D, dou
   *D = st.mean;
   *se = st.se;
   printf("%s\n    D = %.5e +- %.2e (tau %.1f origins)\n", regime, *D, *se, st.tau);
+  if (g > 0) {
+    zc[0] = shear_dispersion(X, steps, g, sc.integrator.step, 1);
+    zc[1] = shear_dispersion(X, steps, g, sc.integrator.step, LAG);
+  }
   free(est);
   free(X);
   selm_sim_free(&sim);
@@ -121,8 +158,8 @@ int main(void) {
            "regime: overdamped\nfluid: {viscosity: 1.0}\n"
            "integrator: {method: em, step: 1}\nnoise: {seed: 3}");
   double Df, sf, Do, so, M = NAN;
-  if (diffusion(fluct, steps, false, &Df, &sf, &M) ||
-      diffusion(over, steps, false, &Do, &so, &M))
+  if (diffusion(fluct, steps, false, 0, &Df, &sf, &M, NULL) ||
+      diffusion(over, steps, false, 0, &Do, &so, &M, NULL))
     return 1;
   const double kT = 1, zf = (Df - kT * M) / sf, zo = (Do - kT * M) / so;
   const double a = 1.2522, L = 16, x = a / L;
@@ -142,33 +179,50 @@ int main(void) {
    * the predicted point on the lattice moved on with the flow; sampled at the start's
    * strain (earlier versions) the field was z/16 dx off there, its two samples less
    * correlated, and D_y came out 6% low (-3.5 SE; now -0.6 SE). */
-  double Ds, ss, Ms = NAN;
+  double Ds, ss, Ms = NAN, zct[2];
   if (diffusion("regime: overdamped\nfluid: {viscosity: 1.0}\n"
                 "shear: {protocol: steady, rate: 0.0625}\n"
                 "integrator: {method: trapezoidal, step: 1}\nnoise: {seed: 4}",
-                steps, true, &Ds, &ss, &Ms))
+                steps, true, 0.0625, &Ds, &ss, &Ms, zct))
     return 1;
   const double zs = (Ds - kT * Ms) / ss;
   printf("sheared (trapezoidal): D_y - kT <M_yy> = %+.2f SE\n", zs);
   CHECK(fabs(zs) < 3, "under shear D_y - kT <M_yy> is %.2f SE", zs);
+  /* The shear's dispersion, <dx' dz> = (g t/2) <dz^2> (shear_dispersion): the
+   * corrector's advection at the predicted point carries the step's own z excursion
+   * (em, without it, reads 0 a step and n - 1 of n at n steps). At 1/16 strain a step
+   * the signal is small: this is the control for the exp case below. */
+  for (int k = 0; k < 2; k++)
+    CHECK(fabs(zct[k]) < 3, "under shear (trapezoidal) <dx' dz> is %.2f SE off at lag %d",
+          zct[k], k ? LAG : 1);
   /* The fluctuating regime (exp) under steady shear at 0.47 strain a step, under the
    * bound of 1/2 for scenes with structures (scene-format.md), incommensurate with the
    * remaps, so the step ends sweep the strains and most steps are split at a remap.
    * The structures move by the thermal velocity's integral over a part, with the rate
    * and the constraint frozen (splitting.c): a mode-sum model of the code's formulas
-   * (tests/studies/tracer_shear_model.py) puts D_y at -0.59% (-0.24% of it the finite
-   * a h of the step, as without shear); measured -0.49% (-0.9 SE). Before the steps
+   * (tests/studies/tracer_shear_model.py) puts D_y at -0.75% (-0.59% with W's noise in
+   * the end strain's projection, as before stop 24, when it read -0.49%); measured
+   * -1.29% (-2.4 SE), within 1 SE of the model. Before the steps
    * were split a T > 0 step was taken whole on its branch, up to a lattice strain of
    * 1/2 + the strain a step, where the mobility is lower: D_y read -4.5% (-8.6 SE) at
    * 0.97 a step and -37% at 4 (now -0.9% and -2.1%, as the model says). */
-  double Dx, sx, unused = NAN;
+  double Dx, sx, unused = NAN, zce[2];
   char sheared[640];
   snprintf(sheared, sizeof sheared, "%s\nshear: {protocol: steady, rate: %g}", fluct,
            0.47 / h);
-  if (diffusion(sheared, 10 * steps, true, &Dx, &sx, &unused)) return 1;
+  if (diffusion(sheared, 10 * steps, true, 0.47 / h, &Dx, &sx, &unused, zce)) return 1;
   const double zx = (Dx - kT * Ms) / sx;
   printf("sheared (exp, 0.47 a step): D_y - kT <M_yy> = %+.2f SE (%+.2f%%)\n", zx,
          100 * (Dx / (kT * Ms) - 1));
   CHECK(fabs(zx) < 3, "under shear (exp) D_y - kT <M_yy> is %.2f SE", zx);
+  /* The shear's dispersion under exp (splitting.c: exp_step): the thermal displacement
+   * is added after the part, so the flow's advection of it within the part is added
+   * with it (kappa D_z), and W's noise is projected at the part's mean strain. Before,
+   * at 20000 steps: without either, <dx' dz> read 0.40 of (g t/2) <dz^2> at lag 1 and
+   * 0.87 at lag 5 (-50 and -17 SE); with the advection alone, at W's end strain, 1.25
+   * and 1.05 (+21 and +6 SE); with both 0.997 and 0.996 (-0.3 and -0.5 SE). */
+  for (int k = 0; k < 2; k++)
+    CHECK(fabs(zce[k]) < 3, "under shear (exp) <dx' dz> is %.2f SE off at lag %d", zce[k],
+          k ? LAG : 1);
   TEST_END();
 }
