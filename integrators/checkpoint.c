@@ -18,8 +18,22 @@ typedef struct {
 } fp_entry;
 
 /* The last FP_LATER entries were added later: compared where present (older
- * checkpoints lack them; noise.split_steps is required where it is 1). */
-enum { FP_ENTRIES = 31, FP_LATER = 5 };
+ * checkpoints lack them; those of required_later are required where they are 1). */
+enum { FP_ENTRIES = 32, FP_LATER = 6 };
+
+/* Later entries that mark a change of the dynamics: a checkpoint without one, where it
+ * is 1 here, was written on the other path, which this version would not continue. */
+static const struct {
+  const char *key, *before;
+} required_later[] = {
+    {"noise.split_steps",
+     "took a fluctuating sheared run's steps whole across the remaps; this one splits "
+     "them there"},
+    {"noise.exp_advects",
+     "moved the structures of a sheared exp run by W alone, its noise at the step's end "
+     "strain; this one advects that displacement within the step and projects W's "
+     "noise at the step's mean strain"},
+};
 
 /* FNV-1a over n bytes, continuing from h. */
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
@@ -90,6 +104,12 @@ static void fingerprint(const selm_sim *sim, fp_entry fp[FP_ENTRIES]) {
       /* a T > 0 sheared run's steps are split at the remaps inside them (sim.c
        * fixed_step); earlier versions took them whole, another path */
       {"noise.split_steps", sim->have_noise && sc->shear.kind != SELM_SHEAR_NONE},
+      /* a sheared exp run's structures move by Gamma W advected within the step, W's
+       * noise at the step's mean strain (splitting.c exp_step); earlier versions moved
+       * them by Gamma W alone, at the end strain */
+      {"noise.exp_advects", sim->have_noise && sc->noise.scheme == SELM_NOISE_EXP &&
+                                sc->shear.kind != SELM_SHEAR_NONE &&
+                                sim->structures.np > 0},
   };
   memcpy(fp, v, sizeof v);
 }
@@ -228,13 +248,15 @@ static int read_all(selm_sim *sim, hid_t f, const char *path) {
     double have;
     const bool absent = i >= FP_ENTRIES - FP_LATER &&
                         !selm_h5_attr_exists(f, "/checkpoint/fingerprint", fp[i].key);
-    if (absent && !strcmp(fp[i].key, "noise.split_steps") && fp[i].value != 0)
-      return selm_fail(SELM_EINVAL,
-                       "%s: was written by a selm version that took a fluctuating "
-                       "sheared run's steps whole across the remaps; this one splits "
-                       "them there, so it would not continue the same run (start it "
-                       "again, or resume with the version that wrote it)",
-                       path);
+    for (size_t r = 0; absent && fp[i].value != 0 &&
+                       r < sizeof required_later / sizeof required_later[0];
+         r++)
+      if (!strcmp(fp[i].key, required_later[r].key))
+        return selm_fail(SELM_EINVAL,
+                         "%s: was written by a selm version that %s, so it would not "
+                         "continue the same run (start it again, or resume with the "
+                         "version that wrote it)",
+                         path, required_later[r].before);
     if (absent) continue;
     if (selm_h5_read_attr_double(f, "/checkpoint/fingerprint", fp[i].key, &have))
       return selm_fail(

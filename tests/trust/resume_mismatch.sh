@@ -3,9 +3,11 @@
 # then try to resume it with other structures of the same particle count (a bond
 # constant changed in the structure file), with another temperature, and from a
 # checkpoint of another random generator (its noise.generator attribute set to 1, the
-# Box-Muller revision), and a sheared T > 0 checkpoint without noise.split_steps (from
-# before T > 0 steps were split at the remaps); each must be refused with exit code 2
-# naming the key (the last: the file), and the earlier output kept.
+# Box-Muller revision), a sheared T > 0 checkpoint without noise.split_steps (from
+# before T > 0 steps were split at the remaps) and a sheared exp one with particles
+# without noise.exp_advects (from before their thermal displacement was advected);
+# each must be refused with exit code 2 naming the key (the last two: the file), and
+# the earlier output kept.
 #   resume_mismatch.sh SELM SCENE (a scene with a `type: file` structure)
 set -euo pipefail
 selm=$1
@@ -94,3 +96,28 @@ set +e; "$selm" run split2.yaml -o split.h5 -q --resume split.h5.ckpt 2> err5.tx
 [ $code -eq 2 ] && grep -q "took a fluctuating sheared run's steps whole" err5.txt ||
   fail "a checkpoint of whole T > 0 steps was continued (exit $code): $(cat err5.txt)"
 echo "refused: $(cat err5.txt)"
+
+# A sheared exp run with particles from before their thermal displacement was advected
+# within the step (no noise.exp_advects) is refused likewise. (The fluid-only split run
+# above, whose value is 0, needs none.)
+cat > advect.yaml <<'EOF2'
+units: reduced
+grid: {N: 8, dx: 1}
+fluid: {viscosity: 1, density: 1}
+temperature: 1
+shear: {protocol: steady, rate: 0.3}
+integrator: {method: imex, step: 0.1}
+noise: {scheme: exp}
+structures: [{type: particles, positions: [[1, 2, 3], [4.5, 5, 6]]}]
+run: {duration: 1}
+checkpoint: {every: 0.5}
+fft: {planner: estimate}
+EOF2
+"$selm" run advect.yaml -o advect.h5 -q
+/usr/bin/python3 -c 'import h5py, sys
+with h5py.File(sys.argv[1], "r+") as f: del f["/checkpoint/fingerprint"].attrs["noise.exp_advects"]' advect.h5.ckpt
+sed 's/duration: 1}/duration: 2}/' advect.yaml > advect2.yaml
+set +e; "$selm" run advect2.yaml -o advect.h5 -q --resume advect.h5.ckpt 2> err6.txt; code=$?; set -e
+[ $code -eq 2 ] && grep -q "advects that displacement within the step" err6.txt ||
+  fail "a checkpoint of unadvected exp displacements was continued (exit $code): $(cat err6.txt)"
+echo "refused: $(cat err6.txt)"
