@@ -74,10 +74,12 @@ sed 's/duration: 1}/duration: 2}/' tol.yaml > tol3.yaml
   fail "a checkpoint without the integrator's settings was refused"
 echo "continued: a checkpoint without the integrator's settings"
 
-# A fluctuating sheared run's checkpoint from before its steps were split at the remaps
-# (no noise.split_steps) is refused: its continuation would be another path. (The
-# unsheared T = 0 checkpoint above, without it too, was continued.)
-cat > split.yaml <<'EOF2'
+# A checkpoint from before a change of the dynamics, its fingerprint without the
+# entry KEY that is 1 here, is refused naming the change (MESSAGE): its continuation
+# would be another path.
+#   refused_without KEY MESSAGE EXTRA_SCENE_LINES
+refused_without() {
+  cat > later.yaml <<EOF2
 units: reduced
 grid: {N: 8, dx: 1}
 fluid: {viscosity: 1, density: 1}
@@ -87,37 +89,25 @@ integrator: {method: imex, step: 0.1}
 run: {duration: 1}
 checkpoint: {every: 0.5}
 fft: {planner: estimate}
+$3
 EOF2
-"$selm" run split.yaml -o split.h5 -q
-/usr/bin/python3 -c 'import h5py, sys
-with h5py.File(sys.argv[1], "r+") as f: del f["/checkpoint/fingerprint"].attrs["noise.split_steps"]' split.h5.ckpt
-sed 's/duration: 1}/duration: 2}/' split.yaml > split2.yaml
-set +e; "$selm" run split2.yaml -o split.h5 -q --resume split.h5.ckpt 2> err5.txt; code=$?; set -e
-[ $code -eq 2 ] && grep -q "took a fluctuating sheared run's steps whole" err5.txt ||
-  fail "a checkpoint of whole T > 0 steps was continued (exit $code): $(cat err5.txt)"
-echo "refused: $(cat err5.txt)"
+  "$selm" run later.yaml -o later.h5 -q --force
+  /usr/bin/python3 -c 'import h5py, sys
+with h5py.File(sys.argv[1], "r+") as f: del f["/checkpoint/fingerprint"].attrs[sys.argv[2]]' \
+    later.h5.ckpt "$1"
+  sed 's/duration: 1}/duration: 2}/' later.yaml > later2.yaml
+  set +e; "$selm" run later2.yaml -o later.h5 -q --resume later.h5.ckpt 2> err_later.txt
+  code=$?; set -e
+  [ $code -eq 2 ] && grep -q "$2" err_later.txt ||
+    fail "a checkpoint without $1 was continued (exit $code): $(cat err_later.txt)"
+  echo "refused: $(cat err_later.txt)"
+}
 
-# A sheared exp run with particles from before their thermal displacement was advected
-# within the step (no noise.exp_advects) is refused likewise. (The fluid-only split run
-# above, whose value is 0, needs none.)
-cat > advect.yaml <<'EOF2'
-units: reduced
-grid: {N: 8, dx: 1}
-fluid: {viscosity: 1, density: 1}
-temperature: 1
-shear: {protocol: steady, rate: 0.3}
-integrator: {method: imex, step: 0.1}
-noise: {scheme: exp}
-structures: [{type: particles, positions: [[1, 2, 3], [4.5, 5, 6]]}]
-run: {duration: 1}
-checkpoint: {every: 0.5}
-fft: {planner: estimate}
-EOF2
-"$selm" run advect.yaml -o advect.h5 -q
-/usr/bin/python3 -c 'import h5py, sys
-with h5py.File(sys.argv[1], "r+") as f: del f["/checkpoint/fingerprint"].attrs["noise.exp_advects"]' advect.h5.ckpt
-sed 's/duration: 1}/duration: 2}/' advect.yaml > advect2.yaml
-set +e; "$selm" run advect2.yaml -o advect.h5 -q --resume advect.h5.ckpt 2> err6.txt; code=$?; set -e
-[ $code -eq 2 ] && grep -q "advects that displacement within the step" err6.txt ||
-  fail "a checkpoint of unadvected exp displacements was continued (exit $code): $(cat err6.txt)"
-echo "refused: $(cat err6.txt)"
+# T > 0 sheared steps split at the remaps (the unsheared T = 0 checkpoint above,
+# without noise.split_steps too, was continued); a sheared exp run's particles moved
+# by their thermal displacement advected within the step (noise.exp_advects; the
+# fluid-only run, whose value is 0, needs none)
+refused_without noise.split_steps "took a fluctuating sheared run's steps whole" ""
+refused_without noise.exp_advects "advects that displacement within the step" \
+  "noise: {scheme: exp}
+structures: [{type: particles, positions: [[1, 2, 3], [4.5, 5, 6]]}]"
