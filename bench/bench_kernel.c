@@ -6,14 +6,18 @@
  * width 1: 4 x 4 x 4 nodes), so each touches 16 scattered rows of 4 nodes per
  * component; on a field larger than the cache (N >= 64: 6.3 MB) those are misses, and
  * the figure to read is the gain, plain over prefetched. Times are medians of whole
- * passes over the particles, each after the cache was refilled with other data (as in
- * a step, where FFTs run between spreading and gathering).
+ * passes over the particles, plain and prefetched in turn, each after the cache was
+ * refilled with other data (as in a step, where FFTs run between spreading and
+ * gathering). Layout uniform: particles at independent points; chain: each 0.5 dx from
+ * the one before, as the neighbours of a polymer or a membrane in index order.
  *
  * One line per case, stable for comparison across commits:
- *   bench kernel N=<n> particles=<p> spread_ns=<prefetched> spread_plain_ns=<t>
+ *   bench kernel N=<n> particles=<p> layout=<uniform|chain> spread_ns=<prefetched>
+ *     spread_plain_ns=<t>
  *     gather_ns=<prefetched> gather_plain_ns=<t> spread_gain=<plain/prefetched>
  *     gather_gain=<plain/prefetched> selm_prefetches=<yes|no: what the coupling does
  *     for this case, selm_kernel_prefetch_pays> */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,7 +39,8 @@ static double pass(const selm_kernel *k, const selm_lattice *lat,
   const double t0 = selm_wall_seconds();
   for (int j = 0; j < np; j++) {
     if (prefetch && j + AHEAD < np)
-      selm_kernel_prefetch(k, lat, &st[j + AHEAD], field, 3, kind == SPREAD);
+      selm_kernel_prefetch(k, lat, &st[j + AHEAD], &st[j + AHEAD - 1], field, 3,
+                           kind == SPREAD);
     if (kind == SPREAD) {
       selm_kernel_spread(k, lat, &st[j], v, 3, field);
     } else {
@@ -48,16 +53,20 @@ static double pass(const selm_kernel *k, const selm_lattice *lat,
   return t;
 }
 
-static double median_pass(const selm_kernel *k, const selm_lattice *lat,
+/* The median pass without (med[0]) and with (med[1]) prefetching, the two taken in
+ * turn: timed one after the other, whichever came second read 10-50 ns a particle
+ * slower, with or without prefetching. */
+static void median_passes(const selm_kernel *k, const selm_lattice *lat,
                           const selm_kernel_stencil *st, int np, double *field,
-                          pass_kind kind, bool prefetch, double *flush) {
-  double t[PASSES];
+                          pass_kind kind, double *flush, double med[2]) {
+  double t[2][PASSES];
   for (int r = 0; r < PASSES; r++)
-    t[r] = pass(k, lat, st, np, field, kind, prefetch, flush);
-  return bench_median(t, PASSES);
+    for (int pf = 0; pf < 2; pf++)
+      t[pf][r] = pass(k, lat, st, np, field, kind, pf, flush);
+  for (int pf = 0; pf < 2; pf++) med[pf] = bench_median(t[pf], PASSES);
 }
 
-static int bench(int n, int np, double *flush) {
+static int bench(int n, int np, bool chain, double *flush) {
   selm_lattice lat;
   selm_kernel k;
   const int dims[3] = {n, n, n};
@@ -74,19 +83,30 @@ static int bench(int n, int np, double *flush) {
     return 1;
   }
   srand(1);
+  double Q[3];
+  for (int c = 0; c < 3; c++) Q[c] = n * (rand() / (RAND_MAX + 1.0));
   for (int j = 0; j < np; j++) {
-    double Q[3];
-    for (int c = 0; c < 3; c++) Q[c] = n * (rand() / (RAND_MAX + 1.0));
+    /* uniform, or a chain: each particle 0.5 dx from the one before (a random
+     * direction), as a polymer's or a membrane's neighbours in index order */
+    double step[3], norm = 0;
+    for (int c = 0; c < 3; c++) {
+      step[c] = rand() / (RAND_MAX + 1.0) - 0.5;
+      norm += step[c] * step[c];
+    }
+    for (int c = 0; c < 3; c++) {
+      Q[c] = chain ? Q[c] + 0.5 * step[c] / sqrt(norm) : n * (rand() / (RAND_MAX + 1.0));
+      Q[c] -= n * floor(Q[c] / n);
+    }
     selm_kernel_stencil_at(&k, &lat, Q, &st[j]);
   }
   double t[4];
   for (int kind = 0; kind < 2; kind++)
-    for (int pf = 0; pf < 2; pf++)
-      t[2 * kind + pf] = median_pass(&k, &lat, st, np, field, kind, pf, flush);
-  printf("bench kernel N=%d particles=%d spread_ns=%.1f spread_plain_ns=%.1f "
+    median_passes(&k, &lat, st, np, field, kind, flush, t + 2 * kind);
+  printf("bench kernel N=%d particles=%d layout=%s spread_ns=%.1f spread_plain_ns=%.1f "
          "gather_ns=%.1f gather_plain_ns=%.1f spread_gain=%.2f gather_gain=%.2f "
          "selm_prefetches=%s\n",
-         n, np, 1e9 * t[1], 1e9 * t[0], 1e9 * t[3], 1e9 * t[2], t[0] / t[1], t[2] / t[3],
+         n, np, chain ? "chain" : "uniform", 1e9 * t[1], 1e9 * t[0], 1e9 * t[3],
+         1e9 * t[2], t[0] / t[1], t[2] / t[3],
          selm_kernel_prefetch_pays(&k, &lat, (size_t)np) ? "yes" : "no");
   fflush(stdout);
   free(field);
@@ -100,7 +120,9 @@ int main(void) {
   const int sizes[4] = {36, 48, 64, 128}, counts[2] = {1000, 10000};
   int rc = 0;
   for (int i = 0; i < 4 && !rc; i++)
-    for (int j = 0; j < 2 && !rc; j++) rc = bench(sizes[i], counts[j], flush);
+    for (int j = 0; j < 2 && !rc; j++)
+      for (int chain = 0; chain < 2 && !rc; chain++)
+        rc = bench(sizes[i], counts[j], chain, flush);
   free(flush);
   return rc;
 }

@@ -48,8 +48,8 @@ void selm_coupling_gather(selm_coupling *c, const selm_fluid *f, double *V) {
 #pragma omp parallel for schedule(static) if (np > 256)
   for (size_t j = 0; j < np; j++) {
     if (c->ahead && j + c->ahead < np)
-      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + c->ahead], c->fft->real,
-                           3, false);
+      selm_kernel_prefetch(&c->kernel, &f->lat, &c->stencil[j + c->ahead],
+                           &c->stencil[j + c->ahead - 1], c->fft->real, 3, false);
     selm_kernel_interpolate(&c->kernel, &f->lat, &c->stencil[j], c->fft->real, 3,
                             V + 3 * j);
   }
@@ -106,7 +106,8 @@ static void spread_slab(selm_coupling *c, const selm_lattice *lat, const double 
     const size_t j = c->slab_member[k];
     if (c->ahead && k + c->ahead < hi)
       selm_kernel_prefetch(&c->kernel, lat, &c->stencil[c->slab_member[k + c->ahead]],
-                           c->fft->real, 3, true);
+                           &c->stencil[c->slab_member[k + c->ahead - 1]], c->fft->real, 3,
+                           true);
     const double G[3] = {sign * F[3 * j], sign * F[3 * j + 1], sign * F[3 * j + 2]};
     selm_kernel_spread(&c->kernel, lat, &c->stencil[j], G, 3, c->fft->real);
   }

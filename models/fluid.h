@@ -70,8 +70,9 @@ void selm_fluid_project(const selm_fluid *f, double s, double complex *w);
 
 /* dst = add + scale P(s) src / (mu (-l(s))): the steady Stokes response to the force
  * density src (zero at k = 0: no net flow), the fluid eliminated (DESIGN.md §6), plus
- * add (3 components; NULL: none) in the same pass. dst may be src (in place); scale
- * lets a caller fold in FFT normalisations. */
+ * add (3 components; NULL: none) in the same pass. dst and add may each be src
+ * exactly (in place), but none may overlap another in part; scale lets a caller fold
+ * in FFT normalisations. */
 void selm_fluid_stokes(const selm_fluid *f, double s, double scale,
                        const double complex *src, const double complex *add,
                        double complex *dst);

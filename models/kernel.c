@@ -21,14 +21,22 @@ double selm_kernel_phi(double r) {
   return 0.125 * (3.0 - 2.0 * x + sqrt(fmax(0.0, 1.0 + 4.0 * x - 4.0 * x * x)));
 }
 
-/* x into [0, L). Not fmod: its exact remainder costs a loop over the quotient's
- * exponent (30 ns a call for the x coordinate of particles sheared far from the
- * box, 3% of an overdamped step); this one is exact inside the box and off by an
- * ulp of x outside it, which is x's own precision. */
+/* x into [0, L). Not fmod first: its exact remainder costs a loop over the
+ * quotient's exponent (30 ns a call for the x coordinate of particles sheared far
+ * from the box, 3% of an overdamped step); x - L floor(x/L) is exact inside the box
+ * and off by an ulp of x outside it, x's own precision, while x/L < 2^53. Past that
+ * (a blow-up) L floor(x/L) is not exact and can leave y anywhere: fmod then, which
+ * keeps every finite x in the box (so the stencil's node stays an int). NaN and inf
+ * give NaN either way. */
 static double wrap(double x, double L) {
   if (x >= 0 && x < L) return x;
-  const double y = x - L * floor(x / L);
-  return y < 0 ? y + L : (y >= L ? y - L : y);
+  double y = x - L * floor(x / L);
+  if (y < 0) y += L;
+  if (y >= L) y -= L;
+  if (y >= 0 && y < L) return y;
+  y = fmod(x, L);
+  if (y < 0) y += L;
+  return y >= L ? 0.0 : y; /* NaN stays NaN */
 }
 
 void selm_kernel_qcoords(const selm_lattice *lat, double s, const double X[3],
@@ -141,9 +149,9 @@ prefetch_rows(const selm_kernel *k, const selm_lattice *lat,
     }
 }
 
-void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
-                          const selm_kernel_stencil *st, const double *field, int ncomp,
-                          bool write) {
+void selm_kernel_prefetch_rows(const selm_kernel *k, const selm_lattice *lat,
+                               const selm_kernel_stencil *st, const double *field,
+                               int ncomp, bool write) {
   if (write)
     prefetch_rows(k, lat, st, field, ncomp, 1);
   else

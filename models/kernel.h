@@ -53,21 +53,40 @@ void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
                              const selm_kernel_stencil *st, const double *w, int ncomp,
                              double *v);
 
-/* Asks the cache for the field's nodes under the stencil, to be read (interpolation)
- * or written (spreading) soon. The particles' stencils touch 16 scattered rows per
- * component, each a cache miss on a field larger than the cache: issued a particle or
- * two ahead, the misses overlap instead of stalling one by one. */
-void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
-                          const selm_kernel_stencil *st, const double *field, int ncomp,
-                          bool write);
+/* selm_kernel_prefetch asks the cache for the field's nodes under the stencil st, to
+ * be read (interpolation) or written (spreading) soon, unless the stencil prev (the
+ * particle before it in the loop; NULL: none) lies near it in z, which most likely
+ * overlaps it, so that its nodes are in cache already. The particles' stencils touch
+ * 16 scattered rows per component, each a cache miss on a field larger than the
+ * cache: issued a particle or two ahead, the misses overlap instead of stalling one by
+ * one. */
+void selm_kernel_prefetch_rows(const selm_kernel *k, const selm_lattice *lat,
+                               const selm_kernel_stencil *st, const double *field,
+                               int ncomp, bool write);
+
+/* (Inline: along a chain it is called for every particle and does nothing; the test
+ * in all three directions cost 10-15% there, in z alone about half that.) */
+static inline void selm_kernel_prefetch(const selm_kernel *k, const selm_lattice *lat,
+                                        const selm_kernel_stencil *st,
+                                        const selm_kernel_stencil *prev,
+                                        const double *field, int ncomp, bool write) {
+  if (prev) { /* prev near st in z, cyclically: most likely they overlap */
+    const int a = st->node[2][0] - prev->node[2][0], n = lat->n[2];
+    if ((a < k->support && a > -k->support) || a >= n - k->support || a <= k->support - n)
+      return;
+  }
+  selm_kernel_prefetch_rows(k, lat, st, field, ncomp, write);
+}
 
 /* Whether prefetching pays for np particles: when their stencils cover the lattice at
  * most once (np support^3 <= N1 N2 N3). bench_kernel measured, plain over prefetched
- * in three runs (spreading; gathering): 1.5-1.8 and 1.2-1.6 at N = 64 with 1000
- * particles, 1.4-1.9 and 1.0-1.1 at N = 128 with 1000 or 10000, but 0.5-0.6 and
- * 0.5-0.6 at N = 36 with 10000 and 0.6-0.7 and 0.9 at N = 48: where the stencils
- * overlap, most nodes are in cache from the particles before, and the prefetches
- * only cost. */
+ * (spreading; gathering), for particles at independent points: 1.7-1.9 and 1.3-1.7 at
+ * N = 64 with 1000 (three runs), 1.7-2.0 and 1.0-1.3 at N = 128 with 1000 or 10000,
+ * but 0.55-0.65 and 0.45-0.65 at N = 36 with 10000 and 0.7-0.8 and 0.9 at N = 48:
+ * where the stencils overlap, most nodes are in cache from the particles before, and
+ * the prefetches only cost. Along a chain (each particle 0.5 dx from the one before)
+ * every prefetch cost, 0.5-0.7 at every size without prev's test; with it 0.8-1.0
+ * (what is left is the test). */
 bool selm_kernel_prefetch_pays(const selm_kernel *k, const selm_lattice *lat, size_t np);
 
 /* f += Lambda F at the stencil (force density, ncomp components). */

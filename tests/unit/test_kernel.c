@@ -170,9 +170,45 @@ static int check_stencil(int width) {
   return 0;
 }
 
+/* q-coordinates lie in the box for every finite position, however far (a blow-up:
+ * past x/L = 2^53, x - L floor(x/L) is no longer exact, and gave -9.6 at x = 2.87e17,
+ * 1.5e284 at 1e300, and then an int overflow in the stencil's node), and are exact in
+ * it; non-finite ones stay NaN, so the stencil's weights report them. */
+static int check_far_positions(void) {
+  selm_lattice lat;
+  const int n[3] = {32, 32, 32};
+  REQUIRE_OK(selm_lattice_init(&lat, n, 0.7));
+  const double far[] = {
+      2.87e17, -2.87e17, 1.0000000000000002e300, -1e308, 1e308, 5e15, -5e15, -1e-300,
+      -1e-17,  22.4};
+  const int nf = (int)(sizeof far / sizeof far[0]);
+  int outside = 0;
+  for (int i = 0; i < nf; i++)
+    for (int j = 0; j < nf; j++) {
+      const double X[3] = {far[i], far[j], far[(i + j) % nf]};
+      double Q[3];
+      selm_kernel_qcoords(&lat, 0.3, X, Q);
+      for (int c = 0; c < 3; c++) outside += !(Q[c] >= 0 && Q[c] < lat.len[c]);
+    }
+  const double inside[3] = {3.1, 0.0, 22.3}, bad[3] = {NAN, INFINITY, -INFINITY};
+  double Qi[3], Qn[3];
+  selm_kernel_qcoords(&lat, 0, inside, Qi);
+  selm_kernel_qcoords(&lat, 0, bad, Qn);
+  CHECK(outside == 0, "%d of %d far q-coordinates lie outside the box", outside,
+        3 * nf * nf);
+  CHECK(Qi[0] == 3.1 && Qi[1] == 0.0 && Qi[2] == 22.3,
+        "q-coordinates inside the box are not the positions themselves");
+  CHECK(isnan(Qn[0]) && isnan(Qn[1]) && isnan(Qn[2]),
+        "non-finite positions give finite q-coordinates (%g %g %g)", Qn[0], Qn[1], Qn[2]);
+  printf("far positions: all %d q-coordinates in the box; NaN and inf stay NaN\n",
+         3 * nf * nf);
+  return 0;
+}
+
 int main(void) {
   srand(11);
   check_moments();
+  if (check_far_positions()) return 1;
   for (int width = 1; width <= 2; width++) {
     if (check_stencil(width)) return 1;
     for (int rep = 0; rep < 3; rep++)

@@ -106,6 +106,8 @@ static int check_rows(selm_fluid *f, double s, const double complex *wh) {
   }
   /* with an addend (here wh itself) the pass gives u + wh, to the last bit */
   double complex *ua = malloc(sizeof *ua * 3 * ns);
+  CHECK(ua != NULL, "out of memory");
+  if (!ua) return 1;
   selm_fluid_stokes(f, s, scale, wh, wh, ua);
   long add_off = 0;
   for (size_t i = 0; i < 3 * ns; i++) add_off += ua[i] != wh[i] + u[i];

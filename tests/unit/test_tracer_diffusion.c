@@ -71,6 +71,7 @@ static double shear_dispersion(const double *X, long steps, double g, double h, 
   const size_t origins = (size_t)(steps + 1 - lag);
   const double t = lag * h;
   double *est = malloc(sizeof *est * origins), cross = 0, zz = 0;
+  if (!est) return NAN;
   for (size_t o = 0; o < origins; o++) {
     double e = 0;
     for (int p = 0; p < NP; p++) {
@@ -199,28 +200,34 @@ int main(void) {
    * bound of 1/2 for scenes with structures (scene-format.md), incommensurate with the
    * remaps, so the step ends sweep the strains and most steps are split at a remap.
    * The structures move by the thermal velocity's integral over a part, with the rate
-   * and the constraint frozen (splitting.c): a mode-sum model of the code's formulas
-   * (tests/studies/tracer_shear_model.py) puts D_y at -0.75% (-0.59% with W's noise in
-   * the end strain's projection, as before stop 24, when it read -0.49%); measured
-   * -1.29% (-2.4 SE), within 1 SE of the model. Before the steps
-   * were split a T > 0 step was taken whole on its branch, up to a lattice strain of
-   * 1/2 + the strain a step, where the mobility is lower: D_y read -4.5% (-8.6 SE) at
-   * 0.97 a step and -37% at 4 (now -0.9% and -2.1%, as the model says). */
+   * and the constraint frozen (splitting.c), which biases D_y by more than its SE: a
+   * mode-sum model of the code's formulas (tests/studies/tracer_shear_model.py) puts
+   * it at B = -0.75%, so D_y is compared with kT <M_yy> (1 + B) (B is the model's:
+   * rerun it if exp_step changes). With W's noise in the end strain's projection
+   * (before stop 24) the model said -0.59% and the run read -0.49%, then +0.35% with
+   * the advection below; now it reads -1.29% (-1.0 SE from the model, -2.4 from
+   * kT <M_yy>). Before the steps were split a T > 0 step was taken whole on its
+   * branch, up to a lattice strain of 1/2 + the strain a step, where the mobility is
+   * lower: D_y read -4.5% (-8.6 SE) at 0.97 a step and -37% at 4 (then -0.9% and
+   * -2.1%, as the model said). */
+  const double model_bias = -0.0075;
   double Dx, sx, unused = NAN, zce[2];
   char sheared[640];
   snprintf(sheared, sizeof sheared, "%s\nshear: {protocol: steady, rate: %g}", fluct,
            0.47 / h);
   if (diffusion(sheared, 10 * steps, true, 0.47 / h, &Dx, &sx, &unused, zce)) return 1;
-  const double zx = (Dx - kT * Ms) / sx;
-  printf("sheared (exp, 0.47 a step): D_y - kT <M_yy> = %+.2f SE (%+.2f%%)\n", zx,
-         100 * (Dx / (kT * Ms) - 1));
-  CHECK(fabs(zx) < 3, "under shear (exp) D_y - kT <M_yy> is %.2f SE", zx);
+  const double zx = (Dx - kT * Ms * (1 + model_bias)) / sx;
+  printf("sheared (exp, 0.47 a step): D_y / kT <M_yy> - 1 = %+.2f%% (%+.2f SE), against "
+         "the model's %+.2f%%: %+.2f SE\n",
+         100 * (Dx / (kT * Ms) - 1), (Dx - kT * Ms) / sx, 100 * model_bias, zx);
+  CHECK(fabs(zx) < 3, "under shear (exp) D_y - kT <M_yy> (1 + B) is %.2f SE", zx);
   /* The shear's dispersion under exp (splitting.c: exp_step): the thermal displacement
    * is added after the part, so the flow's advection of it within the part is added
-   * with it (kappa D_z), and W's noise is projected at the part's mean strain. Before,
-   * at 20000 steps: without either, <dx' dz> read 0.40 of (g t/2) <dz^2> at lag 1 and
-   * 0.87 at lag 5 (-50 and -17 SE); with the advection alone, at W's end strain, 1.25
-   * and 1.05 (+21 and +6 SE); with both 0.997 and 0.996 (-0.3 and -0.5 SE). */
+   * with it (kappa D_z), and W's noise is projected at the part's mean strain. Planted
+   * in this test: without either, <dx' dz> read 0.41 of (g t/2) <dz^2> at lag 1 and
+   * 0.88 at lag 5 (-63 and -35 SE); with the advection alone, W's noise at the end
+   * strain, 1.25 and 1.05 (+27 and +15 SE); with both 1.003 and 0.999 (+0.3 and -0.3
+   * SE). */
   for (int k = 0; k < 2; k++)
     CHECK(fabs(zce[k]) < 3, "under shear (exp) <dx' dz> is %.2f SE off at lag %d", zce[k],
           k ? LAG : 1);
