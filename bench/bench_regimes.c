@@ -88,10 +88,13 @@ static void scene_text(char *text, size_t size, int n, int regime, double T) {
                      : "initial:\n  type: modes\n  modes:\n"
                        "    - {m: [1, 0, 1], amplitude: [0.1, 0.0, -0.1]}\n");
   /* scenes/dimers.yaml's dimers, with r0 = 100 nm below half the smallest box
-   * (152 nm at N = 27); overdamped, the shear rate 0.05 at h = 200 is a strain of 10
-   * per step, which stretches FENE bonds past r0 in the first step (the trapezoidal
-   * predictor stops there), so there the bond is a Hookean one of the same K (same
-   * relaxation time, same work per step) */
+   * (152 nm at N = 27). Overdamped, at h = 200, the shear rate is 0.0025, a strain of
+   * 1/2 a step (0.05, as in the fluid regimes, was 10 a step: it stretched the dimers
+   * without bound, and at N = 27 a particle passed 1e9 box lengths, a numerical
+   * failure, at step 332), and the bond is a Hookean one of the same K (same
+   * relaxation time, same work per step): even at 1/2 a step FENE bonds pass r0 by
+   * the third step (the trapezoidal predictor stops there). The overdamped step's
+   * cost does not depend on the rate: it has no fluid state to remap. */
   if (regime != REGIME_FLUID)
     snprintf(structures, sizeof structures,
              "structures: [{type: dimers, count: 500, seed: 2, bond: {type: %s, "
@@ -100,9 +103,10 @@ static void scene_text(char *text, size_t size, int n, int regime, double T) {
   snprintf(text, size,
            "units: paper\n%sgrid: {N: %d, dx: 11.25}\n"
            "fluid: {viscosity: 6.0221e5%s}\ntemperature: %g\n"
-           "shear: {protocol: steady, rate: 0.05}\n"
+           "shear: {protocol: steady, rate: %g}\n"
            "integrator: {%s}\n%srun: {steps: 1000000}\n%s%sfft: {planner: measure}\n",
            od ? "regime: overdamped\n" : "", n, od ? "" : ", density: 6.0221e2", T,
+           od ? 0.0025 : 0.05,
            od ? "method: trapezoidal, step: 200"
               : "method: imex, table: ARK324L2SA, step: 0.1",
            noise, structures, initial);
