@@ -60,45 +60,55 @@ static double self_mobility(selm_sim *sim, bool y_only, bool sheared, double *sp
   return sum / count;
 }
 
-/* The shear's dispersion at a lag of `lag` steps of h: under steady shear at rate g,
- * with dx' = dx - g z0 t the x displacement less the start height's advection, the
- * continuous process has <dx' dz> = g D_zz t^2 = (g t / 2) <dz^2> (the particle's z
- * excursion advected; the lattice mobility's M_xz(s) is odd in the strain and averages
- * out over the origins, which sweep it). Prints the ratio of the two sides and returns
- * the mean of dx' dz - (g t / 2) dz^2 (the particles' average per origin) in its
- * standard errors (Geyer's, over the overlapping origins). */
-static double shear_dispersion(const double *X, long steps, double g, double h, int lag) {
+/* The shear's dispersion at a lag of `lag` steps of h from the origin at step o (time
+ * t0 = o h): with S the strain, dx' = dx - (S(t1) - S(t0)) z0 the x displacement less
+ * the start height's advection, and z Brownian (D_zz), the continuous process has
+ *   <dx' dz> = int_t0^t1 rate(u) <dz(u) dz(t1)> du = 2 D_zz int rate(u) (u - t0) du
+ *            = kappa <dz^2>,  kappa = (1/t) int rate(u) (u - t0) du = S(t1) - mean S,
+ * the particle's z excursion advected as it grows; under steady shear kappa = g t/2
+ * (the lattice mobility's M_xz(s) is odd in the strain and averages out over the
+ * origins, which sweep it). Each origin's kappa is known, so kappa (dx' dz - kappa
+ * dz^2) has mean 0 too, and does not cancel where kappa changes sign (oscillatory
+ * shear). Prints the ratio <kappa dx' dz> / <kappa^2 dz^2> and returns the mean of
+ * kappa (dx' dz - kappa dz^2) (the particles' average per origin) in its standard
+ * errors (Geyer's, over the overlapping origins). */
+static double shear_dispersion(const double *X, long steps, const selm_shear *sh,
+                               double h, int lag) {
   const size_t origins = (size_t)(steps + 1 - lag);
   const double t = lag * h;
-  double *est = malloc(sizeof *est * origins), cross = 0, zz = 0;
+  double *est = malloc(sizeof *est * origins), cross = 0, kzz = 0;
   if (!est) return NAN;
   for (size_t o = 0; o < origins; o++) {
+    const double t0 = (double)o * h, S0 = selm_shear_strain(sh, t0),
+                 S1 = selm_shear_strain(sh, t0 + t);
+    double intS, unused;
+    selm_shear_branch_moments(sh, t0, t0 + t, 0, &intS, &unused);
+    const double kappa = S1 - intS / t;
     double e = 0;
     for (int p = 0; p < NP; p++) {
       const double *a = X + 3 * NP * o + 3 * p,
                    *b = X + 3 * NP * (o + (size_t)lag) + 3 * p;
-      const double dz = b[2] - a[2], dx = b[0] - a[0] - g * a[2] * t;
-      e += dx * dz - 0.5 * g * t * dz * dz;
-      cross += dx * dz;
-      zz += dz * dz;
+      const double dz = b[2] - a[2], dx = b[0] - a[0] - (S1 - S0) * a[2];
+      e += kappa * (dx * dz - kappa * dz * dz);
+      cross += kappa * dx * dz;
+      kzz += kappa * kappa * dz * dz;
     }
     est[o] = e / NP;
   }
   selm_stats_summary st;
   const double z = selm_stats_summarize(est, origins, &st) ? NAN : st.mean / st.se;
-  printf("    lag %d: <dx' dz> / ((g t/2) <dz^2>) = %.4f, %+.2f SE from 1\n", lag,
-         cross / (0.5 * g * t * zz), z);
+  printf("    lag %d: <kappa dx' dz> / <kappa^2 dz^2> = %.4f, %+.2f SE from 1\n", lag,
+         cross / kzz, z);
   free(est);
   return z;
 }
 
 /* D and its standard error from a run of `steps` steps of the scene's regime, from the
  * displacements along y only if y_only; *M is the mean self-mobility (the same
- * components) when the regime is overdamped (untouched otherwise). Under steady shear
- * (rate g > 0; the scene names it) zc gets shear_dispersion's statistic at lags 1 and
- * LAG. */
-static int diffusion(const char *regime, long steps, bool y_only, double g, double *D,
-                     double *se, double *M, double zc[2]) {
+ * components) when the regime is overdamped (untouched otherwise). With zc (the scene
+ * shears) zc gets shear_dispersion's statistic at lags 1 and LAG. */
+static int diffusion(const char *regime, long steps, bool y_only, double *D, double *se,
+                     double *M, double zc[2]) {
   char text[2048];
   snprintf(text, sizeof text,
            "units: reduced\ngrid: {N: 16, dx: 1.0}\ntemperature: 1.0\n%s\n"
@@ -133,9 +143,9 @@ static int diffusion(const char *regime, long steps, bool y_only, double g, doub
   *D = st.mean;
   *se = st.se;
   printf("%s\n    D = %.5e +- %.2e (tau %.1f origins)\n", regime, *D, *se, st.tau);
-  if (g > 0) {
-    zc[0] = shear_dispersion(X, steps, g, sc.integrator.step, 1);
-    zc[1] = shear_dispersion(X, steps, g, sc.integrator.step, LAG);
+  if (zc) {
+    zc[0] = shear_dispersion(X, steps, &sc.shear, sc.integrator.step, 1);
+    zc[1] = shear_dispersion(X, steps, &sc.shear, sc.integrator.step, LAG);
   }
   free(est);
   free(X);
@@ -159,8 +169,8 @@ int main(void) {
            "regime: overdamped\nfluid: {viscosity: 1.0}\n"
            "integrator: {method: em, step: 1}\nnoise: {seed: 3}");
   double Df, sf, Do, so, M = NAN;
-  if (diffusion(fluct, steps, false, 0, &Df, &sf, &M, NULL) ||
-      diffusion(over, steps, false, 0, &Do, &so, &M, NULL))
+  if (diffusion(fluct, steps, false, &Df, &sf, &M, NULL) ||
+      diffusion(over, steps, false, &Do, &so, &M, NULL))
     return 1;
   const double kT = 1, zf = (Df - kT * M) / sf, zo = (Do - kT * M) / so;
   const double a = 1.2522, L = 16, x = a / L;
@@ -184,12 +194,12 @@ int main(void) {
   if (diffusion("regime: overdamped\nfluid: {viscosity: 1.0}\n"
                 "shear: {protocol: steady, rate: 0.0625}\n"
                 "integrator: {method: trapezoidal, step: 1}\nnoise: {seed: 4}",
-                steps, true, 0.0625, &Ds, &ss, &Ms, zct))
+                steps, true, &Ds, &ss, &Ms, zct))
     return 1;
   const double zs = (Ds - kT * Ms) / ss;
   printf("sheared (trapezoidal): D_y - kT <M_yy> = %+.2f SE\n", zs);
   CHECK(fabs(zs) < 3, "under shear D_y - kT <M_yy> is %.2f SE", zs);
-  /* The shear's dispersion, <dx' dz> = (g t/2) <dz^2> (shear_dispersion): the
+  /* The shear's dispersion, <dx' dz> = kappa <dz^2> (shear_dispersion): the
    * corrector's advection at the predicted point carries the step's own z excursion
    * (em, without it, reads 0 a step and n - 1 of n at n steps). At 1/16 strain a step
    * the signal is small: this is the control for the exp case below. */
@@ -215,7 +225,7 @@ int main(void) {
   char sheared[640];
   snprintf(sheared, sizeof sheared, "%s\nshear: {protocol: steady, rate: %g}", fluct,
            0.47 / h);
-  if (diffusion(sheared, 10 * steps, true, 0.47 / h, &Dx, &sx, &unused, zce)) return 1;
+  if (diffusion(sheared, 10 * steps, true, &Dx, &sx, &unused, zce)) return 1;
   const double zx = (Dx - kT * Ms * (1 + model_bias)) / sx;
   printf("sheared (exp, 0.47 a step): D_y / kT <M_yy> - 1 = %+.2f%% (%+.2f SE), against "
          "the model's %+.2f%%: %+.2f SE\n",
@@ -230,6 +240,21 @@ int main(void) {
    * SE). */
   for (int k = 0; k < 2; k++)
     CHECK(fabs(zce[k]) < 3, "under shear (exp) <dx' dz> is %.2f SE off at lag %d", zce[k],
+          k ? LAG : 1);
+  /* The same under oscillatory shear (exp): strain amplitude 1.5 (remaps on both
+   * sides), a period of 20 steps and 0.47 strain a step at most, so kappa = S(t1) -
+   * mean S varies from origin to origin and changes sign, and exp_step's kappa takes
+   * the branch moments of the part. Reads 1.03 and 0.998 (+1.5, -0.3 SE); planted
+   * kappa = 0 in exp_step, 0.13 and 0.83 (-38, -21 SE; steady above: -91, -50). */
+  double Do_, so_, zco[2];
+  char osc[640];
+  snprintf(osc, sizeof osc,
+           "%s\nshear: {protocol: oscillatory, amplitude: 1.5, omega: %.17g}", fluct,
+           0.47 / (1.5 * h));
+  if (diffusion(osc, 4 * steps, true, &Do_, &so_, &unused, zco)) return 1;
+  for (int k = 0; k < 2; k++)
+    CHECK(fabs(zco[k]) < 3,
+          "under oscillatory shear (exp) <dx' dz> is %.2f SE off at lag %d", zco[k],
           k ? LAG : 1);
   TEST_END();
 }
