@@ -207,10 +207,18 @@ static int run_scene(const selm_scene *sc, const cli_args *a) {
     print_stats(&stats);
     if (access(out, F_OK) == 0) fprintf(stderr, "selm: wrote %s\n", out);
   }
-  /* shown also with -q: it says whether the stress can be trusted */
+  /* shown also with -q: it says whether the stress can be trusted. After a numerical
+   * failure the tally holds the rows that led up to it, where bonds that grew without
+   * bound are the failure's symptom: the box warning's advice would mislead there. */
   char warning[512];
-  if (selm_run_bond_warning(stats.bond_near_fraction, stats.bond_reach, warning,
-                            sizeof warning))
+  if (rc == SELM_ENUMERIC && stats.bond_near_fraction > 0)
+    fprintf(stderr,
+            "selm: note: up to the failure the bonds reached %.3g half boxes (%.3g%% of "
+            "the bond samples within 10%% of half the box or beyond); see the failure "
+            "above before enlarging the box\n",
+            stats.bond_reach, 100 * stats.bond_near_fraction);
+  else if (selm_run_bond_warning(stats.bond_near_fraction, stats.bond_reach, warning,
+                                 sizeof warning))
     fprintf(stderr, "selm: warning: %s\n", warning);
   return exit_code(rc);
 }

@@ -6,7 +6,9 @@
 # run's, when bonds come within 10% of half the box (the structure meets its own
 # periodic images); selm check's and run's, when a fixed step is too long for the
 # structures' stiffest mode; selm check's, when a structure does not fit the box at
-# the start. And an unstable fdt run (stability_check: false) shows its instability.
+# the start. And an unstable fdt run (stability_check: false) shows its instability,
+# and a run that fails with its bonds grown without bound says so, without the box
+# warning's advice.
 #   warnings.sh SELM
 set -euo pipefail
 selm=$1
@@ -173,3 +175,26 @@ set +e; "$selm" run fdt_unstable.yaml -o fdt_unstable.h5 -q 2> fdt.txt; code=$?;
 [ $code -eq 3 ] && grep -q "is not finite" fdt.txt ||
   fail "an unstable fdt run did not stop at the overflow (exit $code): $(cat fdt.txt)"
 echo "an unstable fdt run stopped: $(cat fdt.txt)"
+
+# Overdamped dimers sheared 10 strain a step (bench_regimes' old scene) stretch
+# without bound: a particle passes 1e9 box lengths at step 332, a numerical failure;
+# the bond tally of the rows before it is then a note, not the box warning.
+cat > blowup.yaml <<'EOT'
+units: paper
+regime: overdamped
+grid: {N: 27, dx: 11.25}
+fluid: {viscosity: 6.0221e5}
+temperature: 300
+shear: {protocol: steady, rate: 0.05}
+integrator: {method: trapezoidal, step: 200}
+noise: {seed: 1}
+run: {steps: 400}
+structures: [{type: dimers, count: 500, seed: 2, bond: {type: harmonic, K: 8.9796e3}}]
+fft: {planner: estimate}
+EOT
+set +e; "$selm" run blowup.yaml -o blowup.h5 -q 2> blowup.txt; code=$?; set -e
+[ $code -eq 3 ] && grep -q "box lengths from the origin" blowup.txt &&
+  grep -q "note: up to the failure the bonds reached" blowup.txt &&
+  ! grep -q "enlarge the box" blowup.txt ||
+  fail "a blown-up run's bond tally (exit $code): $(cat blowup.txt)"
+echo "a blown-up run: $(tail -1 blowup.txt)"
