@@ -26,7 +26,11 @@
 #include "kernel.h"
 #include "progress.h"
 
-enum { PASSES = 15, AHEAD = 2, FLUSH_DOUBLES = 1 << 23 }; /* 64 MB of other data */
+enum {
+  PASSES = 15,
+  AHEAD = SELM_KERNEL_PREFETCH_AHEAD,
+  FLUSH_DOUBLES = 1 << 23
+}; /* 64 MB of other data */
 
 typedef enum { SPREAD, GATHER } pass_kind;
 

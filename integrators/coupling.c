@@ -12,10 +12,11 @@ int selm_coupling_init(selm_coupling *c, selm_structures *st, int kernel_width,
   c->fft = fft;
   int rc = selm_kernel_init(&c->kernel, kernel_width);
   if (rc) return rc;
-  /* where it pays, spreading and gathering ask for the nodes of the particle two
-   * places ahead (selm_kernel_prefetch; 1 to 4 measured alike at N = 64, 6 and 8
-   * slower) */
-  c->ahead = selm_kernel_prefetch_pays(&c->kernel, fft->lat, st->np) ? 2 : 0;
+  /* where it pays, spreading and gathering ask for the nodes of a particle a few
+   * places ahead (selm_kernel_prefetch) */
+  c->ahead = selm_kernel_prefetch_pays(&c->kernel, fft->lat, st->np)
+                 ? SELM_KERNEL_PREFETCH_AHEAD
+                 : 0;
   c->forces_on = selm_structures_interactions(st) > 0;
   for (size_t i = 0; i < 3 * st->np; i++) c->forces_on |= st->fext[i] != 0;
   const int n1 = fft->lat->n[0];

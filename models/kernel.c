@@ -21,20 +21,16 @@ double selm_kernel_phi(double r) {
   return 0.125 * (3.0 - 2.0 * x + sqrt(fmax(0.0, 1.0 + 4.0 * x - 4.0 * x * x)));
 }
 
-/* x into [0, L). Not fmod first: its exact remainder costs a loop over the
- * quotient's exponent (30 ns a call for the x coordinate of particles sheared far
- * from the box, 3% of an overdamped step); x - L floor(x/L) is exact inside the box
- * and off by an ulp of x outside it, x's own precision, while x/L < 2^53. Past that
- * (a blow-up) L floor(x/L) is not exact and can leave y anywhere: fmod then, which
- * keeps every finite x in the box (so the stencil's node stays an int). NaN and inf
- * give NaN either way. */
+/* x into [0, L). Not fmod where it can be helped: its exact remainder costs a loop
+ * over the quotient's exponent (30 ns a call for the x coordinate of particles
+ * sheared far from the box, 3% of an overdamped step). x - L floor(x/L) is exact
+ * inside the box and off by an ulp of x outside it, x's own precision, but only
+ * while x/L is well below 2^53 (past it, a blow-up, y could land anywhere): fmod
+ * beyond 2^40 boxes, which keeps every finite x in the box, so the stencil's node
+ * stays an int. NaN and inf give NaN. */
 static double wrap(double x, double L) {
   if (x >= 0 && x < L) return x;
-  double y = x - L * floor(x / L);
-  if (y < 0) y += L;
-  if (y >= L) y -= L;
-  if (y >= 0 && y < L) return y;
-  y = fmod(x, L);
+  double y = fabs(x / L) < 0x1p40 ? x - L * floor(x / L) : fmod(x, L);
   if (y < 0) y += L;
   return y >= L ? 0.0 : y; /* NaN stays NaN */
 }

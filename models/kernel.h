@@ -60,6 +60,10 @@ void selm_kernel_interpolate(const selm_kernel *k, const selm_lattice *lat,
  * 16 scattered rows per component, each a cache miss on a field larger than the
  * cache: issued a particle or two ahead, the misses overlap instead of stalling one by
  * one. */
+/* How far ahead spreading and gathering prefetch, in particles (1 to 4 measured alike
+ * at N = 64, 6 and 8 slower). */
+enum { SELM_KERNEL_PREFETCH_AHEAD = 2 };
+
 void selm_kernel_prefetch_rows(const selm_kernel *k, const selm_lattice *lat,
                                const selm_kernel_stencil *st, const double *field,
                                int ncomp, bool write);
